@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.22)
+project(tstune VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+option(TSTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TSTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt 2.7 CONFIG REQUIRED)
+find_package(Ceres 2.1 REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(tstune_core
+  src/arm_model.cc
+  src/two_link_arm.cc
+  src/waveform.cc
+  src/actuator_faults.cc
+  src/friction.cc
+  src/plant.cc
+  src/gains.cc
+  src/controller.cc
+  src/observer.cc
+  src/scenario.cc
+  src/simulator.cc
+  src/trajectory.cc
+  src/metrics.cc
+  src/json_reader.cc
+  src/config.cc
+  src/atomic_file.cc
+  src/trajectory_io.cc
+)
+add_library(tstune::core ALIAS tstune_core)
+target_include_directories(tstune_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(tstune_core PUBLIC cxx_std_17)
+target_compile_definitions(tstune_core PUBLIC
+  TSTUNE_VERSION="${PROJECT_VERSION}"
+  # Lets tests forbid heap allocation inside the step loop (a bool check in Eigen's malloc path only).
+  EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(tstune_core PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(tstune_core PUBLIC
+  Eigen3::Eigen NLopt::nlopt Ceres::ceres OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+
+add_executable(tstune
+  src/cli/main.cc
+  src/cli/simulate_command.cc
+  src/cli/cli_common.cc
+)
+target_link_libraries(tstune PRIVATE tstune::core CLI11::CLI11)
+target_include_directories(tstune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(tstune PRIVATE -Wall -Wextra -Wpedantic)
+
+if(TSTUNE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TSTUNE_BUILD_BENCHMARKS)
+  add_subdirectory(tests/bench)
+endif()

@@ -1,0 +1,53 @@
+// The rigid-body model of an n-joint arm: M(q) q'' + C(q, q') q' + G(q).
+//
+// Model / data split (Pinocchio, MuJoCo): an ArmModel is immutable and shared by threads;
+// every caller owns its DynamicsTerms workspace, allocated once for dof() joints.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+namespace tstune {
+
+// The dynamics terms at one state. Sizes: mass, coriolis (n x n); vectors (n).
+struct DynamicsTerms {
+  explicit DynamicsTerms(int dof);
+  Eigen::MatrixXd mass;               // M(q) [kg m^2]
+  Eigen::MatrixXd coriolis;           // C(q, q') [kg m^2 / s], the Christoffel form (M' - 2C skew)
+  Eigen::VectorXd coriolis_times_qd;  // C(q, q') q' [N m]
+  Eigen::VectorXd gravity;            // G(q) [N m]
+};
+
+// How a scenario's plant differs from the controller's nominal model.
+struct PlantPerturbation {
+  double payload_mass = 0.0;   // point mass at the tip of the last link [kg], >= 0
+  double inertia_scale = 1.0;  // factor on every link's mass and rotational inertia, > 0
+  bool IsIdentity() const { return payload_mass == 0.0 && inertia_scale == 1.0; }
+};
+
+class ArmModel {
+ public:
+  virtual ~ArmModel() = default;
+
+  // Number of joints n.
+  virtual int dof() const = 0;
+  // Fills every member of *out at joint angles q (n) [rad] and rates qd (n) [rad/s].
+  virtual void ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                               const Eigen::Ref<const Eigen::VectorXd>& qd,
+                               DynamicsTerms* out) const = 0;
+  // Gravitational potential energy at q [J], zero reference of the model's choosing.
+  virtual double PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const = 0;
+  // A new model of the same arm with a perturbation applied (the plant of a scenario).
+  virtual std::unique_ptr<ArmModel> Perturbed(const PlantPerturbation& perturbation) const = 0;
+  // The parameters as the config's "arm" object, "model" key included.
+  virtual nlohmann::json ToJson() const = 0;
+
+  // 1/2 q'^T M(q) q' [J]; uses terms as workspace.
+  double KineticEnergy(const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& qd, DynamicsTerms* terms) const;
+};
+
+}  // namespace tstune

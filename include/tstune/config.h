@@ -1,0 +1,52 @@
+// A run's configuration: the strict JSON schema of configs/*.json <-> structs.
+// Everything omitted takes the paper's value (equations.md); unknown keys are errors.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tstune/arm_model.h"
+#include "tstune/controller.h"
+#include "tstune/json_reader.h"
+#include "tstune/metrics.h"
+#include "tstune/scenario.h"
+
+namespace tstune {
+
+struct Config {
+  std::string name = "paper";
+  std::shared_ptr<const ArmModel> arm;  // the controller's nominal model
+  ControllerSettings controller;
+  Scenario scenario;
+  MetricOptions metrics;
+};
+
+// Parses and validates a whole config document. Throws ConfigError.
+Config ParseConfig(const nlohmann::json& document);
+// The fully resolved config, every default written out; ParseConfig(ConfigToJson(c)) == c.
+nlohmann::json ConfigToJson(const Config& config);
+
+// Applies "dotted.path=value" to the document (value parsed as JSON, else taken as a
+// string), creating objects along the way. Throws ConfigError for a malformed assignment.
+void ApplyOverride(nlohmann::json* document, const std::string& assignment);
+
+// Applies a gains file {"controller": "<law>", "gains": {...}, ...}: the law and every
+// gain it names replace the document's. Throws ConfigError naming the file's field.
+void ApplyGainsFile(nlohmann::json* document, const nlohmann::json& gains_file,
+                    const std::string& file_name);
+
+// Reads a config file, applies the gains file (if any) and the overrides in order, and
+// parses the result.
+Config LoadConfig(const std::string& path, const std::string& gains_path,
+                  const std::vector<std::string>& overrides, nlohmann::json* resolved_document);
+
+// Parts, reused by later stages (scenario sets, gains files).
+Gains ParseGains(JsonReader reader, const Gains& defaults);
+nlohmann::json GainsToJson(const Gains& gains);
+Scenario ParseScenario(JsonReader reader, const Scenario& defaults, int dof);
+nlohmann::json ScenarioToJson(const Scenario& scenario);
+
+}  // namespace tstune

@@ -1,0 +1,40 @@
+// The planar two-link arm of the paper (Table 1) in closed form (equations.md, "Plant").
+// Angles are measured from the horizontal; gravity acts along -y.
+#pragma once
+
+#include <array>
+
+#include "tstune/arm_model.h"
+
+namespace tstune {
+
+struct TwoLinkParameters {
+  std::array<double, 2> link_mass{2.0, 0.85};      // m_i [kg]
+  std::array<double, 2> link_length{0.35, 0.31};   // l_i [m]
+  std::array<double, 2> com_distance{0.175, 0.155};  // lc_i, joint to centre of mass [m] (project default l_i / 2)
+  std::array<double, 2> link_inertia{0.06125, 0.02042125};  // I_i about the centre of mass [kg m^2] (m_i l_i^2 / 4)
+  double gravity = 9.81;                            // [m/s^2]
+
+  // The paper's arm with the project defaults lc_i = l_i / 2, I_i = m_i l_i^2 / 4.
+  static TwoLinkParameters Paper();
+};
+
+class TwoLinkArm final : public ArmModel {
+ public:
+  explicit TwoLinkArm(const TwoLinkParameters& parameters);
+
+  int dof() const override { return 2; }
+  void ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& qd,
+                       DynamicsTerms* out) const override;
+  double PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const override;
+  std::unique_ptr<ArmModel> Perturbed(const PlantPerturbation& perturbation) const override;
+  nlohmann::json ToJson() const override;
+
+  const TwoLinkParameters& parameters() const { return p_; }
+
+ private:
+  TwoLinkParameters p_;
+};
+
+}  // namespace tstune

@@ -1,0 +1,106 @@
+#include "cli/cli_common.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "tstune/json_reader.h"
+
+namespace tstune::cli {
+
+int Guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const ConfigError& e) {
+    std::cerr << "tstune: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "tstune: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}
+
+nlohmann::json RunMetadata(const nlohmann::json& resolved_config) {
+  return {{"tstune_version", TSTUNE_VERSION}, {"config", resolved_config}};
+}
+
+nlohmann::json GainFactsToJson(const Gains& gains, double initial_observer_error) {
+  const SwitchingCoefficients k = ComputeSwitchingCoefficients(gains);
+  const SettlingBounds b = ComputeSettlingBounds(gains);
+  return {{"k1", k.k1},
+          {"k2", k.k2},
+          {"settling_bound",
+           {{"reaching", b.reaching},
+            {"sliding", b.sliding},
+            {"total", b.total()},
+            {"observer", ObserverSettlingTime(gains, initial_observer_error)}}}};
+}
+
+std::string FormatNumber(double value, int precision) {
+  if (std::isnan(value)) return "-";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+  return buffer;
+}
+
+namespace {
+
+void Row(std::ostringstream& out, const std::string& label, const Eigen::VectorXd& values) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "  %-30s", label.c_str());
+  out << buffer;
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    std::snprintf(buffer, sizeof buffer, " %12s", FormatNumber(values[i]).c_str());
+    out << buffer;
+  }
+  out << "\n";
+}
+
+void Line(std::ostringstream& out, const std::string& label, const std::string& value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "  %-30s", label.c_str());
+  out << buffer << " " << value << "\n";
+}
+
+}  // namespace
+
+std::string FormatMetricsTable(const Metrics& m, const Gains& gains) {
+  std::ostringstream out;
+  const Eigen::Index n = m.iae.size();
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "  %-30s", "per joint");
+  out << buffer;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    std::snprintf(buffer, sizeof buffer, " %12s", ("joint " + std::to_string(i + 1)).c_str());
+    out << buffer;
+  }
+  out << "\n";
+  Row(out, "IAE [rad s]", m.iae);
+  Row(out, "ISE [rad^2 s]", m.ise);
+  Row(out, "ITAE [rad s^2]", m.itae);
+  Row(out, "convergence time [s]", m.convergence_time);
+  Row(out, "peak |tau| [N m]", m.torque_peak);
+  Row(out, "torque variation [N m]", m.torque_tv);
+  for (const PostFaultError& p : m.post_fault) {
+    Row(out, "max |e| after " + FormatNumber(p.time) + " s [rad]", p.max_error);
+  }
+  out << "\n";
+  Line(out, "status", std::string(SimulationStatusToString(m.status)) +
+                          (std::isnan(m.failure_time) ? "" : " at t = " + FormatNumber(m.failure_time) + " s"));
+  Line(out, "IAE total [rad s]", FormatNumber(m.TotalIae()));
+  Line(out, "sync spread [s]", FormatNumber(m.sync_spread) + "  (window 0.." + FormatNumber(m.window_end) + " s)");
+  Line(out, "direction drift [rad]", FormatNumber(m.direction_drift) + "  (surface reached at " +
+                                         FormatNumber(m.sliding_time) + " s)");
+  Line(out, "torque effort [N^2 m^2 s]", FormatNumber(m.torque_effort));
+  Line(out, "post-fault max |e| [rad]", FormatNumber(m.post_fault_max_error));
+  const SwitchingCoefficients k = ComputeSwitchingCoefficients(gains);
+  const SettlingBounds b = ComputeSettlingBounds(gains);
+  Line(out, "k1, k2", FormatNumber(k.k1) + ", " + FormatNumber(k.k2));
+  Line(out, "fixed-time bound T1 + T2 [s]", FormatNumber(b.reaching) + " + " + FormatNumber(b.sliding) +
+                                                " = " + FormatNumber(b.total()));
+  return out.str();
+}
+
+}  // namespace tstune::cli

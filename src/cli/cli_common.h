@@ -1,0 +1,40 @@
+// What every tstune command shares: exit codes, error reporting, run metadata and the
+// formatting of metric tables.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tstune/config.h"
+#include "tstune/gains.h"
+#include "tstune/metrics.h"
+
+namespace tstune::cli {
+
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitCheckFailed = 1,  // tstune check: a threshold does not hold
+  kExitBadInput = 2,     // config, flags, files: one line on stderr names the field and rule
+  kExitInternal = 3,     // could not write output, or a bug
+};
+
+// Runs body, turning ConfigError into kExitBadInput and any other exception into
+// kExitInternal, each with one line on stderr.
+int Guarded(const std::function<int()>& body);
+
+// The metadata every output file carries: tool version and the resolved config.
+nlohmann::json RunMetadata(const nlohmann::json& resolved_config);
+
+// The controller-side facts of a gain set: k1, k2 and the fixed-time bounds.
+nlohmann::json GainFactsToJson(const Gains& gains, double initial_observer_error);
+
+// A readable table of one run's metrics, one column per joint.
+std::string FormatMetricsTable(const Metrics& metrics, const Gains& gains);
+
+// "1.234e-05" style, or "inf" / "-" for infinite / NaN.
+std::string FormatNumber(double value, int precision = 4);
+
+}  // namespace tstune::cli

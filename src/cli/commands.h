@@ -1,0 +1,15 @@
+// The tstune subcommands. Each registers its flags on the CLI11 app and returns the
+// function to run when it is chosen.
+#pragma once
+
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace tstune::cli {
+
+std::function<int()> AddSimulateCommand(CLI::App* app);
+
+}  // namespace tstune::cli

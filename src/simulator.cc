@@ -1,0 +1,256 @@
+#include "tstune/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tstune {
+namespace {
+
+// Clamps tau to +-limit element-wise (no-op for an empty limit); true when any was clamped.
+bool ClampTorque(const Eigen::VectorXd& limit, Eigen::VectorXd* tau) {
+  if (limit.size() == 0) return false;
+  bool clamped = false;
+  for (Eigen::Index i = 0; i < tau->size(); ++i) {
+    const double bounded = std::clamp((*tau)[i], -limit[i], limit[i]);
+    clamped |= bounded != (*tau)[i];
+    (*tau)[i] = bounded;
+  }
+  return clamped;
+}
+
+std::shared_ptr<const ArmModel> PlantModel(const std::shared_ptr<const ArmModel>& nominal,
+                                           const PlantPerturbation& perturbation) {
+  if (perturbation.IsIdentity()) return nominal;
+  return nominal->Perturbed(perturbation);
+}
+
+}  // namespace
+
+Simulation::Simulation(std::shared_ptr<const ArmModel> nominal,
+                       const ControllerSettings& controller, const Scenario& scenario)
+    : nominal_(nominal),
+      scenario_(scenario),
+      plant_(PlantModel(nominal, scenario.plant), scenario.friction, scenario.disturbance,
+             scenario.faults),
+      plant_is_nominal_(scenario.plant.IsIdentity()),
+      controller_(controller),
+      observer_(controller.gains),
+      n_(nominal->dof()),
+      steps_per_sample_(scenario.StepsPerSample()),
+      total_steps_(scenario.TotalSteps()),
+      trajectory_(n_, total_steps_ / steps_per_sample_ + 2),
+      noise_rng_(scenario.noise.seed),
+      nominal_terms_(n_),
+      nominal_factor_(n_),
+      plant_ws_(n_) {
+  const int n = n_;
+  const bool ideal = scenario_.mode == SimulationMode::kIdeal;
+  const int state_size = ideal ? 4 * n : 2 * n;
+  for (Eigen::VectorXd* v : {&x_, &x_stage_, &k1_, &k2_, &k3_, &k4_}) v->setZero(state_size);
+  for (Eigen::VectorXd* v : {&xa_, &xe_hat_, &xe_previous_, &q_ref_, &qd_ref_, &qdd_ref_, &e_,
+                             &ed_, &sw_, &sw_rate_, &v_, &s_, &tau_, &qdd_, &xe_, &x_tilde_,
+                             &xa_rate_, &xe_rate_, &xe_hat_rate_, &d_hat_, &d_, &q_meas_,
+                             &qd_meas_}) {
+    v->setZero(n);
+  }
+  x_.head(n) = scenario_.initial_q;
+  x_.segment(n, n) = scenario_.initial_qd;
+  // xa(0) = q'(0) so that xe(0) = 0; the estimate starts off by the configured x~(0).
+  xa_ = scenario_.initial_qd;
+  xe_hat_ = scenario_.initial_observer_error;
+  if (ideal) {
+    x_.segment(2 * n, n) = xa_;
+    x_.segment(3 * n, n) = xe_hat_;
+  }
+  trajectory_.end_time = scenario_.duration;
+}
+
+bool Simulation::IdealRate(double t, const Eigen::VectorXd& x, Eigen::VectorXd* rate,
+                           bool record) {
+  const int n = n_;
+  const auto q = x.segment(0, n);
+  const auto qd = x.segment(n, n);
+  const auto xa = x.segment(2 * n, n);
+  const auto xe_hat = x.segment(3 * n, n);
+
+  scenario_.reference.Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
+  e_ = q - q_ref_;
+  ed_ = qd - qd_ref_;
+  nominal_->ComputeDynamics(q, qd, &nominal_terms_);
+  nominal_factor_.compute(nominal_terms_.mass);
+  controller_.Compute(e_, ed_, qdd_ref_, sw_, sw_rate_, v_, s_);
+  xe_ = qd - xa;
+  x_tilde_ = xe_hat - xe_;
+
+  if (controller_.settings().observer) {
+    // With d_hat in the loop tau depends on itself; solved exactly, the closed loop gives
+    // M q'' = M v - gamma1 x~, and tau is the plant's inverse dynamics for that q''.
+    qdd_ = controller_.settings().gains.gamma1 * x_tilde_;
+    nominal_factor_.solveInPlace(qdd_);
+    qdd_ = v_ - qdd_;
+    if (!plant_.TorqueForAcceleration(t, q, qd, qdd_, &plant_ws_, tau_)) return false;
+    if (ClampTorque(scenario_.torque_limit, &tau_)) {
+      plant_.Acceleration(t, q, qd, tau_, &plant_ws_, qdd_);
+    }
+  } else {
+    tau_.noalias() = nominal_terms_.mass * v_;
+    tau_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity;
+    ClampTorque(scenario_.torque_limit, &tau_);
+    plant_.Acceleration(t, q, qd, tau_, &plant_ws_, qdd_);
+  }
+
+  observer_.AuxiliaryRate(nominal_terms_, nominal_factor_, tau_, xe_, xa_rate_);
+  xe_rate_ = qdd_ - xa_rate_;
+  observer_.EstimateRate(xe_rate_, x_tilde_, xe_hat_rate_);
+
+  rate->segment(0, n) = qd;
+  rate->segment(n, n) = qdd_;
+  rate->segment(2 * n, n) = xa_rate_;
+  rate->segment(3 * n, n) = xe_hat_rate_;
+
+  if (record) {
+    observer_.Estimate(nominal_terms_.mass, xe_rate_, xe_hat, d_hat_);
+    // Everything the nominal model does not explain: d = M q'' + C q' + G - tau.
+    d_.noalias() = nominal_terms_.mass * qdd_;
+    d_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity - tau_;
+    trajectory_.Append(t, q, qd, q_ref_, tau_, d_, d_hat_, s_);
+  }
+  return true;
+}
+
+void Simulation::PlantRate(double t, const Eigen::VectorXd& x, Eigen::VectorXd* rate) {
+  const int n = n_;
+  rate->segment(0, n) = x.segment(n, n);
+  plant_.Acceleration(t, x.segment(0, n), x.segment(n, n), tau_, &plant_ws_, rate->segment(n, n));
+}
+
+void Simulation::ControllerSample(double t) {
+  const int n = n_;
+  const double ts = scenario_.sample_period();
+  const auto q = x_.segment(0, n);
+  const auto qd = x_.segment(n, n);
+  q_meas_ = q;
+  qd_meas_ = qd;
+  if (scenario_.noise.enabled()) {
+    for (int i = 0; i < n; ++i) q_meas_[i] += scenario_.noise.position_std * normal_(noise_rng_);
+    for (int i = 0; i < n; ++i) qd_meas_[i] += scenario_.noise.velocity_std * normal_(noise_rng_);
+  }
+
+  scenario_.reference.Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
+  e_ = q_meas_ - q_ref_;
+  ed_ = qd_meas_ - qd_ref_;
+  nominal_->ComputeDynamics(q_meas_, qd_meas_, &nominal_terms_);
+  nominal_factor_.compute(nominal_terms_.mass);
+  controller_.Compute(e_, ed_, qdd_ref_, sw_, sw_rate_, v_, s_);
+
+  // One-sample-old acceleration estimate: the only xe' a sampled controller has.
+  xe_ = qd_meas_ - xa_;
+  if (step_ == 0) {
+    xe_rate_.setZero();
+  } else {
+    xe_rate_ = (xe_ - xe_previous_) / ts;
+  }
+  observer_.Estimate(nominal_terms_.mass, xe_rate_, xe_hat_, d_hat_);
+  tau_.noalias() = nominal_terms_.mass * v_;
+  tau_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity;
+  if (controller_.settings().observer) tau_ -= d_hat_;
+  ClampTorque(scenario_.torque_limit, &tau_);
+
+  // Advance the observer by one forward-Euler step of Ts.
+  x_tilde_ = xe_hat_ - xe_;
+  observer_.AuxiliaryRate(nominal_terms_, nominal_factor_, tau_, xe_, xa_rate_);
+  observer_.EstimateRate(xe_rate_, x_tilde_, xe_hat_rate_);
+  xa_ += ts * xa_rate_;
+  xe_hat_ += ts * xe_hat_rate_;
+  xe_previous_ = xe_;
+
+  // Record the true state and the true lumped disturbance at this instant.
+  plant_.Acceleration(t, q, qd, tau_, &plant_ws_, qdd_);
+  nominal_->ComputeDynamics(q, qd, &nominal_terms_);
+  d_.noalias() = nominal_terms_.mass * qdd_;
+  d_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity - tau_;
+  trajectory_.Append(t, q, qd, q_ref_, tau_, d_, d_hat_, s_);
+}
+
+void Simulation::Rk4Step(double t, bool record) {
+  const double h = scenario_.dt;
+  if (scenario_.mode == SimulationMode::kIdeal) {
+    bool ok = IdealRate(t, x_, &k1_, record);
+    x_stage_ = x_ + (0.5 * h) * k1_;
+    ok = ok && IdealRate(t + 0.5 * h, x_stage_, &k2_, false);
+    x_stage_ = x_ + (0.5 * h) * k2_;
+    ok = ok && IdealRate(t + 0.5 * h, x_stage_, &k3_, false);
+    x_stage_ = x_ + h * k3_;
+    ok = ok && IdealRate(t + h, x_stage_, &k4_, false);
+    if (!ok) {
+      sample_failed_ = true;
+      return;
+    }
+  } else {
+    PlantRate(t, x_, &k1_);
+    x_stage_ = x_ + (0.5 * h) * k1_;
+    PlantRate(t + 0.5 * h, x_stage_, &k2_);
+    x_stage_ = x_ + (0.5 * h) * k2_;
+    PlantRate(t + 0.5 * h, x_stage_, &k3_);
+    x_stage_ = x_ + h * k3_;
+    PlantRate(t + h, x_stage_, &k4_);
+  }
+  x_ += (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
+}
+
+bool Simulation::CheckState(double t) {
+  const int n = n_;
+  const bool finite = x_.allFinite() && xa_.allFinite() && xe_hat_.allFinite();
+  if (!finite) {
+    Finish(SimulationStatus::kNonFinite, t);
+    return false;
+  }
+  if (x_.head(2 * n).cwiseAbs().maxCoeff() > scenario_.state_bound) {
+    Finish(SimulationStatus::kStateBoundExceeded, t);
+    return false;
+  }
+  return true;
+}
+
+void Simulation::Finish(SimulationStatus status, double t) {
+  trajectory_.status = status;
+  if (status != SimulationStatus::kCompleted) trajectory_.failure_time = t;
+  finished_ = true;
+}
+
+bool Simulation::Advance(long max_steps) {
+  const bool ideal = scenario_.mode == SimulationMode::kIdeal;
+  for (long taken = 0; !finished_ && taken < max_steps; ++taken) {
+    const double t = static_cast<double>(step_) * scenario_.dt;
+    const bool sample = step_ % steps_per_sample_ == 0;
+    if (!ideal && sample) ControllerSample(t);
+    Rk4Step(t, ideal && sample);
+    if (sample_failed_) {
+      Finish(SimulationStatus::kActuatorLost, t);
+      break;
+    }
+    ++step_;
+    const double t_next = static_cast<double>(step_) * scenario_.dt;
+    if (!CheckState(t_next)) break;
+    if (step_ == total_steps_) {
+      // The closing column at t = duration.
+      if (ideal) {
+        IdealRate(t_next, x_, &k1_, true);
+      } else {
+        ControllerSample(t_next);
+      }
+      Finish(SimulationStatus::kCompleted, t_next);
+    }
+  }
+  return !finished_;
+}
+
+Trajectory Simulate(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
+                    const Scenario& scenario) {
+  Simulation simulation(std::move(nominal), controller, scenario);
+  while (simulation.Advance(scenario.TotalSteps())) {
+  }
+  return simulation.TakeTrajectory();
+}
+
+}  // namespace tstune

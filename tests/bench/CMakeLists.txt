@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(simulator_bench simulator_bench.cc)
+target_link_libraries(simulator_bench PRIVATE tstune::core benchmark::benchmark)
