@@ -38,8 +38,9 @@ void SlidingModeController::VectorSurface(const Eigen::Ref<const Eigen::VectorXd
   const double r = e.norm();
   const double radial = e.dot(ed);  // e^T e'
   if (r > g.xi) {
-    const double a = g.zeta1 * std::pow(r, g.p1 - 1.0);
-    const double b = g.varrho1 * std::pow(r, g.g1 - 1.0);
+    const double log_r = std::log(r);  // one log, two exps: cheaper than two pows
+    const double a = g.zeta1 * std::exp((g.p1 - 1.0) * log_r);
+    const double b = g.varrho1 * std::exp((g.g1 - 1.0) * log_r);
     const double rho2 = a + b;
     const double rho1 = ((g.p1 - 1.0) * a + (g.g1 - 1.0) * b) / (r * r);
     sw = rho2 * e;
@@ -86,7 +87,8 @@ void SlidingModeController::Compute(const Eigen::Ref<const Eigen::VectorXd>& e,
   if (settings_.law == ControlLaw::kTimeSynchronized) {
     const double r = s.norm();
     if (r > 0.0) {
-      v -= (g.zeta2 * std::pow(r, g.p2 - 1.0) + g.varrho2 * std::pow(r, g.g2 - 1.0)) * s;
+      const double log_r = std::log(r);
+      v -= (g.zeta2 * std::exp((g.p2 - 1.0) * log_r) + g.varrho2 * std::exp((g.g2 - 1.0) * log_r)) * s;
     }
   } else {
     for (Eigen::Index i = 0; i < s.size(); ++i) {

@@ -5,12 +5,12 @@
 namespace tstune {
 
 void DisturbanceObserver::AuxiliaryRate(const DynamicsTerms& nominal,
-                                        const Eigen::LLT<Eigen::MatrixXd>& mass_factor,
+                                        const SmallCholesky& mass_factor,
                                         const Eigen::Ref<const Eigen::VectorXd>& tau,
                                         const Eigen::Ref<const Eigen::VectorXd>& xe,
                                         Eigen::Ref<Eigen::VectorXd> xa_rate) const {
   xa_rate = tau - nominal.coriolis_times_qd - nominal.gravity + gains_.gamma1 * xe;
-  mass_factor.solveInPlace(xa_rate);
+  mass_factor.SolveInPlace(xa_rate);
 }
 
 void DisturbanceObserver::EstimateRate(const Eigen::Ref<const Eigen::VectorXd>& xe_rate,
@@ -26,7 +26,7 @@ void DisturbanceObserver::Estimate(const Eigen::Ref<const Eigen::MatrixXd>& mass
                                    const Eigen::Ref<const Eigen::VectorXd>& xe_rate,
                                    const Eigen::Ref<const Eigen::VectorXd>& xe_hat,
                                    Eigen::Ref<Eigen::VectorXd> d_hat) const {
-  d_hat.noalias() = mass * xe_rate;
+  d_hat.noalias() = mass.lazyProduct(xe_rate);
   d_hat += gains_.gamma1 * xe_hat;
 }
 

@@ -73,11 +73,14 @@ bool Simulation::IdealRate(double t, const Eigen::VectorXd& x, Eigen::VectorXd* 
   const auto xa = x.segment(2 * n, n);
   const auto xe_hat = x.segment(3 * n, n);
 
-  scenario_.reference.Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
+  if (t != reference_time_) {
+    scenario_.reference.Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
+    reference_time_ = t;
+  }
   e_ = q - q_ref_;
   ed_ = qd - qd_ref_;
   nominal_->ComputeDynamics(q, qd, &nominal_terms_);
-  nominal_factor_.compute(nominal_terms_.mass);
+  nominal_factor_.Compute(nominal_terms_.mass);
   controller_.Compute(e_, ed_, qdd_ref_, sw_, sw_rate_, v_, s_);
   xe_ = qd - xa;
   x_tilde_ = xe_hat - xe_;
@@ -85,15 +88,22 @@ bool Simulation::IdealRate(double t, const Eigen::VectorXd& x, Eigen::VectorXd* 
   if (controller_.settings().observer) {
     // With d_hat in the loop tau depends on itself; solved exactly, the closed loop gives
     // M q'' = M v - gamma1 x~, and tau is the plant's inverse dynamics for that q''.
-    qdd_ = controller_.settings().gains.gamma1 * x_tilde_;
-    nominal_factor_.solveInPlace(qdd_);
-    qdd_ = v_ - qdd_;
-    if (!plant_.TorqueForAcceleration(t, q, qd, qdd_, &plant_ws_, tau_)) return false;
+    qdd_ = v_;
+    if (!x_tilde_.isZero(0.0)) {  // x~ stays exactly 0 when it starts at 0: skip the solve
+      xe_rate_ = controller_.settings().gains.gamma1 * x_tilde_;
+      nominal_factor_.SolveInPlace(xe_rate_);
+      qdd_ -= xe_rate_;
+    }
+    const bool solvable =
+        plant_is_nominal_
+            ? plant_.TorqueForAcceleration(t, nominal_terms_, qd, qdd_, &plant_ws_, tau_)
+            : plant_.TorqueForAcceleration(t, q, qd, qdd_, &plant_ws_, tau_);
+    if (!solvable) return false;
     if (ClampTorque(scenario_.torque_limit, &tau_)) {
       plant_.Acceleration(t, q, qd, tau_, &plant_ws_, qdd_);
     }
   } else {
-    tau_.noalias() = nominal_terms_.mass * v_;
+    tau_.noalias() = nominal_terms_.mass.lazyProduct(v_);
     tau_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity;
     ClampTorque(scenario_.torque_limit, &tau_);
     plant_.Acceleration(t, q, qd, tau_, &plant_ws_, qdd_);
@@ -111,7 +121,7 @@ bool Simulation::IdealRate(double t, const Eigen::VectorXd& x, Eigen::VectorXd* 
   if (record) {
     observer_.Estimate(nominal_terms_.mass, xe_rate_, xe_hat, d_hat_);
     // Everything the nominal model does not explain: d = M q'' + C q' + G - tau.
-    d_.noalias() = nominal_terms_.mass * qdd_;
+    d_.noalias() = nominal_terms_.mass.lazyProduct(qdd_);
     d_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity - tau_;
     trajectory_.Append(t, q, qd, q_ref_, tau_, d_, d_hat_, s_);
   }
@@ -137,10 +147,11 @@ void Simulation::ControllerSample(double t) {
   }
 
   scenario_.reference.Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
+  reference_time_ = t;
   e_ = q_meas_ - q_ref_;
   ed_ = qd_meas_ - qd_ref_;
   nominal_->ComputeDynamics(q_meas_, qd_meas_, &nominal_terms_);
-  nominal_factor_.compute(nominal_terms_.mass);
+  nominal_factor_.Compute(nominal_terms_.mass);
   controller_.Compute(e_, ed_, qdd_ref_, sw_, sw_rate_, v_, s_);
 
   // One-sample-old acceleration estimate: the only xe' a sampled controller has.
@@ -151,7 +162,7 @@ void Simulation::ControllerSample(double t) {
     xe_rate_ = (xe_ - xe_previous_) / ts;
   }
   observer_.Estimate(nominal_terms_.mass, xe_rate_, xe_hat_, d_hat_);
-  tau_.noalias() = nominal_terms_.mass * v_;
+  tau_.noalias() = nominal_terms_.mass.lazyProduct(v_);
   tau_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity;
   if (controller_.settings().observer) tau_ -= d_hat_;
   ClampTorque(scenario_.torque_limit, &tau_);
@@ -167,33 +178,38 @@ void Simulation::ControllerSample(double t) {
   // Record the true state and the true lumped disturbance at this instant.
   plant_.Acceleration(t, q, qd, tau_, &plant_ws_, qdd_);
   nominal_->ComputeDynamics(q, qd, &nominal_terms_);
-  d_.noalias() = nominal_terms_.mass * qdd_;
+  d_.noalias() = nominal_terms_.mass.lazyProduct(qdd_);
   d_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity - tau_;
   trajectory_.Append(t, q, qd, q_ref_, tau_, d_, d_hat_, s_);
 }
 
-void Simulation::Rk4Step(double t, bool record) {
+void Simulation::Rk4Step(bool record) {
   const double h = scenario_.dt;
+  // Stage times from the step index, so that the last stage of one step and the first of
+  // the next share a bit-identical time (the time-signal caches rely on it).
+  const double t0 = static_cast<double>(step_) * h;
+  const double tm = (static_cast<double>(step_) + 0.5) * h;
+  const double t1 = static_cast<double>(step_ + 1) * h;
   if (scenario_.mode == SimulationMode::kIdeal) {
-    bool ok = IdealRate(t, x_, &k1_, record);
+    bool ok = IdealRate(t0, x_, &k1_, record);
     x_stage_ = x_ + (0.5 * h) * k1_;
-    ok = ok && IdealRate(t + 0.5 * h, x_stage_, &k2_, false);
+    ok = ok && IdealRate(tm, x_stage_, &k2_, false);
     x_stage_ = x_ + (0.5 * h) * k2_;
-    ok = ok && IdealRate(t + 0.5 * h, x_stage_, &k3_, false);
+    ok = ok && IdealRate(tm, x_stage_, &k3_, false);
     x_stage_ = x_ + h * k3_;
-    ok = ok && IdealRate(t + h, x_stage_, &k4_, false);
+    ok = ok && IdealRate(t1, x_stage_, &k4_, false);
     if (!ok) {
       sample_failed_ = true;
       return;
     }
   } else {
-    PlantRate(t, x_, &k1_);
+    PlantRate(t0, x_, &k1_);
     x_stage_ = x_ + (0.5 * h) * k1_;
-    PlantRate(t + 0.5 * h, x_stage_, &k2_);
+    PlantRate(tm, x_stage_, &k2_);
     x_stage_ = x_ + (0.5 * h) * k2_;
-    PlantRate(t + 0.5 * h, x_stage_, &k3_);
+    PlantRate(tm, x_stage_, &k3_);
     x_stage_ = x_ + h * k3_;
-    PlantRate(t + h, x_stage_, &k4_);
+    PlantRate(t1, x_stage_, &k4_);
   }
   x_ += (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
 }
@@ -224,7 +240,7 @@ bool Simulation::Advance(long max_steps) {
     const double t = static_cast<double>(step_) * scenario_.dt;
     const bool sample = step_ % steps_per_sample_ == 0;
     if (!ideal && sample) ControllerSample(t);
-    Rk4Step(t, ideal && sample);
+    Rk4Step(ideal && sample);
     if (sample_failed_) {
       Finish(SimulationStatus::kActuatorLost, t);
       break;

@@ -15,10 +15,10 @@ void TwoLinkArm::ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
   const double l1 = p_.link_length[0];
   const double lc1 = p_.com_distance[0], lc2 = p_.com_distance[1];
   const double i1 = p_.link_inertia[0], i2 = p_.link_inertia[1];
-  const double c2 = std::cos(q[1]);
-  const double s2 = std::sin(q[1]);
-  const double c1 = std::cos(q[0]);
-  const double c12 = std::cos(q[0] + q[1]);
+  double s1, c1, s2, c2;
+  sincos(q[0], &s1, &c1);
+  sincos(q[1], &s2, &c2);
+  const double c12 = c1 * c2 - s1 * s2;  // cos(q1 + q2) without a third call
 
   const double m22 = m2 * lc2 * lc2 + i2;
   const double m12 = m22 + m2 * l1 * lc2 * c2;

@@ -7,10 +7,10 @@
 // simulator's state, which integrates them (ideal mode) or steps them (sampled mode).
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "tstune/arm_model.h"
+#include "tstune/small_cholesky.h"
 #include "tstune/gains.h"
 
 namespace tstune {
@@ -21,7 +21,7 @@ class DisturbanceObserver {
 
   // xa_rate (n) [rad/s^2] from the nominal terms, their mass factor, the torque tau (n)
   // [N m] and xe (n) [rad/s].
-  void AuxiliaryRate(const DynamicsTerms& nominal, const Eigen::LLT<Eigen::MatrixXd>& mass_factor,
+  void AuxiliaryRate(const DynamicsTerms& nominal, const SmallCholesky& mass_factor,
                      const Eigen::Ref<const Eigen::VectorXd>& tau,
                      const Eigen::Ref<const Eigen::VectorXd>& xe,
                      Eigen::Ref<Eigen::VectorXd> xa_rate) const;

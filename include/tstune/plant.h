@@ -4,13 +4,14 @@
 // controller's nominal one.
 #pragma once
 
+#include <limits>
 #include <memory>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "tstune/actuator_faults.h"
 #include "tstune/arm_model.h"
+#include "tstune/small_cholesky.h"
 #include "tstune/friction.h"
 #include "tstune/waveform.h"
 
@@ -20,8 +21,11 @@ namespace tstune {
 struct PlantWorkspace {
   explicit PlantWorkspace(int dof);
   DynamicsTerms terms;
-  Eigen::LLT<Eigen::MatrixXd> mass_factor;
+  SmallCholesky mass_factor;
   Eigen::VectorXd friction, disturbance, effectiveness, bias, rhs;  // (n) each
+  // disturbance, effectiveness and bias depend on time alone: RK4 asks for each time
+  // twice in a row, so they are kept for the last time evaluated.
+  double signal_time = std::numeric_limits<double>::quiet_NaN();
 };
 
 class Plant {
@@ -39,6 +43,12 @@ class Plant {
                     const Eigen::Ref<const Eigen::VectorXd>& tau, PlantWorkspace* ws,
                     Eigen::Ref<Eigen::VectorXd> qdd) const;
 
+  // As above, with M, C q', G already known at (q, qd) (a plant equal to the nominal model).
+  bool TorqueForAcceleration(double t, const DynamicsTerms& known_terms,
+                             const Eigen::Ref<const Eigen::VectorXd>& qd,
+                             const Eigen::Ref<const Eigen::VectorXd>& qdd, PlantWorkspace* ws,
+                             Eigen::Ref<Eigen::VectorXd> tau) const;
+
   // Inverse dynamics through the faults: the commanded torque tau (n) [N m] that makes the
   // plant accelerate at qdd. Returns false when a faulty actuator has no effectiveness left.
   bool TorqueForAcceleration(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -47,9 +57,11 @@ class Plant {
                              Eigen::Ref<Eigen::VectorXd> tau) const;
 
  private:
-  // Fills ws->terms, friction, disturbance, effectiveness, bias at (t, q, qd).
-  void Prepare(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
-               const Eigen::Ref<const Eigen::VectorXd>& qd, PlantWorkspace* ws) const;
+  // Fills ws->friction, disturbance, effectiveness, bias at (t, qd).
+  void PrepareForces(double t, const Eigen::Ref<const Eigen::VectorXd>& qd, PlantWorkspace* ws) const;
+  // tau from the plant terms, given the forces prepared.
+  bool SolveTorque(const DynamicsTerms& terms, const Eigen::Ref<const Eigen::VectorXd>& qdd,
+                   PlantWorkspace* ws, Eigen::Ref<Eigen::VectorXd> tau) const;
 
   std::shared_ptr<const ArmModel> arm_;
   Friction friction_;

@@ -5,13 +5,14 @@
 // lost actuator ends the run with a status and the time it happened.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <random>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "tstune/arm_model.h"
+#include "tstune/small_cholesky.h"
 #include "tstune/controller.h"
 #include "tstune/observer.h"
 #include "tstune/plant.h"
@@ -44,7 +45,7 @@ class Simulation {
   void PlantRate(double t, const Eigen::VectorXd& x, Eigen::VectorXd* rate);
   // Sampled mode: measure, compute and hold tau, step the observer, record.
   void ControllerSample(double t);
-  void Rk4Step(double t, bool record);
+  void Rk4Step(bool record);  // one step from t = step_ dt
   bool CheckState(double t);
   void Finish(SimulationStatus status, double t);
 
@@ -65,12 +66,13 @@ class Simulation {
   // State: ideal [q, q', xa, xe_hat] (4n); sampled [q, q'] (2n) with the observer apart.
   Eigen::VectorXd x_, x_stage_, k1_, k2_, k3_, k4_;
   Eigen::VectorXd xa_, xe_hat_, xe_previous_;  // sampled mode observer state (n)
+  double reference_time_ = std::numeric_limits<double>::quiet_NaN();  // q_ref_.. hold this time
   std::mt19937_64 noise_rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
 
   // Workspace (n) for one evaluation of the loop.
   DynamicsTerms nominal_terms_;
-  Eigen::LLT<Eigen::MatrixXd> nominal_factor_;
+  SmallCholesky nominal_factor_;
   PlantWorkspace plant_ws_;
   Eigen::VectorXd q_ref_, qd_ref_, qdd_ref_, e_, ed_, sw_, sw_rate_, v_, s_, tau_, qdd_,
       xe_, x_tilde_, xa_rate_, xe_rate_, xe_hat_rate_, d_hat_, d_, q_meas_, qd_meas_;
