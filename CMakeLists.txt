@@ -20,10 +20,8 @@ add_library(tstune_core
   src/waveform.cc
   src/actuator_faults.cc
   src/friction.cc
-  src/plant.cc
   src/gains.cc
   src/controller.cc
-  src/observer.cc
   src/scenario.cc
   src/simulator.cc
   src/trajectory.cc

@@ -2,12 +2,6 @@
 
 namespace tstune {
 
-DynamicsTerms::DynamicsTerms(int dof)
-    : mass(Eigen::MatrixXd::Zero(dof, dof)),
-      coriolis(Eigen::MatrixXd::Zero(dof, dof)),
-      coriolis_times_qd(Eigen::VectorXd::Zero(dof)),
-      gravity(Eigen::VectorXd::Zero(dof)) {}
-
 double ArmModel::KineticEnergy(const Eigen::Ref<const Eigen::VectorXd>& q,
                                const Eigen::Ref<const Eigen::VectorXd>& qd,
                                DynamicsTerms* terms) const {

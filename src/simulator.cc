@@ -6,18 +6,6 @@
 namespace tstune {
 namespace {
 
-// Clamps tau to +-limit element-wise (no-op for an empty limit); true when any was clamped.
-bool ClampTorque(const Eigen::VectorXd& limit, Eigen::VectorXd* tau) {
-  if (limit.size() == 0) return false;
-  bool clamped = false;
-  for (Eigen::Index i = 0; i < tau->size(); ++i) {
-    const double bounded = std::clamp((*tau)[i], -limit[i], limit[i]);
-    clamped |= bounded != (*tau)[i];
-    (*tau)[i] = bounded;
-  }
-  return clamped;
-}
-
 std::shared_ptr<const ArmModel> PlantModel(const std::shared_ptr<const ArmModel>& nominal,
                                            const PlantPerturbation& perturbation) {
   if (perturbation.IsIdentity()) return nominal;
@@ -26,8 +14,9 @@ std::shared_ptr<const ArmModel> PlantModel(const std::shared_ptr<const ArmModel>
 
 }  // namespace
 
-Simulation::Simulation(std::shared_ptr<const ArmModel> nominal,
-                       const ControllerSettings& controller, const Scenario& scenario)
+template <int N>
+SimulationT<N>::SimulationT(std::shared_ptr<const ArmModel> nominal,
+                            const ControllerSettings& controller, const Scenario& scenario)
     : nominal_(nominal),
       scenario_(scenario),
       plant_(PlantModel(nominal, scenario.plant), scenario.friction, scenario.disturbance,
@@ -46,12 +35,17 @@ Simulation::Simulation(std::shared_ptr<const ArmModel> nominal,
   const int n = n_;
   const bool ideal = scenario_.mode == SimulationMode::kIdeal;
   const int state_size = ideal ? 4 * n : 2 * n;
-  for (Eigen::VectorXd* v : {&x_, &x_stage_, &k1_, &k2_, &k3_, &k4_}) v->setZero(state_size);
-  for (Eigen::VectorXd* v : {&xa_, &xe_hat_, &xe_previous_, &q_ref_, &qd_ref_, &qdd_ref_, &e_,
-                             &ed_, &sw_, &sw_rate_, &v_, &s_, &tau_, &qdd_, &xe_, &x_tilde_,
-                             &xa_rate_, &xe_rate_, &xe_hat_rate_, &d_hat_, &d_, &q_meas_,
-                             &qd_meas_}) {
+  for (State* v : {&x_, &x_stage_, &k1_, &k2_, &k3_, &k4_}) v->setZero(state_size);
+  for (Vec* v : {&xa_, &xe_hat_, &xe_previous_, &torque_limit_, &q_, &qd_, &xa_stage_,
+                 &xe_hat_stage_, &q_ref_, &qd_ref_, &qdd_ref_, &e_, &ed_, &sw_, &sw_rate_, &v_,
+                 &s_, &tau_, &qdd_, &xe_, &x_tilde_, &xa_rate_, &xe_rate_, &xe_hat_rate_, &d_hat_,
+                 &d_, &q_meas_, &qd_meas_}) {
     v->setZero(n);
+  }
+  if (scenario_.torque_limit.size() == n) {
+    torque_limit_ = scenario_.torque_limit;
+  } else {
+    torque_limit_.setConstant(std::numeric_limits<double>::infinity());
   }
   x_.head(n) = scenario_.initial_q;
   x_.segment(n, n) = scenario_.initial_qd;
@@ -65,82 +59,96 @@ Simulation::Simulation(std::shared_ptr<const ArmModel> nominal,
   trajectory_.end_time = scenario_.duration;
 }
 
-bool Simulation::IdealRate(double t, const Eigen::VectorXd& x, Eigen::VectorXd* rate,
-                           bool record) {
+template <int N>
+bool SimulationT<N>::ClampTorque(Vec* tau) const {
+  bool clamped = false;
+  for (int i = 0; i < n_; ++i) {
+    const double bounded = std::clamp((*tau)[i], -torque_limit_[i], torque_limit_[i]);
+    clamped |= bounded != (*tau)[i];
+    (*tau)[i] = bounded;
+  }
+  return clamped;
+}
+
+template <int N>
+bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool record) {
   const int n = n_;
-  const auto q = x.segment(0, n);
-  const auto qd = x.segment(n, n);
-  const auto xa = x.segment(2 * n, n);
-  const auto xe_hat = x.segment(3 * n, n);
+  q_ = x.segment(0, n);
+  qd_ = x.segment(n, n);
+  xa_stage_ = x.segment(2 * n, n);
+  xe_hat_stage_ = x.segment(3 * n, n);
 
   if (t != reference_time_) {
     scenario_.reference.Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
     reference_time_ = t;
   }
-  e_ = q - q_ref_;
-  ed_ = qd - qd_ref_;
-  nominal_->ComputeDynamics(q, qd, &nominal_terms_);
+  e_ = q_ - q_ref_;
+  ed_ = qd_ - qd_ref_;
+  nominal_->ComputeDynamics(q_, qd_, &nominal_terms_);
   nominal_factor_.Compute(nominal_terms_.mass);
   controller_.Compute(e_, ed_, qdd_ref_, sw_, sw_rate_, v_, s_);
-  xe_ = qd - xa;
-  x_tilde_ = xe_hat - xe_;
+  xe_ = qd_ - xa_stage_;
+  x_tilde_ = xe_hat_stage_ - xe_;
 
   if (controller_.settings().observer) {
     // With d_hat in the loop tau depends on itself; solved exactly, the closed loop gives
     // M q'' = M v - gamma1 x~, and tau is the plant's inverse dynamics for that q''.
     qdd_ = v_;
-    if (!x_tilde_.isZero(0.0)) {  // x~ stays exactly 0 when it starts at 0: skip the solve
+    if (!x_tilde_.isZero(0.0)) {
       xe_rate_ = controller_.settings().gains.gamma1 * x_tilde_;
       nominal_factor_.SolveInPlace(xe_rate_);
       qdd_ -= xe_rate_;
     }
     const bool solvable =
         plant_is_nominal_
-            ? plant_.TorqueForAcceleration(t, nominal_terms_, qd, qdd_, &plant_ws_, tau_)
-            : plant_.TorqueForAcceleration(t, q, qd, qdd_, &plant_ws_, tau_);
+            ? plant_.TorqueForAcceleration(t, nominal_terms_, qd_, qdd_, &plant_ws_, tau_)
+            : plant_.TorqueForAcceleration(t, q_, qd_, qdd_, &plant_ws_, tau_);
     if (!solvable) return false;
-    if (ClampTorque(scenario_.torque_limit, &tau_)) {
-      plant_.Acceleration(t, q, qd, tau_, &plant_ws_, qdd_);
-    }
+    if (ClampTorque(&tau_)) plant_.Acceleration(t, q_, qd_, tau_, &plant_ws_, qdd_);
   } else {
     tau_.noalias() = nominal_terms_.mass.lazyProduct(v_);
     tau_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity;
-    ClampTorque(scenario_.torque_limit, &tau_);
-    plant_.Acceleration(t, q, qd, tau_, &plant_ws_, qdd_);
+    ClampTorque(&tau_);
+    plant_.Acceleration(t, q_, qd_, tau_, &plant_ws_, qdd_);
   }
 
   observer_.AuxiliaryRate(nominal_terms_, nominal_factor_, tau_, xe_, xa_rate_);
   xe_rate_ = qdd_ - xa_rate_;
   observer_.EstimateRate(xe_rate_, x_tilde_, xe_hat_rate_);
 
-  rate->segment(0, n) = qd;
+  rate->segment(0, n) = qd_;
   rate->segment(n, n) = qdd_;
   rate->segment(2 * n, n) = xa_rate_;
   rate->segment(3 * n, n) = xe_hat_rate_;
 
   if (record) {
-    observer_.Estimate(nominal_terms_.mass, xe_rate_, xe_hat, d_hat_);
+    observer_.Estimate(nominal_terms_.mass, xe_rate_, xe_hat_stage_, d_hat_);
     // Everything the nominal model does not explain: d = M q'' + C q' + G - tau.
     d_.noalias() = nominal_terms_.mass.lazyProduct(qdd_);
     d_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity - tau_;
-    trajectory_.Append(t, q, qd, q_ref_, tau_, d_, d_hat_, s_);
+    trajectory_.Append(t, q_, qd_, q_ref_, tau_, d_, d_hat_, s_);
   }
   return true;
 }
 
-void Simulation::PlantRate(double t, const Eigen::VectorXd& x, Eigen::VectorXd* rate) {
+template <int N>
+void SimulationT<N>::PlantRate(double t, const State& x, State* rate) {
   const int n = n_;
-  rate->segment(0, n) = x.segment(n, n);
-  plant_.Acceleration(t, x.segment(0, n), x.segment(n, n), tau_, &plant_ws_, rate->segment(n, n));
+  q_ = x.segment(0, n);
+  qd_ = x.segment(n, n);
+  plant_.Acceleration(t, q_, qd_, tau_, &plant_ws_, qdd_);
+  rate->segment(0, n) = qd_;
+  rate->segment(n, n) = qdd_;
 }
 
-void Simulation::ControllerSample(double t) {
+template <int N>
+void SimulationT<N>::ControllerSample(double t) {
   const int n = n_;
   const double ts = scenario_.sample_period();
-  const auto q = x_.segment(0, n);
-  const auto qd = x_.segment(n, n);
-  q_meas_ = q;
-  qd_meas_ = qd;
+  q_ = x_.segment(0, n);
+  qd_ = x_.segment(n, n);
+  q_meas_ = q_;
+  qd_meas_ = qd_;
   if (scenario_.noise.enabled()) {
     for (int i = 0; i < n; ++i) q_meas_[i] += scenario_.noise.position_std * normal_(noise_rng_);
     for (int i = 0; i < n; ++i) qd_meas_[i] += scenario_.noise.velocity_std * normal_(noise_rng_);
@@ -165,7 +173,7 @@ void Simulation::ControllerSample(double t) {
   tau_.noalias() = nominal_terms_.mass.lazyProduct(v_);
   tau_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity;
   if (controller_.settings().observer) tau_ -= d_hat_;
-  ClampTorque(scenario_.torque_limit, &tau_);
+  ClampTorque(&tau_);
 
   // Advance the observer by one forward-Euler step of Ts.
   x_tilde_ = xe_hat_ - xe_;
@@ -176,14 +184,15 @@ void Simulation::ControllerSample(double t) {
   xe_previous_ = xe_;
 
   // Record the true state and the true lumped disturbance at this instant.
-  plant_.Acceleration(t, q, qd, tau_, &plant_ws_, qdd_);
-  nominal_->ComputeDynamics(q, qd, &nominal_terms_);
+  plant_.Acceleration(t, q_, qd_, tau_, &plant_ws_, qdd_);
+  nominal_->ComputeDynamics(q_, qd_, &nominal_terms_);
   d_.noalias() = nominal_terms_.mass.lazyProduct(qdd_);
   d_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity - tau_;
-  trajectory_.Append(t, q, qd, q_ref_, tau_, d_, d_hat_, s_);
+  trajectory_.Append(t, q_, qd_, q_ref_, tau_, d_, d_hat_, s_);
 }
 
-void Simulation::Rk4Step(bool record) {
+template <int N>
+void SimulationT<N>::Rk4Step(bool record) {
   const double h = scenario_.dt;
   // Stage times from the step index, so that the last stage of one step and the first of
   // the next share a bit-identical time (the time-signal caches rely on it).
@@ -214,7 +223,8 @@ void Simulation::Rk4Step(bool record) {
   x_ += (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
 }
 
-bool Simulation::CheckState(double t) {
+template <int N>
+bool SimulationT<N>::CheckState(double t) {
   const int n = n_;
   const bool finite = x_.allFinite() && xa_.allFinite() && xe_hat_.allFinite();
   if (!finite) {
@@ -228,13 +238,15 @@ bool Simulation::CheckState(double t) {
   return true;
 }
 
-void Simulation::Finish(SimulationStatus status, double t) {
+template <int N>
+void SimulationT<N>::Finish(SimulationStatus status, double t) {
   trajectory_.status = status;
   if (status != SimulationStatus::kCompleted) trajectory_.failure_time = t;
   finished_ = true;
 }
 
-bool Simulation::Advance(long max_steps) {
+template <int N>
+bool SimulationT<N>::Advance(long max_steps) {
   const bool ideal = scenario_.mode == SimulationMode::kIdeal;
   for (long taken = 0; !finished_ && taken < max_steps; ++taken) {
     const double t = static_cast<double>(step_) * scenario_.dt;
@@ -261,12 +273,24 @@ bool Simulation::Advance(long max_steps) {
   return !finished_;
 }
 
-Trajectory Simulate(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
+template class SimulationT<2>;
+template class SimulationT<Eigen::Dynamic>;
+
+namespace {
+template <int N>
+Trajectory RunToEnd(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
                     const Scenario& scenario) {
-  Simulation simulation(std::move(nominal), controller, scenario);
+  SimulationT<N> simulation(std::move(nominal), controller, scenario);
   while (simulation.Advance(scenario.TotalSteps())) {
   }
   return simulation.TakeTrajectory();
+}
+}  // namespace
+
+Trajectory Simulate(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
+                    const Scenario& scenario) {
+  if (nominal->dof() == 2) return RunToEnd<2>(std::move(nominal), controller, scenario);
+  return RunToEnd<Eigen::Dynamic>(std::move(nominal), controller, scenario);
 }
 
 }  // namespace tstune

@@ -8,9 +8,11 @@ TwoLinkParameters TwoLinkParameters::Paper() { return TwoLinkParameters{}; }
 
 TwoLinkArm::TwoLinkArm(const TwoLinkParameters& parameters) : p_(parameters) {}
 
-void TwoLinkArm::ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
-                                 const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                 DynamicsTerms* out) const {
+void TwoLinkArm::FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                              const Eigen::Ref<const Eigen::VectorXd>& qd,
+                              Eigen::Ref<Eigen::MatrixXd> mass, Eigen::Ref<Eigen::MatrixXd> c,
+                              Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
+                              Eigen::Ref<Eigen::VectorXd> gravity) const {
   const double m1 = p_.link_mass[0], m2 = p_.link_mass[1];
   const double l1 = p_.link_length[0];
   const double lc1 = p_.com_distance[0], lc2 = p_.com_distance[1];
@@ -22,24 +24,22 @@ void TwoLinkArm::ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
 
   const double m22 = m2 * lc2 * lc2 + i2;
   const double m12 = m22 + m2 * l1 * lc2 * c2;
-  Eigen::MatrixXd& mass = out->mass;
   mass(0, 0) = m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2.0 * l1 * lc2 * c2) + i1 + i2;
   mass(0, 1) = m12;
   mass(1, 0) = m12;
   mass(1, 1) = m22;
 
   const double h = m2 * l1 * lc2 * s2;
-  Eigen::MatrixXd& c = out->coriolis;
   c(0, 0) = -h * qd[1];
   c(0, 1) = -h * (qd[0] + qd[1]);
   c(1, 0) = h * qd[0];
   c(1, 1) = 0.0;
-  out->coriolis_times_qd[0] = c(0, 0) * qd[0] + c(0, 1) * qd[1];
-  out->coriolis_times_qd[1] = c(1, 0) * qd[0];
+  coriolis_times_qd[0] = c(0, 0) * qd[0] + c(0, 1) * qd[1];
+  coriolis_times_qd[1] = c(1, 0) * qd[0];
 
   const double g = p_.gravity;
-  out->gravity[0] = (m1 * lc1 + m2 * l1) * g * c1 + m2 * lc2 * g * c12;
-  out->gravity[1] = m2 * lc2 * g * c12;
+  gravity[0] = (m1 * lc1 + m2 * l1) * g * c1 + m2 * lc2 * g * c12;
+  gravity[1] = m2 * lc2 * g * c12;
 }
 
 double TwoLinkArm::PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const {

@@ -12,14 +12,22 @@
 
 namespace tstune {
 
-// The dynamics terms at one state. Sizes: mass, coriolis (n x n); vectors (n).
-struct DynamicsTerms {
-  explicit DynamicsTerms(int dof);
-  Eigen::MatrixXd mass;               // M(q) [kg m^2]
-  Eigen::MatrixXd coriolis;           // C(q, q') [kg m^2 / s], the Christoffel form (M' - 2C skew)
-  Eigen::VectorXd coriolis_times_qd;  // C(q, q') q' [N m]
-  Eigen::VectorXd gravity;            // G(q) [N m]
+// The dynamics terms at one state. Sizes: mass, coriolis (n x n); vectors (n). N is the
+// compile-time joint count when known (fixed-size storage for the simulator's hot loop),
+// Eigen::Dynamic otherwise.
+template <int N>
+struct DynamicsTermsT {
+  explicit DynamicsTermsT(int dof)
+      : mass(Eigen::Matrix<double, N, N>::Zero(dof, dof)),
+        coriolis(Eigen::Matrix<double, N, N>::Zero(dof, dof)),
+        coriolis_times_qd(Eigen::Matrix<double, N, 1>::Zero(dof)),
+        gravity(Eigen::Matrix<double, N, 1>::Zero(dof)) {}
+  Eigen::Matrix<double, N, N> mass;            // M(q) [kg m^2]
+  Eigen::Matrix<double, N, N> coriolis;        // C(q, q') [kg m^2 / s], Christoffel form (M' - 2C skew)
+  Eigen::Matrix<double, N, 1> coriolis_times_qd;  // C(q, q') q' [N m]
+  Eigen::Matrix<double, N, 1> gravity;         // G(q) [N m]
 };
+using DynamicsTerms = DynamicsTermsT<Eigen::Dynamic>;
 
 // How a scenario's plant differs from the controller's nominal model.
 struct PlantPerturbation {
@@ -34,10 +42,19 @@ class ArmModel {
 
   // Number of joints n.
   virtual int dof() const = 0;
-  // Fills every member of *out at joint angles q (n) [rad] and rates qd (n) [rad/s].
-  virtual void ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
-                               const Eigen::Ref<const Eigen::VectorXd>& qd,
-                               DynamicsTerms* out) const = 0;
+  // M (n x n), C (n x n), C q' (n) and G (n) at joint angles q (n) [rad] and rates qd
+  // (n) [rad/s]. Models implement this; callers use ComputeDynamics.
+  virtual void FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                            const Eigen::Ref<const Eigen::VectorXd>& qd,
+                            Eigen::Ref<Eigen::MatrixXd> mass, Eigen::Ref<Eigen::MatrixXd> coriolis,
+                            Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
+                            Eigen::Ref<Eigen::VectorXd> gravity) const = 0;
+  // Fills every member of *out.
+  template <int N>
+  void ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& qd, DynamicsTermsT<N>* out) const {
+    FillDynamics(q, qd, out->mass, out->coriolis, out->coriolis_times_qd, out->gravity);
+  }
   // Gravitational potential energy at q [J], zero reference of the model's choosing.
   virtual double PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const = 0;
   // A new model of the same arm with a perturbation applied (the plant of a scenario).

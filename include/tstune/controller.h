@@ -4,6 +4,7 @@
 // adds the model terms and the observer's d_hat, so the law knows no dynamics.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include <Eigen/Core>
@@ -34,29 +35,82 @@ class SlidingModeController {
   const SwitchingCoefficients& switching() const { return k_; }
 
   // The surface term s_w(e) (n) [rad/s] and its time derivative s_w' (n) [rad/s^2] for
-  // tracking error e (n) [rad] and its rate ed (n) [rad/s].
-  void SlidingSurface(const Eigen::Ref<const Eigen::VectorXd>& e,
-                      const Eigen::Ref<const Eigen::VectorXd>& ed, Eigen::Ref<Eigen::VectorXd> sw,
-                      Eigen::Ref<Eigen::VectorXd> sw_rate) const;
+  // tracking error e (n) [rad] and its rate ed (n) [rad/s]. Vectors are Eigen column
+  // vectors of one type (fixed-size in the simulator, VectorXd elsewhere).
+  template <class Vec>
+  void SlidingSurface(const Vec& e, const Vec& ed, Vec& sw, Vec& sw_rate) const;
 
   // The commanded acceleration v (n) [rad/s^2] and the sliding variable s (n) [rad/s], given
-  // e, ed and the reference acceleration qdd_ref (n) [rad/s^2]. sw, sw_rate are scratch (n).
-  void Compute(const Eigen::Ref<const Eigen::VectorXd>& e,
-               const Eigen::Ref<const Eigen::VectorXd>& ed,
-               const Eigen::Ref<const Eigen::VectorXd>& qdd_ref, Eigen::Ref<Eigen::VectorXd> sw,
-               Eigen::Ref<Eigen::VectorXd> sw_rate, Eigen::Ref<Eigen::VectorXd> v,
-               Eigen::Ref<Eigen::VectorXd> s) const;
+  // e, ed and the reference acceleration qdd_ref (n) [rad/s^2]. sw, sw_rate are outputs too.
+  template <class Vec>
+  void Compute(const Vec& e, const Vec& ed, const Vec& qdd_ref, Vec& sw, Vec& sw_rate, Vec& v,
+               Vec& s) const;
 
  private:
-  void VectorSurface(const Eigen::Ref<const Eigen::VectorXd>& e,
-                     const Eigen::Ref<const Eigen::VectorXd>& ed, Eigen::Ref<Eigen::VectorXd> sw,
-                     Eigen::Ref<Eigen::VectorXd> sw_rate) const;
-  void ElementwiseSurface(const Eigen::Ref<const Eigen::VectorXd>& e,
-                          const Eigen::Ref<const Eigen::VectorXd>& ed,
-                          Eigen::Ref<Eigen::VectorXd> sw, Eigen::Ref<Eigen::VectorXd> sw_rate) const;
-
   ControllerSettings settings_;
   SwitchingCoefficients k_;
 };
+
+// ---------------------------------------------------------------------------------------
+// Implementation (templates: the simulator instantiates them for fixed-size vectors).
+
+template <class Vec>
+void SlidingModeController::SlidingSurface(const Vec& e, const Vec& ed, Vec& sw,
+                                           Vec& sw_rate) const {
+  const Gains& g = settings_.gains;
+  if (settings_.law == ControlLaw::kTimeSynchronized) {
+    const double r = e.norm();
+    const double radial = e.dot(ed);  // e^T e'
+    if (r > g.xi) {
+      const double log_r = std::log(r);  // one log, two exps: cheaper than two pows
+      const double a = g.zeta1 * std::exp((g.p1 - 1.0) * log_r);
+      const double b = g.varrho1 * std::exp((g.g1 - 1.0) * log_r);
+      const double rho2 = a + b;
+      const double rho1 = ((g.p1 - 1.0) * a + (g.g1 - 1.0) * b) / (r * r);
+      sw = rho2 * e;
+      sw_rate = (rho1 * radial) * e + rho2 * ed;
+    } else {
+      // Polynomial surface: no ||e||^(p1-3) near e = 0 (singularity avoidance).
+      const double r3 = r * r * r;
+      sw = (k_.k1 + k_.k2 * r3) * e;
+      sw_rate = (3.0 * k_.k2 * r * radial) * e + (k_.k1 + k_.k2 * r3) * ed;
+    }
+    return;
+  }
+  for (Eigen::Index i = 0; i < e.size(); ++i) {  // element-wise contrast law
+    const double r = std::abs(e[i]);
+    if (r > g.xi) {
+      const double a = g.zeta1 * std::pow(r, g.p1 - 1.0);
+      const double b = g.varrho1 * std::pow(r, g.g1 - 1.0);
+      sw[i] = (a + b) * e[i];
+      sw_rate[i] = (g.p1 * a + g.g1 * b) * ed[i];
+    } else {
+      const double r3 = r * r * r;
+      sw[i] = (k_.k1 + k_.k2 * r3) * e[i];
+      sw_rate[i] = (k_.k1 + 4.0 * k_.k2 * r3) * ed[i];
+    }
+  }
+}
+
+template <class Vec>
+void SlidingModeController::Compute(const Vec& e, const Vec& ed, const Vec& qdd_ref, Vec& sw,
+                                    Vec& sw_rate, Vec& v, Vec& s) const {
+  const Gains& g = settings_.gains;
+  SlidingSurface(e, ed, sw, sw_rate);
+  s = ed + sw;
+  v = qdd_ref - sw_rate;
+  if (settings_.law == ControlLaw::kTimeSynchronized) {
+    const double r = s.norm();
+    if (r > 0.0) {
+      const double log_r = std::log(r);
+      v -= (g.zeta2 * std::exp((g.p2 - 1.0) * log_r) + g.varrho2 * std::exp((g.g2 - 1.0) * log_r)) * s;
+    }
+    return;
+  }
+  for (Eigen::Index i = 0; i < s.size(); ++i) {
+    const double r = std::abs(s[i]);
+    if (r > 0.0) v[i] -= (g.zeta2 * std::pow(r, g.p2 - 1.0) + g.varrho2 * std::pow(r, g.g2 - 1.0)) * s[i];
+  }
+}
 
 }  // namespace tstune

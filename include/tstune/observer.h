@@ -7,10 +7,11 @@
 // simulator's state, which integrates them (ideal mode) or steps them (sampled mode).
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "tstune/arm_model.h"
-#include "tstune/small_cholesky.h"
 #include "tstune/gains.h"
 
 namespace tstune {
@@ -21,21 +22,28 @@ class DisturbanceObserver {
 
   // xa_rate (n) [rad/s^2] from the nominal terms, their mass factor, the torque tau (n)
   // [N m] and xe (n) [rad/s].
-  void AuxiliaryRate(const DynamicsTerms& nominal, const SmallCholesky& mass_factor,
-                     const Eigen::Ref<const Eigen::VectorXd>& tau,
-                     const Eigen::Ref<const Eigen::VectorXd>& xe,
-                     Eigen::Ref<Eigen::VectorXd> xa_rate) const;
+  template <class Terms, class Factor, class Vec>
+  void AuxiliaryRate(const Terms& nominal, const Factor& mass_factor, const Vec& tau,
+                     const Vec& xe, Vec& xa_rate) const {
+    xa_rate = tau - nominal.coriolis_times_qd - nominal.gravity + gains_.gamma1 * xe;
+    mass_factor.SolveInPlace(xa_rate);
+  }
 
   // xe_hat_rate (n) [rad/s^2] from xe' (n) and the estimation error x~ (n) [rad/s].
-  void EstimateRate(const Eigen::Ref<const Eigen::VectorXd>& xe_rate,
-                    const Eigen::Ref<const Eigen::VectorXd>& x_tilde,
-                    Eigen::Ref<Eigen::VectorXd> xe_hat_rate) const;
+  template <class Vec>
+  void EstimateRate(const Vec& xe_rate, const Vec& x_tilde, Vec& xe_hat_rate) const {
+    const double r = x_tilde.norm();
+    double coefficient = gains_.gamma2 * gains_.gamma3;
+    if (r > 0.0) coefficient += gains_.gamma4 * std::exp((gains_.beta - 1.0) * std::log(r));
+    xe_hat_rate = xe_rate - coefficient * x_tilde;
+  }
 
   // d_hat (n) [N m] = M xe' + gamma1 xe_hat.
-  void Estimate(const Eigen::Ref<const Eigen::MatrixXd>& mass,
-                const Eigen::Ref<const Eigen::VectorXd>& xe_rate,
-                const Eigen::Ref<const Eigen::VectorXd>& xe_hat,
-                Eigen::Ref<Eigen::VectorXd> d_hat) const;
+  template <class Mat, class Vec, class VecIn>
+  void Estimate(const Mat& mass, const Vec& xe_rate, const VecIn& xe_hat, Vec& d_hat) const {
+    d_hat.noalias() = mass.lazyProduct(xe_rate);
+    d_hat += gains_.gamma1 * xe_hat;
+  }
 
   const Gains& gains() const { return gains_; }
 

@@ -22,13 +22,20 @@
 namespace tstune {
 
 // A run that can be advanced a few steps at a time. All memory is allocated by the
-// constructor: Advance() does not touch the heap.
-class Simulation {
+// constructor: Advance() does not touch the heap. N is the joint count when known at
+// compile time (fixed-size Eigen storage, several times faster for small arms) or
+// Eigen::Dynamic; Simulate() picks the instantiation.
+template <int N>
+class SimulationT {
  public:
+  using Vec = Eigen::Matrix<double, N, 1>;
+  // [q, q', xa, xe_hat] in ideal mode (4n), [q, q'] in sampled mode (2n).
+  using State = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N == Eigen::Dynamic ? Eigen::Dynamic : 4 * N, 1>;
+
   // nominal: the controller's model. The plant is nominal perturbed by scenario.plant.
   // controller.gains must be admissible and scenario valid (config.h checks both).
-  Simulation(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
-             const Scenario& scenario);
+  SimulationT(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
+              const Scenario& scenario);
 
   // Advances by up to max_steps integrator steps; returns true while the run goes on.
   bool Advance(long max_steps);
@@ -38,16 +45,17 @@ class Simulation {
   Trajectory TakeTrajectory() { return std::move(trajectory_); }
 
  private:
-  // Ideal mode: the rate of the full state [q, q', xa, xe_hat] (4n) at time t. With
-  // record set, appends the column for this instant to the trajectory.
-  bool IdealRate(double t, const Eigen::VectorXd& x, Eigen::VectorXd* rate, bool record);
-  // Sampled mode: the rate of the plant state [q, q'] (2n) under the held torque.
-  void PlantRate(double t, const Eigen::VectorXd& x, Eigen::VectorXd* rate);
+  // Ideal mode: the rate of the full state at time t. With record set, appends the
+  // column for this instant to the trajectory. False when the loop has no solution.
+  bool IdealRate(double t, const State& x, State* rate, bool record);
+  // Sampled mode: the rate of the plant state under the held torque.
+  void PlantRate(double t, const State& x, State* rate);
   // Sampled mode: measure, compute and hold tau, step the observer, record.
   void ControllerSample(double t);
   void Rk4Step(bool record);  // one step from t = step_ dt
   bool CheckState(double t);
   void Finish(SimulationStatus status, double t);
+  bool ClampTorque(Vec* tau) const;
 
   std::shared_ptr<const ArmModel> nominal_;
   Scenario scenario_;
@@ -63,22 +71,27 @@ class Simulation {
   bool sample_failed_ = false;
   Trajectory trajectory_;
 
-  // State: ideal [q, q', xa, xe_hat] (4n); sampled [q, q'] (2n) with the observer apart.
-  Eigen::VectorXd x_, x_stage_, k1_, k2_, k3_, k4_;
-  Eigen::VectorXd xa_, xe_hat_, xe_previous_;  // sampled mode observer state (n)
+  State x_, x_stage_, k1_, k2_, k3_, k4_;
+  Vec xa_, xe_hat_, xe_previous_;  // sampled mode observer state (n)
+  Vec torque_limit_;               // +inf where there is no limit
   double reference_time_ = std::numeric_limits<double>::quiet_NaN();  // q_ref_.. hold this time
   std::mt19937_64 noise_rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
 
   // Workspace (n) for one evaluation of the loop.
-  DynamicsTerms nominal_terms_;
-  SmallCholesky nominal_factor_;
-  PlantWorkspace plant_ws_;
-  Eigen::VectorXd q_ref_, qd_ref_, qdd_ref_, e_, ed_, sw_, sw_rate_, v_, s_, tau_, qdd_,
-      xe_, x_tilde_, xa_rate_, xe_rate_, xe_hat_rate_, d_hat_, d_, q_meas_, qd_meas_;
+  DynamicsTermsT<N> nominal_terms_;
+  SmallCholeskyT<N> nominal_factor_;
+  PlantWorkspaceT<N> plant_ws_;
+  Vec q_, qd_, xa_stage_, xe_hat_stage_, q_ref_, qd_ref_, qdd_ref_, e_, ed_, sw_, sw_rate_, v_,
+      s_, tau_, qdd_, xe_, x_tilde_, xa_rate_, xe_rate_, xe_hat_rate_, d_hat_, d_, q_meas_,
+      qd_meas_;
 };
 
-// Runs a whole scenario and returns its trajectory.
+extern template class SimulationT<2>;
+extern template class SimulationT<Eigen::Dynamic>;
+using Simulation = SimulationT<Eigen::Dynamic>;
+
+// Runs a whole scenario and returns its trajectory (fixed-size code for two joints).
 Trajectory Simulate(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
                     const Scenario& scenario);
 

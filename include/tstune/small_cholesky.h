@@ -12,12 +12,14 @@
 
 namespace tstune {
 
-class SmallCholesky {
+template <int N>
+class SmallCholeskyT {
  public:
-  explicit SmallCholesky(int n) : lower_(Eigen::MatrixXd::Zero(n, n)) {}
+  explicit SmallCholeskyT(int n) : lower_(Eigen::Matrix<double, N, N>::Zero(n, n)) {}
 
   // Factors a = L L^T; returns false when a is not positive definite.
-  bool Compute(const Eigen::Ref<const Eigen::MatrixXd>& a) {
+  template <class Matrix>
+  bool Compute(const Matrix& a) {
     const Eigen::Index n = a.rows();
     for (Eigen::Index j = 0; j < n; ++j) {
       double diagonal = a(j, j);
@@ -35,7 +37,8 @@ class SmallCholesky {
   }
 
   // b <- a^-1 b.
-  void SolveInPlace(Eigen::Ref<Eigen::VectorXd> b) const {
+  template <class Vector>
+  void SolveInPlace(Vector&& b) const {
     const Eigen::Index n = b.size();
     for (Eigen::Index i = 0; i < n; ++i) {  // L y = b
       double sum = b[i];
@@ -50,7 +53,8 @@ class SmallCholesky {
   }
 
  private:
-  Eigen::MatrixXd lower_;
+  Eigen::Matrix<double, N, N> lower_;
 };
+using SmallCholesky = SmallCholeskyT<Eigen::Dynamic>;
 
 }  // namespace tstune

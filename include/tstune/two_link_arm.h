@@ -24,9 +24,11 @@ class TwoLinkArm final : public ArmModel {
   explicit TwoLinkArm(const TwoLinkParameters& parameters);
 
   int dof() const override { return 2; }
-  void ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
-                       const Eigen::Ref<const Eigen::VectorXd>& qd,
-                       DynamicsTerms* out) const override;
+  void FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                    const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::MatrixXd> mass,
+                    Eigen::Ref<Eigen::MatrixXd> coriolis,
+                    Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
+                    Eigen::Ref<Eigen::VectorXd> gravity) const override;
   double PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const override;
   std::unique_ptr<ArmModel> Perturbed(const PlantPerturbation& perturbation) const override;
   nlohmann::json ToJson() const override;
