@@ -1,1 +1,52 @@
-int main() { return 0; }
+// Simulator speed: nanoseconds per RK4 step and the real-time factor of the paper's 20 s
+// run at dt = 1e-4 on one core (target: >= 150x real time, i.e. the run in < 0.13 s).
+//   build/tests/bench/simulator_bench --benchmark_min_time=2
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "tstune/config.h"
+#include "tstune/simulator.h"
+
+namespace tstune {
+namespace {
+
+Config PaperConfig(const std::string& mode) {
+  return LoadConfig(TSTUNE_SOURCE_DIR "/configs/paper.json", "", {"scenario.mode=" + mode}, nullptr);
+}
+
+// A whole 20 s run; "x_real_time" is simulated seconds per wall second.
+void BM_PaperRun(benchmark::State& state, const std::string& mode) {
+  const Config config = PaperConfig(mode);
+  for (auto _ : state) {
+    Trajectory trajectory = Simulate(config.arm, config.controller, config.scenario);
+    benchmark::DoNotOptimize(trajectory.e.data());
+  }
+  const double steps = static_cast<double>(config.scenario.TotalSteps());
+  state.counters["x_real_time"] = benchmark::Counter(config.scenario.duration * state.iterations(),
+                                                     benchmark::Counter::kIsRate);
+  // Seconds per step (printed with an SI prefix: "1.4u" is 1.4 microseconds).
+  state.counters["s_per_step"] = benchmark::Counter(
+      steps * state.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_PaperRun, ideal, std::string("ideal"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PaperRun, sampled, std::string("sampled"))->Unit(benchmark::kMillisecond);
+
+// The generic (dynamic-size) code path, as an n-joint arm would run it.
+void BM_PaperRunDynamicSize(benchmark::State& state) {
+  const Config config = PaperConfig("ideal");
+  for (auto _ : state) {
+    Simulation simulation(config.arm, config.controller, config.scenario);
+    while (simulation.Advance(1 << 20)) {
+    }
+    benchmark::DoNotOptimize(simulation.trajectory().e.data());
+  }
+  state.counters["x_real_time"] = benchmark::Counter(config.scenario.duration * state.iterations(),
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PaperRunDynamicSize)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace tstune
+
+BENCHMARK_MAIN();
