@@ -28,6 +28,12 @@ add_library(tstune_core
   src/metrics.cc
   src/json_reader.cc
   src/config.cc
+  src/scenario_set.cc
+  src/parameter_space.cc
+  src/cost.cc
+  src/tuning_config.cc
+  src/history.cc
+  src/tuner.cc
   src/atomic_file.cc
   src/trajectory_io.cc
 )
@@ -46,6 +52,9 @@ add_executable(tstune
   src/cli/main.cc
   src/cli/simulate_command.cc
   src/cli/cli_common.cc
+  src/cli/tune_command.cc
+  src/cli/progress.cc
+  src/cli/report.cc
 )
 target_link_libraries(tstune PRIVATE tstune::core CLI11::CLI11)
 target_include_directories(tstune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "tstune/scenario_set.h"
 #include "tstune/two_link_arm.h"
 
 namespace tstune {
@@ -299,6 +300,11 @@ Config ParseConfig(const nlohmann::json& document) {
           c.metrics.sliding_tolerance, "be > 0 [rad/s]");
   metrics.Finish();
   c.metrics = c.metrics.ForScenario(c.scenario);
+
+  if (const nlohmann::json* set = r.Get("scenario_set")) c.scenario_set = *set;
+  c.scenarios = BuildScenarioSet(c.scenario_set, c.scenario, dof);
+  if (const nlohmann::json* tuning = r.Get("tuning")) c.tuning = *tuning;
+  if (const nlohmann::json* check = r.Get("check")) c.check = *check;
   r.Finish();
   return c;
 }
@@ -314,6 +320,9 @@ nlohmann::json ConfigToJson(const Config& c) {
   j["metrics"] = {{"eps_rel", c.metrics.eps_rel},
                   {"eps_abs", c.metrics.eps_abs},
                   {"sliding_tolerance", c.metrics.sliding_tolerance}};
+  if (!c.scenario_set.is_null()) j["scenario_set"] = c.scenario_set;
+  if (!c.tuning.is_null()) j["tuning"] = c.tuning;
+  if (!c.check.is_null()) j["check"] = c.check;
   return j;
 }
 

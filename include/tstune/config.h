@@ -20,8 +20,12 @@ struct Config {
   std::string name = "paper";
   std::shared_ptr<const ArmModel> arm;  // the controller's nominal model
   ControllerSettings controller;
-  Scenario scenario;
-  MetricOptions metrics;
+  Scenario scenario;                 // the base scenario ("scenario")
+  std::vector<Scenario> scenarios;   // what costs and checks run over ("scenario_set"; default: the base)
+  MetricOptions metrics;             // tolerances; ForScenario() adds each scenario's times
+  nlohmann::json scenario_set;       // the "scenario_set" object as written (null: none)
+  nlohmann::json tuning;             // the "tuning" object as written, parsed by tuning_config.h
+  nlohmann::json check;              // the "check" object as written (thresholds of tstune check)
 };
 
 // Parses and validates a whole config document. Throws ConfigError.

@@ -103,4 +103,77 @@ std::string FormatMetricsTable(const Metrics& m, const Gains& gains) {
   return out.str();
 }
 
+const std::vector<Headline>& Headlines() {
+  static const std::vector<Headline> rows = {
+      {"IAE total [rad s]", [](const Metrics& m) { return m.TotalIae(); }},
+      {"post-fault max |e| [rad]", [](const Metrics& m) { return m.post_fault_max_error; }},
+      {"sync spread [s]", [](const Metrics& m) { return m.sync_spread; }},
+      {"peak |tau| [N m]", [](const Metrics& m) { return m.torque_peak.maxCoeff(); }},
+      {"torque effort [N^2 m^2 s]", [](const Metrics& m) { return m.torque_effort; }},
+      {"torque variation [N m]", [](const Metrics& m) { return m.torque_tv.sum(); }},
+  };
+  return rows;
+}
+
+namespace {
+
+std::string Change(double before, double after) {
+  if (!std::isfinite(before) || !std::isfinite(after) || before == 0.0) return "-";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%+.1f %%", 100.0 * (after - before) / std::abs(before));
+  return buffer;
+}
+
+void BeforeAfterBlock(std::ostringstream& out, const std::string& title,
+                      const std::vector<double>& before, const std::vector<double>& after) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, "  %-30s %12s %12s %10s\n", title.c_str(), "baseline", "tuned", "change");
+  out << buffer;
+  for (size_t r = 0; r < Headlines().size(); ++r) {
+    std::snprintf(buffer, sizeof buffer, "  %-30s %12s %12s %10s\n", Headlines()[r].label,
+                  FormatNumber(before[r]).c_str(), FormatNumber(after[r]).c_str(),
+                  Change(before[r], after[r]).c_str());
+    out << buffer;
+  }
+}
+
+}  // namespace
+
+std::string FormatBeforeAfter(const std::vector<Scenario>& scenarios,
+                              const std::vector<Metrics>& baseline, const std::vector<Metrics>& tuned) {
+  std::ostringstream out;
+  const size_t rows = Headlines().size();
+  if (scenarios.size() <= 3) {
+    for (size_t s = 0; s < scenarios.size(); ++s) {
+      std::vector<double> before(rows), after(rows);
+      for (size_t r = 0; r < rows; ++r) {
+        before[r] = Headlines()[r].value(baseline[s]);
+        after[r] = Headlines()[r].value(tuned[s]);
+      }
+      BeforeAfterBlock(out, "scenario " + scenarios[s].name, before, after);
+      if (s + 1 < scenarios.size()) out << "\n";
+    }
+    return out.str();
+  }
+  for (const bool worst : {false, true}) {
+    std::vector<double> before(rows, worst ? -INFINITY : 0.0), after = before;
+    for (size_t s = 0; s < scenarios.size(); ++s) {
+      for (size_t r = 0; r < rows; ++r) {
+        const double b = Headlines()[r].value(baseline[s]), a = Headlines()[r].value(tuned[s]);
+        if (worst) {
+          before[r] = std::max(before[r], b);
+          after[r] = std::max(after[r], a);
+        } else {
+          before[r] += b / scenarios.size();
+          after[r] += a / scenarios.size();
+        }
+      }
+    }
+    BeforeAfterBlock(out, std::string(worst ? "worst" : "mean") + " of " + std::to_string(scenarios.size()) +
+                              " scenarios", before, after);
+    if (!worst) out << "\n";
+  }
+  return out.str();
+}
+
 }  // namespace tstune::cli

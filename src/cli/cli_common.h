@@ -11,6 +11,7 @@
 #include "tstune/config.h"
 #include "tstune/gains.h"
 #include "tstune/metrics.h"
+#include "tstune/scenario.h"
 
 namespace tstune::cli {
 
@@ -33,6 +34,17 @@ nlohmann::json GainFactsToJson(const Gains& gains, double initial_observer_error
 
 // A readable table of one run's metrics, one column per joint.
 std::string FormatMetricsTable(const Metrics& metrics, const Gains& gains);
+
+// Baseline against tuned metrics: per scenario for a few, mean and worst over many.
+std::string FormatBeforeAfter(const std::vector<Scenario>& scenarios,
+                              const std::vector<Metrics>& baseline, const std::vector<Metrics>& tuned);
+
+// The headline numbers of one run, in the order the tables print them.
+struct Headline {
+  const char* label;
+  double (*value)(const Metrics&);
+};
+const std::vector<Headline>& Headlines();
 
 // "1.234e-05" style, or "inf" / "-" for infinite / NaN.
 std::string FormatNumber(double value, int precision = 4);

@@ -11,5 +11,6 @@ class App;
 namespace tstune::cli {
 
 std::function<int()> AddSimulateCommand(CLI::App* app);
+std::function<int()> AddTuneCommand(CLI::App* app);
 
 }  // namespace tstune::cli

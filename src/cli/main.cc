@@ -3,16 +3,19 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <glog/logging.h>
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 
 int main(int argc, char** argv) {
   using namespace tstune::cli;
+  google::InitGoogleLogging(argv[0]);  // Ceres logs through glog
+  FLAGS_minloglevel = 2;
   CLI::App app{"tstune: simulate and tune time-synchronized sliding-mode control of manipulators"};
   app.set_version_flag("--version", std::string("tstune ") + TSTUNE_VERSION);
   app.require_subcommand(1);
-  std::vector<std::function<int()>> commands = {AddSimulateCommand(&app)};
+  std::vector<std::function<int()>> commands = {AddSimulateCommand(&app), AddTuneCommand(&app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,63 @@
+#include "cli/progress.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tstune::cli {
+namespace {
+
+std::string Duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  char buffer[32];
+  const long s = std::lround(seconds);
+  if (s >= 3600) {
+    std::snprintf(buffer, sizeof buffer, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  } else if (s >= 60) {
+    std::snprintf(buffer, sizeof buffer, "%ldm%02lds", s / 60, s % 60);
+  } else {
+    std::snprintf(buffer, sizeof buffer, "%lds", s);
+  }
+  return buffer;
+}
+
+}  // namespace
+
+ProgressLine::ProgressLine(std::FILE* out) : out_(out), terminal_(::isatty(::fileno(out)) != 0) {}
+
+void ProgressLine::Update(const TunerProgress& p) {
+  if (p.stage != stage_) {
+    Finish();
+    stage_ = p.stage;
+    last_decile_ = -1;
+  }
+  if (p.stage == "initial") return;
+  const double rate = p.elapsed > 0 ? p.evaluations / p.elapsed : 0.0;
+  const double left = rate > 0 ? std::max(0L, p.budget - p.evaluations) / rate : NAN;
+  char line[160];
+  std::snprintf(line, sizeof line, "[%s] %ld/%ld evaluations  best cost %.6g  %.1f eval/s  %s left",
+                p.stage.c_str(), p.evaluations, p.budget, p.best_cost, rate, Duration(left).c_str());
+  if (terminal_) {
+    const auto now = std::chrono::steady_clock::now();
+    if (drawn_ && now - last_draw_ < std::chrono::milliseconds(200) && p.evaluations < p.budget) return;
+    std::fprintf(out_, "\r%-100s", line);
+    std::fflush(out_);
+    last_draw_ = now;
+    drawn_ = true;
+    return;
+  }
+  const int decile = p.budget > 0 ? static_cast<int>(std::min(10L, 10 * p.evaluations / p.budget)) : 0;
+  if (decile > last_decile_) {
+    std::fprintf(out_, "%s\n", line);
+    std::fflush(out_);
+    last_decile_ = decile;
+  }
+}
+
+void ProgressLine::Finish() {
+  if (terminal_ && drawn_) std::fprintf(out_, "\n");
+  drawn_ = false;
+}
+
+}  // namespace tstune::cli

@@ -1,0 +1,206 @@
+#include "cli/report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <tuple>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "cli/cli_common.h"
+#include "tstune/atomic_file.h"
+#include "tstune/config.h"
+#include "tstune/history.h"
+#include "tstune/simulator.h"
+
+namespace tstune::cli {
+namespace {
+
+constexpr int kPlotEvery = 10;  // plot every 10th recorded sample (100 Hz): enough for the eye
+
+std::string Columns(const Trajectory& tr, const Eigen::MatrixXd& data, bool absolute, bool normalise) {
+  std::ostringstream out;
+  out.precision(9);
+  const int n = tr.dof();
+  Eigen::VectorXd scale = Eigen::VectorXd::Ones(n);
+  if (normalise) {
+    for (int i = 0; i < n; ++i) scale[i] = std::max(1e-300, data.row(i).head(tr.size()).cwiseAbs().maxCoeff());
+  }
+  for (long k = 0; k < tr.size(); k += kPlotEvery) {
+    out << tr.time[k];
+    for (int i = 0; i < n; ++i) {
+      double v = data(i, k) / scale[i];
+      if (absolute) v = std::max(std::abs(v), 1e-16);  // log axes cannot show 0
+      out << ' ' << v;
+    }
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::string LinePlot(const std::string& png, const std::string& title, const std::string& ylabel,
+                     bool log_scale, int dof, const std::string& baseline, const std::string& tuned) {
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 900,520 font ',10'\nset output '" << png << ".tmp'\n"
+     << "set title '" << title << "'\nset xlabel 't [s]'\nset ylabel '" << ylabel << "'\nset grid\n"
+     << "set key outside right\n";
+  if (log_scale) gp << "set logscale y\nset format y '10^{%L}'\n";
+  gp << "plot ";
+  for (int i = 0; i < dof; ++i) {
+    gp << (i ? ", " : "") << "'" << baseline << "' using 1:" << i + 2 << " with lines dt 2 lw 1.5 title 'baseline joint "
+       << i + 1 << "', '" << tuned << "' using 1:" << i + 2 << " with lines lw 1.5 title 'tuned joint " << i + 1 << "'";
+  }
+  gp << "\n";
+  return gp.str();
+}
+
+bool HaveGnuplot() { return std::system("gnuplot --version >/dev/null 2>&1") == 0; }
+
+// Runs a script in dir; the PNG it writes as NAME.tmp is renamed into place.
+bool Render(const std::string& dir, const std::string& script, const std::string& png) {
+  const std::string command = "cd '" + dir + "' && gnuplot '" + script + "' 2>/dev/null";
+  if (std::system(command.c_str()) != 0) return false;
+  std::error_code error;
+  std::filesystem::rename(dir + "/" + png + ".tmp", dir + "/" + png, error);
+  return !error;
+}
+
+}  // namespace
+
+std::string WriteReport(const std::string& run_dir) {
+  const nlohmann::json config_doc = LoadJsonFile(run_dir + "/config.json");
+  const nlohmann::json gains_doc = LoadJsonFile(run_dir + "/gains.json");
+  const nlohmann::json summary = LoadJsonFile(run_dir + "/summary.json");
+  const Config config = ParseConfig(config_doc);
+  nlohmann::json tuned_doc = config_doc;
+  ApplyGainsFile(&tuned_doc, gains_doc, run_dir + "/gains.json");
+  const Config tuned = ParseConfig(tuned_doc);
+
+  const std::string dir = run_dir + "/report";
+  CreateDirectories(dir);
+  // Plots are of the first scenario; the tables cover all of them.
+  const Scenario& scenario = config.scenarios.front();
+  const Trajectory before = Simulate(config.arm, config.controller, scenario);
+  const Trajectory after = Simulate(tuned.arm, tuned.controller, scenario);
+  const MetricOptions metric_options = config.metrics.ForScenario(scenario);
+  const Metrics mb = Evaluate(before, metric_options), ma = Evaluate(after, metric_options);
+  const int n = before.dof();
+
+  std::vector<std::pair<std::string, std::string>> plots;  // png, script
+  auto data = [&](const std::string& name, const std::string& content) {
+    WriteFileAtomically(dir + "/" + name, content);
+  };
+  data("error_baseline.dat", Columns(before, before.e, true, false));
+  data("error_tuned.dat", Columns(after, after.e, true, false));
+  data("error_normalised_baseline.dat", Columns(before, before.e, false, true));
+  data("error_normalised_tuned.dat", Columns(after, after.e, false, true));
+  data("torque_baseline.dat", Columns(before, before.tau, false, false));
+  data("torque_tuned.dat", Columns(after, after.tau, false, false));
+  plots.push_back({"errors_log.png", LinePlot("errors_log.png", "|e_i| (log scale), " + scenario.name, "|e_i| [rad]",
+                                              true, n, "error_baseline.dat", "error_tuned.dat")});
+  plots.push_back({"errors_normalised.png",
+                   LinePlot("errors_normalised.png", "e_i / max|e_i|: joints arriving together", "e_i / max|e_i|",
+                            false, n, "error_normalised_baseline.dat", "error_normalised_tuned.dat")});
+  plots.push_back({"torques.png", LinePlot("torques.png", "commanded torque", "tau_i [N m]", false, n,
+                                           "torque_baseline.dat", "torque_tuned.dat")});
+
+  // Per-joint IAE bars (Figure 5).
+  std::ostringstream bars;
+  for (int i = 0; i < n; ++i) bars << "'joint " << i + 1 << "' " << mb.iae[i] << ' ' << ma.iae[i] << '\n';
+  data("iae.dat", bars.str());
+  plots.push_back({"iae_bars.png",
+                   "set terminal pngcairo size 700,450 font ',10'\nset output 'iae_bars.png.tmp'\n"
+                   "set title 'IAE per joint'\nset ylabel 'IAE [rad s]'\nset style data histograms\n"
+                   "set style histogram clustered gap 1\nset style fill solid 0.8 border -1\nset grid ytics\n"
+                   "set yrange [0:*]\nplot 'iae.dat' using 2:xtic(1) title 'baseline', '' using 3 title 'tuned'\n"});
+
+  // Best cost against evaluations, per stage, from the history.
+  std::map<std::string, std::vector<double>> costs;
+  {
+    std::ifstream in(run_dir + "/history.jsonl");
+    std::string line;
+    std::vector<std::pair<EvaluationKey, double>> records;
+    while (std::getline(in, line)) {
+      try {
+        const nlohmann::json j = nlohmann::json::parse(line);
+        records.push_back({{j.at("stage"), j.at("island"), j.at("index")}, j.at("cost").get<double>()});
+      } catch (const std::exception&) {
+      }
+    }
+    std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) {
+      // Islands interleave in time: order by index, then island.
+      return std::tie(a.first.stage, a.first.index, a.first.island) < std::tie(b.first.stage, b.first.index, b.first.island);
+    });
+    for (const auto& [key, cost] : records) {
+      std::vector<double>& c = costs[key.stage];
+      c.push_back(c.empty() ? cost : std::min(c.back(), cost));
+    }
+  }
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 800,450 font ',10'\nset output 'convergence.png.tmp'\n"
+     << "set title 'best cost against evaluations'\nset xlabel 'evaluation'\nset ylabel 'best cost'\n"
+     << "set logscale y\nset grid\nplot ";
+  bool first = true;
+  for (const std::string stage : {"global", "local"}) {
+    if (!costs.count(stage)) continue;
+    std::ostringstream d;
+    for (size_t k = 0; k < costs[stage].size(); ++k) d << k + 1 << ' ' << costs[stage][k] << '\n';
+    data("cost_" + stage + ".dat", d.str());
+    gp << (first ? "" : ", ") << "'cost_" << stage << ".dat' using 1:2 with steps lw 2 title '" << stage << " stage'";
+    first = false;
+  }
+  gp << "\n";
+  if (!first) plots.push_back({"convergence.png", gp.str()});
+
+  const bool gnuplot = HaveGnuplot();
+  std::vector<std::string> rendered;
+  for (const auto& [png, script] : plots) {
+    const std::string gp_name = png.substr(0, png.size() - 4) + ".gp";
+    WriteFileAtomically(dir + "/" + gp_name, script);
+    if (gnuplot && Render(dir, gp_name, png)) rendered.push_back(png);
+  }
+
+  // report.md
+  std::ostringstream md;
+  md << "# Tuning report: " << config.name << "\n\n"
+     << "tstune " << TSTUNE_VERSION << ", seed " << summary.value("seed", 0) << ", "
+     << config.scenarios.size() << " scenario(s), " << SimulationModeToString(scenario.mode) << " mode.\n\n";
+  md << "| stage | evaluations | best cost | wall time [s] | termination |\n|---|---|---|---|---|\n";
+  for (const std::string stage : {"global", "local"}) {
+    const nlohmann::json& s = summary.at(stage);
+    md << "| " << stage << " | " << s.value("evaluations", 0) << " | "
+       << (s.at("best_cost").is_null() ? "-" : FormatNumber(s.at("best_cost").get<double>())) << " | "
+       << FormatNumber(s.value("wall_time", 0.0), 3) << " | " << s.value("termination", "") << " |\n";
+  }
+  md << "\nCost: baseline " << FormatNumber(summary.at("baseline").at("cost").get<double>()) << ", tuned "
+     << FormatNumber(summary.at("result").at("cost").get<double>()) << ".\n\n";
+  md << "## Baseline against tuned, scenario " << scenario.name << "\n\n| metric | baseline | tuned |\n|---|---|---|\n";
+  for (const Headline& h : Headlines()) {
+    md << "| " << h.label << " | " << FormatNumber(h.value(mb)) << " | " << FormatNumber(h.value(ma)) << " |\n";
+  }
+  md << "\n## Gains\n\n| gain | baseline | tuned |\n|---|---|---|\n";
+  for (const char* name : GainNames()) {
+    md << "| " << name << " | " << FormatNumber(GainByName(config.controller.gains, name), 6) << " | "
+       << FormatNumber(GainByName(tuned.controller.gains, name), 6) << " |\n";
+  }
+  md << "\n## Plots\n\n";
+  for (const auto& [png, script] : plots) {
+    if (std::find(rendered.begin(), rendered.end(), png) != rendered.end()) {
+      md << "![" << png << "](report/" << png << ")\n\n";
+    }
+  }
+  if (rendered.size() < plots.size()) {
+    md << "Some plots were not rendered" << (gnuplot ? "" : " (gnuplot not found)")
+       << ". Render them with `cd " << dir << " && for f in *.gp; do gnuplot \"$f\"; done` "
+       << "(Debian: `apt-get install gnuplot-nox`), then rename each `*.png.tmp` to `*.png`.\n";
+  }
+  const std::string path = run_dir + "/report.md";
+  WriteFileAtomically(path, md.str());
+  return path;
+}
+
+}  // namespace tstune::cli

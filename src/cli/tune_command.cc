@@ -1,0 +1,183 @@
+// tstune tune CONFIG [--budget N] [--seed S] [--threads T] [--out DIR] [--set P=V]...
+// tstune tune --resume DIR [--threads T]
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/cli_common.h"
+#include "cli/commands.h"
+#include "cli/progress.h"
+#include "cli/report.h"
+#include "tstune/atomic_file.h"
+#include "tstune/config.h"
+#include "tstune/cost.h"
+#include "tstune/history.h"
+#include "tstune/tuner.h"
+#include "tstune/tuning_config.h"
+
+namespace tstune::cli {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+void OnSignal(int) { g_interrupted = true; }
+
+struct TuneArgs {
+  std::string config;
+  std::vector<std::string> overrides;
+  long budget = 0;
+  long seed = -1;
+  int threads = 0;
+  std::string out;
+  std::string resume;
+  bool no_report = false;
+};
+
+nlohmann::json StageToJson(const StageSummary& s) {
+  return {{"termination", s.termination},
+          {"evaluations", s.evaluations},
+          {"replayed", s.replayed},
+          {"best_cost", std::isfinite(s.best_cost) ? nlohmann::json(s.best_cost) : nlohmann::json()},
+          {"wall_time", s.wall_time}};
+}
+
+nlohmann::json EvaluationToJson(const CostEvaluation& e) {
+  nlohmann::json terms = nlohmann::json::object();
+  for (int k = 0; k < kNumCostTerms; ++k) terms[CostTermNames()[k]] = e.terms[k];
+  return {{"cost", e.cost}, {"terms", terms}, {"constraints", e.constraints},
+          {"feasible", e.feasible()}, {"failures", e.failures}, {"nonconverged", e.nonconverged}};
+}
+
+int RunTune(const TuneArgs& args) {
+  const bool resume = !args.resume.empty();
+  if (resume && (!args.overrides.empty() || args.budget > 0 || args.seed >= 0 || !args.out.empty())) {
+    throw ConfigError("--resume: takes only --threads (the run's own config.json fixes the rest)");
+  }
+  if (!resume && args.config.empty()) throw ConfigError("config: is required (or --resume DIR)");
+  if (args.budget < 0) throw ConfigError("--budget = " + std::to_string(args.budget) + ": must be >= 1");
+
+  // The document: the run's own config on resume; else the file with flags applied.
+  nlohmann::json document;
+  std::string dir;
+  if (resume) {
+    dir = args.resume;
+    document = LoadJsonFile(dir + "/config.json");
+  } else {
+    document = LoadJsonFile(args.config);
+    for (const std::string& o : args.overrides) ApplyOverride(&document, o);
+    if (args.budget > 0) ApplyOverride(&document, "tuning.global.evaluations=" + std::to_string(args.budget));
+    if (args.seed >= 0) ApplyOverride(&document, "tuning.seed=" + std::to_string(args.seed));
+  }
+  const Config config = ParseConfig(document);
+  const TuningSettings settings = ParseTuningSettings(config.tuning);
+  nlohmann::json resolved = ConfigToJson(config);
+  resolved["tuning"] = TuningSettingsToJson(settings);
+  if (!resume) {
+    dir = args.out.empty() ? "tuning_runs/" + config.name : args.out;
+    if (std::filesystem::exists(dir + "/history.jsonl")) {
+      throw ConfigError("--out " + dir + ": already holds a tuning run; continue it with --resume " +
+                        dir + " or choose another --out");
+    }
+  }
+  const int threads = args.threads > 0 ? args.threads
+                                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+
+  CreateDirectories(dir);
+  if (!resume) WriteFileAtomically(dir + "/config.json", resolved.dump(2) + "\n");
+
+  std::printf("tstune tune: %s, %zu scenario(s), %d gains, seed %llu, %d thread(s), output %s\n",
+              config.name.c_str(), config.scenarios.size(), static_cast<int>(settings.parameters.size()),
+              static_cast<unsigned long long>(settings.seed), threads, dir.c_str());
+  std::fflush(stdout);
+  const ParameterSpace space(settings.parameters, config.controller.gains);
+  const TuningCost cost(config.arm, config.controller, config.scenarios, config.metrics, settings.cost,
+                        settings.constraints, space, threads);
+  EvaluationLog log(dir + "/history.jsonl", resume);
+  if (resume) std::printf("resuming: %zu evaluations on record\n", log.recorded());
+
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  ProgressLine progress(stderr);
+  TunerOptions options;
+  options.settings = settings;
+  options.threads = threads;
+  options.log = &log;
+  options.interrupt = &g_interrupted;
+  options.progress = [&](const TunerProgress& p) { progress.Update(p); };
+  TunerSummary summary;
+  Tune(options, cost, &summary);
+  progress.Finish();
+
+  nlohmann::json summary_json = {
+      {"tstune_version", TSTUNE_VERSION},
+      {"seed", settings.seed},
+      {"threads", threads},
+      {"interrupted", summary.interrupted},
+      {"global", StageToJson(summary.global)},
+      {"local", StageToJson(summary.local)},
+      {"baseline", EvaluationToJson(summary.initial)},
+      {"result", EvaluationToJson(summary.best)},
+      {"local_improvement",
+       summary.local.termination == "not run" ? nlohmann::json()
+                                              : nlohmann::json(summary.global.best_cost - summary.best.cost)}};
+  WriteFileAtomically(dir + "/summary.json", summary_json.dump(2) + "\n");
+  if (summary.interrupted) {
+    std::fprintf(stderr, "tstune: interrupted; nothing is lost: continue with tstune tune --resume %s\n",
+                 dir.c_str());
+    return 130;
+  }
+
+  const Gains tuned = space.ToGains(summary.best_z);
+  const std::vector<Metrics> after = cost.MetricsFor(tuned, threads);
+  nlohmann::json scenarios = nlohmann::json::array();
+  for (size_t s = 0; s < config.scenarios.size(); ++s) {
+    scenarios.push_back({{"name", config.scenarios[s].name},
+                         {"baseline", MetricsToJson(cost.baseline()[s])},
+                         {"tuned", MetricsToJson(after[s])}});
+  }
+  nlohmann::json gains = {{"controller", ControlLawToString(config.controller.law)},
+                          {"gains", GainsToJson(tuned)},
+                          {"baseline_gains", GainsToJson(config.controller.gains)},
+                          {"config_name", config.name},
+                          {"seed", settings.seed},
+                          {"tstune_version", TSTUNE_VERSION},
+                          {"cost", {{"baseline", summary.initial.cost}, {"tuned", summary.best.cost}}},
+                          {"feasible", summary.best.feasible()},
+                          {"scenarios", scenarios}};
+  gains.update(GainFactsToJson(tuned, config.scenario.initial_observer_error.norm()));
+  WriteFileAtomically(dir + "/gains.json", gains.dump(2) + "\n");
+
+  std::printf("\n%s\n\n", summary.BriefReport().c_str());
+  std::printf("%s", FormatBeforeAfter(config.scenarios, cost.baseline(), after).c_str());
+  std::printf("\nwrote %s/{config.json, gains.json, summary.json, history.jsonl}\n", dir.c_str());
+  if (!args.no_report) {
+    const std::string report = WriteReport(dir);
+    std::printf("wrote %s\n", report.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+std::function<int()> AddTuneCommand(CLI::App* app) {
+  auto args = std::make_shared<TuneArgs>();
+  CLI::App* cmd = app->add_subcommand("tune", "Tune the gains: NLopt global search, then Ceres refinement");
+  cmd->add_option("config", args->config, "Config file (JSON) with an optional \"tuning\" section");
+  cmd->add_option("--set", args->overrides, "Override a config value: dotted.path=value (repeatable)");
+  cmd->add_option("--budget", args->budget, "Global-stage evaluations (tuning.global.evaluations)");
+  cmd->add_option("--seed", args->seed, "Seed of every random choice (tuning.seed)");
+  cmd->add_option("--threads", args->threads, "Simulations at once (default: all cores)");
+  cmd->add_option("--out", args->out, "Run directory (default tuning_runs/<config name>)");
+  cmd->add_option("--resume", args->resume, "Continue an interrupted run in DIR");
+  cmd->add_flag("--no-report", args->no_report, "Do not write report.md and plots");
+  return [cmd, args]() { return cmd->parsed() ? Guarded([&] { return RunTune(*args); }) : -1; };
+}
+
+}  // namespace tstune::cli

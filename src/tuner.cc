@@ -1,0 +1,443 @@
+#include "tstune/tuner.h"
+
+#include <nlopt.h>
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <random>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "tstune/config.h"
+#include "tstune/json_reader.h"
+
+namespace tstune {
+
+bool IsBetter(const CostEvaluation& a, const CostEvaluation& b) {
+  if (a.feasible() != b.feasible()) return a.feasible();
+  if (!a.feasible()) return a.violation() < b.violation();
+  return a.cost < b.cost;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+// Evaluates points under history keys: answers recorded ones from the log, simulates the
+// rest (in parallel), records them, and reports progress.
+class Evaluator {
+ public:
+  Evaluator(const TuningCost& cost, const TunerOptions& options) : cost_(cost), options_(options) {}
+
+  std::vector<CostEvaluation> Run(const std::string& stage, int island, long first_index,
+                                  const std::vector<Eigen::VectorXd>& points, int threads,
+                                  StageSummary* summary) {
+    std::vector<CostEvaluation> out(points.size());
+    std::vector<Eigen::VectorXd> missing;
+    std::vector<size_t> missing_at;
+    for (size_t p = 0; p < points.size(); ++p) {
+      const EvaluationKey key{stage, island, first_index + static_cast<long>(p)};
+      const EvaluationRecord* record = options_.log ? options_.log->Find(key) : nullptr;
+      if (record) {
+        if (record->z.size() != points[p].size() ||
+            (record->z - points[p]).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + points[p].cwiseAbs().maxCoeff())) {
+          throw ConfigError("--resume: the history does not match this config (evaluation " + stage +
+                            "/" + std::to_string(island) + "/" + std::to_string(key.index) +
+                            " was at another point); resume with the run's own config.json");
+        }
+        out[p] = record->evaluation;
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++summary->replayed;
+      } else {
+        missing.push_back(points[p]);
+        missing_at.push_back(p);
+      }
+    }
+    if (!missing.empty()) {
+      std::vector<CostEvaluation> fresh = cost_.EvaluateBatch(missing, threads);
+      for (size_t m = 0; m < missing.size(); ++m) {
+        const size_t p = missing_at[m];
+        out[p] = fresh[m];
+        if (options_.log) {
+          EvaluationRecord record{{stage, island, first_index + static_cast<long>(p)}, points[p],
+                                  GainsToJson(cost_.space().ToGains(points[p])), fresh[m]};
+          options_.log->Append(record);
+        }
+      }
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    summary->evaluations += static_cast<long>(points.size());
+    for (const CostEvaluation& e : out) {
+      if (!has_best_ || IsBetter(e, best_)) {
+        best_ = e;
+        has_best_ = true;
+      }
+    }
+    summary->best_cost = best_.cost;
+    if (options_.progress) {
+      TunerProgress progress{stage, summary->evaluations, budget_, best_.cost, Seconds(stage_start_)};
+      options_.progress(progress);
+    }
+    return out;
+  }
+
+  // Starts counting a new stage for progress reports.
+  void BeginStage(long budget) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    budget_ = budget;
+    has_best_ = false;
+    stage_start_ = Clock::now();
+  }
+
+ private:
+  const TuningCost& cost_;
+  const TunerOptions& options_;
+  std::mutex mutex_;
+  CostEvaluation best_;
+  bool has_best_ = false;
+  long budget_ = 0;
+  Clock::time_point stage_start_ = Clock::now();
+};
+
+// ----------------------------------------------------------------------------------------
+// Global stage: one NLopt search per island.
+
+struct Island {
+  int index = 0;
+  int threads = 1;
+  long count = 0;
+  Evaluator* evaluator = nullptr;
+  StageSummary* summary = nullptr;
+  const std::atomic<bool>* interrupt = nullptr;
+  nlopt_opt opt = nullptr;
+  Eigen::VectorXd last_z, best_z;
+  CostEvaluation last, best;
+  bool has_last = false, has_best = false;
+  std::exception_ptr error;
+  nlopt_result result = NLOPT_FAILURE;
+};
+
+struct ConstraintCallback {
+  Island* island;
+  int index;
+};
+
+const CostEvaluation& EvaluateAt(Island* s, unsigned n, const double* x) {
+  const Eigen::Map<const Eigen::VectorXd> z(x, n);
+  if (s->has_last && s->last_z == z) return s->last;  // NLopt asks f and each g at one x
+  s->last = s->evaluator->Run("global", s->index, s->count, {z}, s->threads, s->summary).front();
+  ++s->count;
+  s->last_z = z;
+  s->has_last = true;
+  if (!s->has_best || IsBetter(s->last, s->best)) {
+    s->best = s->last;
+    s->best_z = z;
+    s->has_best = true;
+  }
+  return s->last;
+}
+
+// Exceptions must not cross NLopt (it would turn them into a bare "failure"): keep the
+// first, stop the search, rethrow after nlopt_optimize.
+double Objective(unsigned n, const double* x, double* /*gradient*/, void* data) {
+  auto* s = static_cast<Island*>(data);
+  try {
+    if (s->interrupt && s->interrupt->load()) {
+      nlopt_force_stop(s->opt);
+      return HUGE_VAL;
+    }
+    return EvaluateAt(s, n, x).cost;
+  } catch (...) {
+    if (!s->error) s->error = std::current_exception();
+    nlopt_force_stop(s->opt);
+    return HUGE_VAL;
+  }
+}
+
+double Constraint(unsigned n, const double* x, double* /*gradient*/, void* data) {
+  auto* c = static_cast<ConstraintCallback*>(data);
+  try {
+    return EvaluateAt(c->island, n, x).constraints[c->index];
+  } catch (...) {
+    if (!c->island->error) c->island->error = std::current_exception();
+    nlopt_force_stop(c->island->opt);
+    return HUGE_VAL;
+  }
+}
+
+std::string DescribeResult(nlopt_result r) {
+  switch (r) {
+    case NLOPT_MAXEVAL_REACHED: return "evaluation budget reached";
+    case NLOPT_MAXTIME_REACHED: return "time limit reached";
+    case NLOPT_FORCED_STOP: return "stopped";
+    case NLOPT_STOPVAL_REACHED: return "target cost reached";
+    case NLOPT_FTOL_REACHED: return "converged (cost tolerance)";
+    case NLOPT_XTOL_REACHED: return "converged (parameter tolerance)";
+    case NLOPT_SUCCESS: return "converged";
+    default: return std::string("NLopt failure (") + nlopt_result_to_string(r) + ")";
+  }
+}
+
+void RunIsland(const TuningSettings& settings, const TuningCost& cost, const Eigen::VectorXd& z0,
+               Island* s) {
+  const int d = cost.dimension();
+  int algorithm = NLOPT_GN_CRS2_LM;
+  bool takes_constraints = false;
+  if (settings.algorithm != "auto") LookUpAlgorithm(settings.algorithm, &algorithm, &takes_constraints);
+  const int constraints = cost.constraints().count();
+  const bool wrap = constraints > 0 && !takes_constraints;
+  nlopt_opt inner = nullptr;
+  if (wrap) {
+    // AUGLAG around the chosen algorithm (always with a local optimizer: 2.7.1 crashes without).
+    s->opt = nlopt_create(NLOPT_AUGLAG, d);
+    inner = nlopt_create(static_cast<nlopt_algorithm>(algorithm), d);
+    nlopt_set_ftol_rel(inner, 1e-6);
+  } else {
+    s->opt = nlopt_create(static_cast<nlopt_algorithm>(algorithm), d);
+  }
+  const Eigen::VectorXd lo = cost.space().LowerBounds(), hi = cost.space().UpperBounds();
+  for (nlopt_opt o : {s->opt, inner}) {
+    if (!o) continue;
+    nlopt_set_lower_bounds(o, lo.data());
+    nlopt_set_upper_bounds(o, hi.data());
+  }
+  if (inner) {
+    nlopt_set_local_optimizer(s->opt, inner);
+    nlopt_destroy(inner);  // set_local_optimizer copied it
+  }
+  const long per_island = settings.evaluations / settings.islands +
+                          (s->index < settings.evaluations % settings.islands ? 1 : 0);
+  nlopt_set_maxeval(s->opt, static_cast<int>(per_island));
+  if (settings.time_limit > 0.0) nlopt_set_maxtime(s->opt, settings.time_limit);
+  nlopt_set_min_objective(s->opt, Objective, s);
+  std::vector<ConstraintCallback> callbacks(constraints);
+  for (int c = 0; c < constraints; ++c) {
+    callbacks[c] = {s, c};
+    nlopt_add_inequality_constraint(s->opt, Constraint, &callbacks[c], 0.0);
+  }
+  // Island 0 starts from the baseline gains, the others from seeded random points.
+  Eigen::VectorXd x = z0;
+  std::mt19937_64 rng(settings.seed * 1000003ULL + static_cast<std::uint64_t>(s->index));
+  if (s->index > 0) {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int i = 0; i < d; ++i) x[i] = lo[i] + (hi[i] - lo[i]) * unit(rng);
+  }
+  nlopt_srand(settings.seed * 7919ULL + static_cast<std::uint64_t>(s->index));  // thread-local in NLopt
+  double f = 0.0;
+  s->result = nlopt_optimize(s->opt, x.data(), &f);
+  nlopt_destroy(s->opt);
+  s->opt = nullptr;
+}
+
+// ----------------------------------------------------------------------------------------
+// Local stage: Ceres on residuals with 0.5 |r|^2 = cost, central differences in parallel.
+
+class LocalResiduals : public ceres::CostFunction {
+ public:
+  LocalResiduals(const TuningCost& cost, Evaluator* evaluator, StageSummary* summary,
+                 const TuningSettings& settings, int threads)
+      : cost_(cost),
+        evaluator_(evaluator),
+        summary_(summary),
+        threads_(threads),
+        lo_(cost.space().LowerBounds()),
+        hi_(cost.space().UpperBounds()),
+        step_(settings.fd_step * (hi_ - lo_)),
+        penalty_(std::sqrt(2.0 * settings.cost.failure_penalty)),
+        constraints_(cost.constraints().count()) {
+    set_num_residuals(cost.num_residuals() + constraints_);
+    mutable_parameter_block_sizes()->push_back(cost.dimension());
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const int d = cost_.dimension();
+    const int m = num_residuals();
+    const Eigen::VectorXd z = Eigen::Map<const Eigen::VectorXd>(parameters[0], d).cwiseMax(lo_).cwiseMin(hi_);
+    std::vector<Eigen::VectorXd> points = {z};
+    const bool jacobian = jacobians != nullptr && jacobians[0] != nullptr;
+    if (jacobian) {
+      // Central differences, one-sided at a bound: no probe leaves the box.
+      for (int i = 0; i < d; ++i) {
+        Eigen::VectorXd plus = z, minus = z;
+        plus[i] = std::min(hi_[i], z[i] + step_[i]);
+        minus[i] = std::max(lo_[i], z[i] - step_[i]);
+        points.push_back(plus);
+        points.push_back(minus);
+      }
+    }
+    const std::vector<CostEvaluation> e = evaluator_->Run("local", 0, count_, points, threads_, summary_);
+    count_ += static_cast<long>(points.size());
+    for (size_t p = 0; p < points.size(); ++p) Track(points[p], e[p]);
+    Fill(e[0], residuals);
+    if (jacobian) {
+      Eigen::VectorXd rp(m), rm(m);
+      for (int i = 0; i < d; ++i) {
+        Fill(e[1 + 2 * i], rp.data());
+        Fill(e[2 + 2 * i], rm.data());
+        const double h = points[1 + 2 * i][i] - points[2 + 2 * i][i];
+        for (int r = 0; r < m; ++r) jacobians[0][r * d + i] = h > 0.0 ? (rp[r] - rm[r]) / h : 0.0;
+      }
+    }
+    return true;
+  }
+
+  bool has_best() const { return has_best_; }
+  const Eigen::VectorXd& best_z() const { return best_z_; }
+  const CostEvaluation& best() const { return best_; }
+
+ private:
+  void Fill(const CostEvaluation& e, double* r) const {
+    cost_.Residuals(e, r);
+    // Hard constraints become steep penalties here (Ceres has only bounds).
+    for (int c = 0; c < constraints_; ++c) {
+      r[cost_.num_residuals() + c] = penalty_ * std::max(0.0, e.constraints[c]);
+    }
+  }
+  void Track(const Eigen::VectorXd& z, const CostEvaluation& e) const {
+    if (!has_best_ || IsBetter(e, best_)) {
+      best_ = e;
+      best_z_ = z;
+      has_best_ = true;
+    }
+  }
+
+  const TuningCost& cost_;
+  Evaluator* evaluator_;
+  StageSummary* summary_;
+  int threads_;
+  Eigen::VectorXd lo_, hi_, step_;
+  double penalty_;
+  int constraints_;
+  mutable long count_ = 0;
+  mutable bool has_best_ = false;
+  mutable Eigen::VectorXd best_z_;
+  mutable CostEvaluation best_;
+};
+
+class InterruptCallback : public ceres::IterationCallback {
+ public:
+  explicit InterruptCallback(const std::atomic<bool>* flag) : flag_(flag) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return flag_ && flag_->load() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const std::atomic<bool>* flag_;
+};
+
+}  // namespace
+
+void Tune(const TunerOptions& options, const TuningCost& cost, TunerSummary* summary) {
+  const TuningSettings& settings = options.settings;
+  const int threads = std::max(1, options.threads);
+  Evaluator evaluator(cost, options);
+  *summary = TunerSummary();
+
+  // The baseline gains, clamped into the box: the reference every stage must beat.
+  StageSummary initial_stage;
+  summary->initial_z = cost.space().FromGains(cost.space().base());
+  evaluator.BeginStage(1);
+  summary->initial = evaluator.Run("initial", 0, 0, {summary->initial_z}, threads, &initial_stage).front();
+  summary->best = summary->initial;
+  summary->best_z = summary->initial_z;
+
+  // Global stage: islands in parallel, each with its own seed; the best is kept
+  // (ties go to the lower island, so the result does not depend on timing).
+  const auto global_start = Clock::now();
+  evaluator.BeginStage(settings.evaluations);
+  std::vector<Island> islands(settings.islands);
+  const int concurrent = std::min(settings.islands, threads);
+  std::atomic<int> next{0};
+  auto worker = [&]() {
+    for (int i = next++; i < settings.islands; i = next++) {
+      Island& s = islands[i];
+      s.index = i;
+      s.threads = std::max(1, threads / concurrent);
+      s.evaluator = &evaluator;
+      s.summary = &summary->global;
+      s.interrupt = options.interrupt;
+      RunIsland(settings, cost, summary->initial_z, &s);
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int w = 0; w < concurrent; ++w) workers.emplace_back(worker);
+  for (std::thread& w : workers) w.join();
+  std::vector<std::string> reasons;
+  for (Island& s : islands) {
+    if (s.error) std::rethrow_exception(s.error);
+    const std::string reason = DescribeResult(s.result);
+    if (std::find(reasons.begin(), reasons.end(), reason) == reasons.end()) reasons.push_back(reason);
+    if (s.has_best && IsBetter(s.best, summary->best)) {
+      summary->best = s.best;
+      summary->best_z = s.best_z;
+    }
+  }
+  summary->interrupted = options.interrupt && options.interrupt->load();
+  std::string termination;
+  for (const std::string& r : reasons) termination += (termination.empty() ? "" : "; ") + r;
+  summary->global.termination = summary->interrupted ? "interrupted" : termination;
+  summary->global.best_cost = summary->best.cost;
+  summary->global.wall_time = Seconds(global_start);
+
+  if (!settings.local || summary->interrupted) return;
+
+  // Local stage from the global best.
+  const auto local_start = Clock::now();
+  evaluator.BeginStage(static_cast<long>(settings.local_iterations + 1) * (2 * cost.dimension() + 1));
+  Eigen::VectorXd z = summary->best_z;
+  auto* residuals = new LocalResiduals(cost, &evaluator, &summary->local, settings, threads);
+  ceres::Problem problem;
+  problem.AddResidualBlock(residuals, nullptr, z.data());
+  const Eigen::VectorXd lo = cost.space().LowerBounds(), hi = cost.space().UpperBounds();
+  for (int i = 0; i < cost.dimension(); ++i) {
+    problem.SetParameterLowerBound(z.data(), i, lo[i]);
+    problem.SetParameterUpperBound(z.data(), i, hi[i]);
+  }
+  ceres::Solver::Options solver;
+  solver.minimizer_type = ceres::TRUST_REGION;
+  solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = settings.local_iterations;
+  solver.num_threads = 1;  // parallelism is inside the residual's finite differences
+  solver.logging_type = ceres::SILENT;
+  solver.minimizer_progress_to_stdout = false;
+  InterruptCallback interrupt(options.interrupt);
+  solver.callbacks.push_back(&interrupt);
+  ceres::Solver::Summary ceres_summary;
+  ceres::Solve(solver, &problem, &ceres_summary);
+  summary->interrupted = options.interrupt && options.interrupt->load();
+  summary->local.termination = summary->interrupted ? "interrupted"
+                                                    : ceres::TerminationTypeToString(ceres_summary.termination_type) +
+                                                          std::string(": ") + ceres_summary.message;
+  if (residuals->has_best() && IsBetter(residuals->best(), summary->best)) {
+    summary->best = residuals->best();
+    summary->best_z = residuals->best_z();
+  }
+  summary->local.best_cost = residuals->has_best() ? residuals->best().cost : summary->best.cost;
+  summary->local.wall_time = Seconds(local_start);
+}
+
+std::string TunerSummary::BriefReport() const {
+  std::ostringstream out;
+  out << "baseline cost " << initial.cost << "; global: " << global.evaluations << " evaluations, best "
+      << global.best_cost << " (" << global.termination << ")";
+  if (local.termination != "not run") {
+    out << "; local: " << local.evaluations << " evaluations, best " << local.best_cost << " ("
+        << local.termination << ")";
+  }
+  out << "; result " << best.cost << (best.feasible() ? "" : " (infeasible)");
+  return out.str();
+}
+
+}  // namespace tstune
