@@ -37,7 +37,7 @@ double Seconds(Clock::time_point since) {
 // rest (in parallel), records them, and reports progress.
 class Evaluator {
  public:
-  Evaluator(const TuningCost& cost, const TunerOptions& options) : cost_(cost), options_(options) {}
+  Evaluator(const TuningProblem& cost, const TunerOptions& options) : cost_(cost), options_(options) {}
 
   std::vector<CostEvaluation> Run(const std::string& stage, int island, long first_index,
                                   const std::vector<Eigen::VectorXd>& points, int threads,
@@ -100,7 +100,7 @@ class Evaluator {
   }
 
  private:
-  const TuningCost& cost_;
+  const TuningProblem& cost_;
   const TunerOptions& options_;
   std::mutex mutex_;
   CostEvaluation best_;
@@ -188,13 +188,13 @@ std::string DescribeResult(nlopt_result r) {
   }
 }
 
-void RunIsland(const TuningSettings& settings, const TuningCost& cost, const Eigen::VectorXd& z0,
+void RunIsland(const TuningSettings& settings, const TuningProblem& cost, const Eigen::VectorXd& z0,
                Island* s) {
   const int d = cost.dimension();
   int algorithm = NLOPT_GN_CRS2_LM;
   bool takes_constraints = false;
   if (settings.algorithm != "auto") LookUpAlgorithm(settings.algorithm, &algorithm, &takes_constraints);
-  const int constraints = cost.constraints().count();
+  const int constraints = cost.num_constraints();
   const bool wrap = constraints > 0 && !takes_constraints;
   nlopt_opt inner = nullptr;
   if (wrap) {
@@ -244,7 +244,7 @@ void RunIsland(const TuningSettings& settings, const TuningCost& cost, const Eig
 
 class LocalResiduals : public ceres::CostFunction {
  public:
-  LocalResiduals(const TuningCost& cost, Evaluator* evaluator, StageSummary* summary,
+  LocalResiduals(const TuningProblem& cost, Evaluator* evaluator, StageSummary* summary,
                  const TuningSettings& settings, int threads)
       : cost_(cost),
         evaluator_(evaluator),
@@ -254,7 +254,7 @@ class LocalResiduals : public ceres::CostFunction {
         hi_(cost.space().UpperBounds()),
         step_(settings.fd_step * (hi_ - lo_)),
         penalty_(std::sqrt(2.0 * settings.cost.failure_penalty)),
-        constraints_(cost.constraints().count()) {
+        constraints_(cost.num_constraints()) {
     set_num_residuals(cost.num_residuals() + constraints_);
     mutable_parameter_block_sizes()->push_back(cost.dimension());
   }
@@ -312,7 +312,7 @@ class LocalResiduals : public ceres::CostFunction {
     }
   }
 
-  const TuningCost& cost_;
+  const TuningProblem& cost_;
   Evaluator* evaluator_;
   StageSummary* summary_;
   int threads_;
@@ -338,7 +338,7 @@ class InterruptCallback : public ceres::IterationCallback {
 
 }  // namespace
 
-void Tune(const TunerOptions& options, const TuningCost& cost, TunerSummary* summary) {
+void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* summary) {
   const TuningSettings& settings = options.settings;
   const int threads = std::max(1, options.threads);
   Evaluator evaluator(cost, options);

@@ -59,26 +59,42 @@ struct CostEvaluation {
   double violation() const;                         // sum of max(0, g_i)
 };
 
-class TuningCost {
+// What the tuner minimises (pagmo's problem: fitness and bounds, nothing of algorithms).
+class TuningProblem {
+ public:
+  virtual ~TuningProblem() = default;
+  // The box and the map from its points to gains.
+  virtual const ParameterSpace& space() const = 0;
+  // Number of inequality constraints g_i <= 0 that every evaluation reports.
+  virtual int num_constraints() const = 0;
+  // Residuals r with 0.5 |r|^2 = cost, for the least-squares refinement.
+  virtual int num_residuals() const = 0;
+  virtual void Residuals(const CostEvaluation& evaluation, double* residuals) const = 0;
+  // The cost of each point; `threads` may work at once. Never returns a NaN cost.
+  virtual std::vector<CostEvaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
+                                                    int threads) const = 0;
+  int dimension() const { return space().dimension(); }
+};
+
+class TuningCost final : public TuningProblem {
  public:
   // Runs the baseline gains (base.gains) on every scenario to get the normalisers.
   TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings base,
              std::vector<Scenario> scenarios, MetricOptions metrics, CostOptions options,
              CostConstraints constraints, ParameterSpace space, int threads);
 
-  const ParameterSpace& space() const { return space_; }
+  const ParameterSpace& space() const override { return space_; }
+  int num_constraints() const override { return constraints_.count(); }
   const std::vector<Scenario>& scenarios() const { return scenarios_; }
   const std::vector<Metrics>& baseline() const { return baseline_; }
   const CostConstraints& constraints() const { return constraints_; }
-  int dimension() const { return space_.dimension(); }
-  // Residuals r with 0.5 |r|^2 = cost (Ceres): one per scenario and term for the mean,
-  // one in all for the worst case.
-  int num_residuals() const;
-  void Residuals(const CostEvaluation& evaluation, double* residuals) const;
+  // One residual per scenario and term for the mean, one in all for the worst case.
+  int num_residuals() const override;
+  void Residuals(const CostEvaluation& evaluation, double* residuals) const override;
 
-  // The cost of the points, simulations spread over `threads` threads (OpenMP).
+  // Simulations of all (point, scenario) pairs spread over `threads` threads (OpenMP).
   std::vector<CostEvaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
-                                            int threads) const;
+                                            int threads) const override;
   CostEvaluation Evaluate(const Eigen::VectorXd& z, int threads) const;
   // Metrics of gains on every scenario.
   std::vector<Metrics> MetricsFor(const Gains& gains, int threads) const;

@@ -51,7 +51,7 @@ struct TunerSummary {
 
 // Minimises cost over its parameter space. Every evaluated point is inside the box, so
 // every simulated gain set is admissible. Throws what the cost throws.
-void Tune(const TunerOptions& options, const TuningCost& cost, TunerSummary* summary);
+void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* summary);
 
 // True when a is better than b: feasible before infeasible, then lower cost (or violation).
 bool IsBetter(const CostEvaluation& a, const CostEvaluation& b);
