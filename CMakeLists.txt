@@ -55,6 +55,8 @@ add_executable(tstune
   src/cli/tune_command.cc
   src/cli/progress.cc
   src/cli/report.cc
+  src/cli/check_command.cc
+  src/cli/compare_command.cc
 )
 target_link_libraries(tstune PRIVATE tstune::core CLI11::CLI11)
 target_include_directories(tstune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -12,5 +12,8 @@ namespace tstune::cli {
 
 std::function<int()> AddSimulateCommand(CLI::App* app);
 std::function<int()> AddTuneCommand(CLI::App* app);
+std::function<int()> AddCheckCommand(CLI::App* app);
+std::function<int()> AddCompareCommand(CLI::App* app);
+std::function<int()> AddReportCommand(CLI::App* app);
 
 }  // namespace tstune::cli

@@ -15,7 +15,9 @@ int main(int argc, char** argv) {
   CLI::App app{"tstune: simulate and tune time-synchronized sliding-mode control of manipulators"};
   app.set_version_flag("--version", std::string("tstune ") + TSTUNE_VERSION);
   app.require_subcommand(1);
-  std::vector<std::function<int()>> commands = {AddSimulateCommand(&app), AddTuneCommand(&app)};
+  std::vector<std::function<int()>> commands = {
+      AddSimulateCommand(&app), AddTuneCommand(&app), AddCheckCommand(&app),
+      AddCompareCommand(&app), AddReportCommand(&app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

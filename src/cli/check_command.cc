@@ -1,0 +1,168 @@
+// tstune check CONFIG [--gains G.json] [--set P=V]... [--max-spread S] [--max-iae X]
+//                     [--max-post-fault-error E] [--max-torque T] [--junit FILE]
+// A CI gate: exit 0 when every threshold holds on every scenario, 1 when any fails,
+// 2 for bad input. Thresholds come from the flags, else from the config's "check" object.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/cli_common.h"
+#include "cli/commands.h"
+#include "tstune/atomic_file.h"
+#include "tstune/config.h"
+#include "tstune/json_reader.h"
+#include "tstune/simulator.h"
+
+namespace tstune::cli {
+namespace {
+
+struct CheckArgs {
+  std::string config, gains, junit;
+  std::vector<std::string> overrides;
+  double max_spread = NAN, max_iae = NAN, max_post_fault_error = NAN, max_torque = NAN;
+};
+
+struct Threshold {
+  std::string name;  // as in metrics.json
+  double limit;
+  double (*value)(const Metrics&);
+};
+
+struct Case {
+  std::string scenario, metric;
+  double value = 0.0, limit = 0.0;
+  bool pass = false;
+  std::string detail;
+};
+
+std::string XmlEscape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string JUnit(const std::string& suite, const std::vector<Case>& cases, double seconds) {
+  int failures = 0;
+  for (const Case& c : cases) failures += !c.pass;
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    << "<testsuites tests=\"" << cases.size() << "\" failures=\"" << failures << "\">\n"
+    << "  <testsuite name=\"" << XmlEscape(suite) << "\" tests=\"" << cases.size() << "\" failures=\""
+    << failures << "\" errors=\"0\" time=\"" << seconds << "\">\n";
+  for (const Case& c : cases) {
+    x << "    <testcase classname=\"" << XmlEscape(c.scenario) << "\" name=\"" << XmlEscape(c.metric)
+      << " &lt;= " << FormatNumber(c.limit) << "\">";
+    if (!c.pass) x << "<failure message=\"" << XmlEscape(c.detail) << "\"/>";
+    x << "</testcase>\n";
+  }
+  x << "  </testsuite>\n</testsuites>\n";
+  return x.str();
+}
+
+int RunCheck(const CheckArgs& args) {
+  nlohmann::json resolved;
+  const Config config = LoadConfig(args.config, args.gains, args.overrides, &resolved);
+
+  // Flags first, then the config's "check" object.
+  JsonReader from_config(config.check, "check");
+  auto pick = [&](double flag, const char* key) {
+    const double v = std::isnan(flag) ? from_config.Number(key, NAN) : (from_config.Get(key), flag);
+    if (!std::isnan(v)) Require(v > 0.0, std::isnan(flag) ? std::string("check.") + key : std::string("--") + key, v, "be > 0");
+    return v;
+  };
+  std::vector<Threshold> thresholds;
+  const double spread = pick(args.max_spread, "max_spread");
+  const double iae = pick(args.max_iae, "max_iae");
+  const double fault = pick(args.max_post_fault_error, "max_post_fault_error");
+  const double torque = pick(args.max_torque, "max_torque");
+  from_config.Finish();
+  if (!std::isnan(spread)) thresholds.push_back({"sync_spread", spread, [](const Metrics& m) { return m.sync_spread; }});
+  if (!std::isnan(iae)) thresholds.push_back({"iae_total", iae, [](const Metrics& m) { return m.TotalIae(); }});
+  if (!std::isnan(fault)) {
+    thresholds.push_back({"post_fault_max_error", fault, [](const Metrics& m) {
+                            return std::isnan(m.post_fault_max_error) ? 0.0 : m.post_fault_max_error;
+                          }});
+  }
+  if (!std::isnan(torque)) thresholds.push_back({"torque_peak", torque, [](const Metrics& m) { return m.torque_peak.maxCoeff(); }});
+  if (thresholds.empty()) {
+    throw ConfigError("check: no thresholds; give --max-spread, --max-iae, --max-post-fault-error or "
+                      "--max-torque, or a \"check\" object in the config");
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  const int count = static_cast<int>(config.scenarios.size());
+  std::vector<Metrics> metrics(count);
+  const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+#pragma omp parallel for schedule(dynamic) num_threads(threads)
+  for (int s = 0; s < count; ++s) {
+    metrics[s] = Evaluate(Simulate(config.arm, config.controller, config.scenarios[s]),
+                          config.metrics.ForScenario(config.scenarios[s]));
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::vector<Case> cases;
+  for (int s = 0; s < count; ++s) {
+    const Metrics& m = metrics[s];
+    const bool completed = m.status == SimulationStatus::kCompleted;
+    for (const Threshold& t : thresholds) {
+      Case c{config.scenarios[s].name, t.name, t.value(m), t.limit, false, ""};
+      // A run that diverged passes nothing; an infinite spread (never converged) fails.
+      c.pass = completed && std::isfinite(c.value) && c.value <= c.limit;
+      std::ostringstream why;
+      why << t.name << " = " << FormatNumber(c.value) << " exceeds " << FormatNumber(c.limit);
+      if (!completed) why.str(std::string("simulation ") + SimulationStatusToString(m.status) + " at t = " + FormatNumber(m.failure_time) + " s");
+      c.detail = c.pass ? "" : why.str();
+      cases.push_back(c);
+    }
+  }
+
+  std::printf("tstune check: %s, %s law, %d scenario(s)\n\n", config.name.c_str(),
+              ControlLawToString(config.controller.law), count);
+  std::printf("  %-24s %-22s %12s %12s  %s\n", "scenario", "metric", "value", "threshold", "result");
+  int failures = 0;
+  for (const Case& c : cases) {
+    std::printf("  %-24s %-22s %12s %12s  %s\n", c.scenario.c_str(), c.metric.c_str(),
+                FormatNumber(c.value).c_str(), FormatNumber(c.limit).c_str(), c.pass ? "pass" : "FAIL");
+    failures += !c.pass;
+  }
+  std::printf("\n%zu checks, %d failed\n", cases.size(), failures);
+  if (!args.junit.empty()) {
+    WriteFileAtomically(args.junit, JUnit("tstune check " + config.name, cases, seconds));
+  }
+  return failures ? kExitCheckFailed : kExitOk;
+}
+
+}  // namespace
+
+std::function<int()> AddCheckCommand(CLI::App* app) {
+  auto args = std::make_shared<CheckArgs>();
+  CLI::App* cmd = app->add_subcommand("check", "CI gate: exit 1 when a threshold fails on any scenario");
+  cmd->add_option("config", args->config, "Config file (JSON)")->required();
+  cmd->add_option("--gains", args->gains, "Gains file (default: the config's own gains)");
+  cmd->add_option("--set", args->overrides, "Override a config value: dotted.path=value (repeatable)");
+  cmd->add_option("--max-spread", args->max_spread, "Synchronization spread limit [s]");
+  cmd->add_option("--max-iae", args->max_iae, "Summed IAE limit [rad s]");
+  cmd->add_option("--max-post-fault-error", args->max_post_fault_error, "Post-fault max |e| limit [rad]");
+  cmd->add_option("--max-torque", args->max_torque, "Peak |tau| limit [N m]");
+  cmd->add_option("--junit", args->junit, "Write a JUnit XML report: one test case per scenario and threshold");
+  return [cmd, args]() { return cmd->parsed() ? Guarded([&] { return RunCheck(*args); }) : -1; };
+}
+
+}  // namespace tstune::cli
