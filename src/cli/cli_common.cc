@@ -37,6 +37,12 @@ nlohmann::json GainFactsToJson(const Gains& gains, double initial_observer_error
             {"observer", ObserverSettlingTime(gains, initial_observer_error)}}}};
 }
 
+std::string MarkdownCell(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
 std::string FormatNumber(double value, int precision) {
   if (std::isnan(value)) return "-";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";

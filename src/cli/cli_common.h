@@ -46,6 +46,9 @@ struct Headline {
 };
 const std::vector<Headline>& Headlines();
 
+// Text for a Markdown table cell: '|' escaped.
+std::string MarkdownCell(const std::string& text);
+
 // "1.234e-05" style, or "inf" / "-" for infinite / NaN.
 std::string FormatNumber(double value, int precision = 4);
 

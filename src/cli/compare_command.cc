@@ -80,7 +80,7 @@ int RunCompare(const CompareArgs& args) {
   for (size_t r = 0; r < rows.size(); ++r) {
     std::snprintf(buffer, sizeof buffer, "  %-28s", rows[r].label);
     text << buffer;
-    md << "| " << rows[r].label << " |";
+    md << "| " << MarkdownCell(rows[r].label) << " |";
     for (size_t g = 0; g < sets; ++g) {
       const std::string cell = FormatNumber(table[r][g]) + (g ? Relative(table[r][g], table[r][0]) : "");
       std::snprintf(buffer, sizeof buffer, " %24s", cell.c_str());

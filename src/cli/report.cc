@@ -180,7 +180,7 @@ std::string WriteReport(const std::string& run_dir) {
      << FormatNumber(summary.at("result").at("cost").get<double>()) << ".\n\n";
   md << "## Baseline against tuned, scenario " << scenario.name << "\n\n| metric | baseline | tuned |\n|---|---|---|\n";
   for (const Headline& h : Headlines()) {
-    md << "| " << h.label << " | " << FormatNumber(h.value(mb)) << " | " << FormatNumber(h.value(ma)) << " |\n";
+    md << "| " << MarkdownCell(h.label) << " | " << FormatNumber(h.value(mb)) << " | " << FormatNumber(h.value(ma)) << " |\n";
   }
   md << "\n## Gains\n\n| gain | baseline | tuned |\n|---|---|---|\n";
   for (const char* name : GainNames()) {
