@@ -394,7 +394,8 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
 
   // Local stage from the global best.
   const auto local_start = Clock::now();
-  evaluator.BeginStage(static_cast<long>(settings.local_iterations + 1) * (2 * cost.dimension() + 1));
+  // Roughly one Jacobian (2d + 1 points) and one trial step per iteration.
+  evaluator.BeginStage(static_cast<long>(settings.local_iterations + 1) * (2 * cost.dimension() + 2));
   Eigen::VectorXd z = summary->best_z;
   auto* residuals = new LocalResiduals(cost, &evaluator, &summary->local, settings, threads);
   ceres::Problem problem;
@@ -409,6 +410,9 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
   solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   solver.linear_solver_type = ceres::DENSE_QR;
   solver.max_num_iterations = settings.local_iterations;
+  // With bounds Ceres follows a projected step by a line search that needs a Jacobian
+  // (2d + 1 simulations) per trial; the box projection alone is enough here.
+  solver.max_num_line_search_step_size_iterations = 0;
   solver.num_threads = 1;  // parallelism is inside the residual's finite differences
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;

@@ -36,8 +36,11 @@ void ProgressLine::Update(const TunerProgress& p) {
   const double rate = p.elapsed > 0 ? p.evaluations / p.elapsed : 0.0;
   const double left = rate > 0 ? std::max(0L, p.budget - p.evaluations) / rate : NAN;
   char line[160];
-  std::snprintf(line, sizeof line, "[%s] %ld/%ld evaluations  best cost %.6g  %.1f eval/s  %s left",
-                p.stage.c_str(), p.evaluations, p.budget, p.best_cost, rate, Duration(left).c_str());
+  // The local stage's budget is an estimate: Ceres decides how many steps it tries.
+  const char* about = p.stage == "local" ? "~" : "";
+  std::snprintf(line, sizeof line, "[%s] %ld/%s%ld evaluations  best cost %.6g  %.1f eval/s  %s%s left",
+                p.stage.c_str(), p.evaluations, about, p.budget, p.best_cost, rate, about,
+                Duration(left).c_str());
   if (terminal_) {
     const auto now = std::chrono::steady_clock::now();
     if (drawn_ && now - last_draw_ < std::chrono::milliseconds(200) && p.evaluations < p.budget) return;

@@ -102,9 +102,20 @@ std::string WriteReport(const std::string& run_dir) {
   data("torque_tuned.dat", Columns(after, after.tau, false, false));
   plots.push_back({"errors_log.png", LinePlot("errors_log.png", "|e_i| (log scale), " + scenario.name, "|e_i| [rad]",
                                               true, n, "error_baseline.dat", "error_tuned.dat")});
-  plots.push_back({"errors_normalised.png",
-                   LinePlot("errors_normalised.png", "e_i / max|e_i|: joints arriving together", "e_i / max|e_i|",
-                            false, n, "error_normalised_baseline.dat", "error_normalised_tuned.dat")});
+  // The arrival itself: up to 1.5 times the latest convergence time of either gain set.
+  double latest = 0.0;
+  for (const Metrics* m : {&mb, &ma}) {
+    for (Eigen::Index i = 0; i < m->convergence_time.size(); ++i) {
+      if (std::isfinite(m->convergence_time[i])) latest = std::max(latest, m->convergence_time[i]);
+    }
+  }
+  std::string normalised = LinePlot("errors_normalised.png", "e_i / max|e_i|: joints arriving together",
+                                    "e_i / max|e_i|", false, n, "error_normalised_baseline.dat",
+                                    "error_normalised_tuned.dat");
+  if (latest > 0.0) {
+    normalised.insert(normalised.find("plot "), "set xrange [0:" + FormatNumber(1.5 * latest) + "]\n");
+  }
+  plots.push_back({"errors_normalised.png", normalised});
   plots.push_back({"torques.png", LinePlot("torques.png", "commanded torque", "tau_i [N m]", false, n,
                                            "torque_baseline.dat", "torque_tuned.dat")});
 
