@@ -14,3 +14,14 @@ function(tstune_test name)
 endfunction()
 
 tstune_test(sig_power_test)
+tstune_test(arm_model_test)
+tstune_test(controller_test)
+tstune_test(observer_test)
+tstune_test(simulator_test)
+tstune_test(metrics_test)
+tstune_test(cli_test)
+
+# The arm model is checked against an independent rigid-body library.
+find_package(orocos_kdl REQUIRED)
+target_include_directories(arm_model_test PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(arm_model_test PRIVATE ${orocos_kdl_LIBRARIES})
