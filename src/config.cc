@@ -170,7 +170,8 @@ Gains ParseGains(JsonReader r, const Gains& defaults) {
   for (const char* name : GainNames()) {
     std::string rule;
     const double v = *GainByName(&g, name);
-    Require(GainSatisfiesRule(name, v, &rule), r.Field(name), v, "satisfy " + rule);
+    const bool admissible = GainSatisfiesRule(name, v, &rule);  // fills rule: call before Require
+    Require(admissible, r.Field(name), v, "satisfy " + rule);
   }
   return g;
 }

@@ -124,10 +124,13 @@ Metrics Evaluate(const Trajectory& tr, const MetricOptions& options) {
   m.post_fault_max_error = options.fault_times.empty() ? kNaN : 0.0;
   for (double onset : options.fault_times) {
     PostFaultError p{onset, Eigen::VectorXd::Zero(n)};
+    if (tr.status != SimulationStatus::kCompleted && !(tr.failure_time > onset)) {
+      p.max_error.setConstant(kNaN);  // the run ended before this fault: nothing to measure
+    }
     for (long k = 0; k < size; ++k) {
       if (tr.time[k] >= onset) p.max_error = p.max_error.cwiseMax(tr.e.col(k).cwiseAbs());
     }
-    m.post_fault_max_error = std::max(m.post_fault_max_error, p.max_error.maxCoeff());
+    m.post_fault_max_error = p.max_error.hasNaN() ? kNaN : std::max(m.post_fault_max_error, p.max_error.maxCoeff());
     m.post_fault.push_back(p);
   }
   return m;

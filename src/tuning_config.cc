@@ -42,8 +42,11 @@ std::vector<TunedParameter> ParseParameters(JsonReader* parent) {
       p.scale = scale == "log" ? ParameterScale::kLog : ParameterScale::kLinear;
       pr.Finish();
       std::string rule;
-      Require(GainSatisfiesRule(d.name, p.lower, &rule), pr.Field("min"), p.lower, "satisfy " + rule);
-      Require(GainSatisfiesRule(d.name, p.upper, &rule), pr.Field("max"), p.upper, "satisfy " + rule);
+      // GainSatisfiesRule fills rule: evaluate it before the message is built.
+      const bool lower_ok = GainSatisfiesRule(d.name, p.lower, &rule);
+      Require(lower_ok, pr.Field("min"), p.lower, "satisfy " + rule);
+      const bool upper_ok = GainSatisfiesRule(d.name, p.upper, &rule);
+      Require(upper_ok, pr.Field("max"), p.upper, "satisfy " + rule);
       Require(p.upper > p.lower, pr.Field("max"), p.upper, "be > min " + Brief(p.lower));
       Require(p.scale == ParameterScale::kLinear || p.lower > 0.0, pr.Field("scale"), scale,
               "be linear when min <= 0");

@@ -15,82 +15,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_fixture.h"
+
 namespace tstune {
 namespace {
 
-namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
 const std::string kPaper = TSTUNE_SOURCE_DIR "/configs/paper.json";
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-void WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-}
-
-std::string Quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-  int ErrLines() const {
-    int lines = 0;
-    for (char c : err) lines += c == '\n';
-    return lines;
-  }
-};
-
-// Each test runs the binary in its own fresh temporary directory.
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "tstune_cli_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-
-  Result Run(const std::string& arguments) {
-    const std::string command = "cd " + Quote(dir_.string()) + " && " + Quote(TSTUNE_BINARY) + " " +
-                                arguments + " >" + Quote((dir_ / "stdout.txt").string()) + " 2>" +
-                                Quote((dir_ / "stderr.txt").string());
-    const int status = std::system(command.c_str());
-    Result r;
-    if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    r.out = ReadFile(dir_ / "stdout.txt");
-    r.err = ReadFile(dir_ / "stderr.txt");
-    return r;
-  }
-
-  // A bad invocation: exit 2, one line on stderr with every expected piece, no output dir.
-  void ExpectBadInput(const std::string& arguments, std::initializer_list<std::string> pieces) {
-    const fs::path out = dir_ / "out";
-    const Result r = Run(arguments + " --out " + Quote(out.string()));
-    EXPECT_EQ(r.exit_code, 2) << arguments << "\nstderr: " << r.err;
-    EXPECT_EQ(r.ErrLines(), 1) << arguments << "\nstderr: " << r.err;
-    for (const std::string& piece : pieces) EXPECT_THAT(r.err, HasSubstr(piece)) << arguments;
-    EXPECT_FALSE(fs::exists(out)) << arguments << ": output written despite the error";
-  }
-
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
-};
 
 TEST_F(CliTest, SimulateWritesMetricsAndTrajectory) {
   const fs::path out = dir_ / "run";
@@ -165,11 +98,9 @@ TEST_F(CliTest, OutOfRangeGain) {
                  {"controller.gains.p1", "must satisfy"});
 }
 
-// Disabled: src/config.cc ParseGains builds the rule text in the same call that computes
-// it, Require(GainSatisfiesRule(name, v, &rule), ..., "satisfy " + rule): the order in which
-// arguments are evaluated is unspecified, GCC builds "satisfy " + rule first, and the
-// message ends in "must satisfy " with the rule missing. Enable once fixed.
-TEST_F(CliTest, DISABLED_OutOfRangeGainNamesTheRule) {
+// The message carries the rule itself (a regression: the rule text was once built before
+// the call that fills it, and came out empty).
+TEST_F(CliTest, OutOfRangeGainNamesTheRule) {
   ExpectBadInput("simulate " + Quote(kPaper) + " --set controller.gains.p1=1.2",
                  {"controller.gains.p1", "0.5 < p1 < 1"});
   WriteFile(dir_ / "bad-gains.json", R"({"gains": {"g1": 4.5}})");

@@ -1,0 +1,58 @@
+// Regression gate for the committed tuned gains: every configs/tuned/<name>.json is checked
+// on its own config (configs/<config_name>.json), scenario by scenario: the runs complete,
+// the synchronization spread stays below the threshold, and the summed IAE is below the
+// paper gains' on the same scenario.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tstune/config.h"
+#include "tstune/cost.h"
+#include "tstune/simulator.h"
+
+namespace tstune {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kDefaultMaxSpread = 0.02;  // [s], when the config's "check" has none
+
+std::vector<fs::path> TunedGainFiles() {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(TSTUNE_SOURCE_DIR "/configs/tuned")) {
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(TunedGains, AtLeastOneSetIsCommitted) { EXPECT_FALSE(TunedGainFiles().empty()); }
+
+TEST(TunedGains, BeatThePaperGainsOnTheirConfigs) {
+  for (const fs::path& file : TunedGainFiles()) {
+    SCOPED_TRACE(file.string());
+    const nlohmann::json gains = LoadJsonFile(file.string());
+    const std::string config_path =
+        TSTUNE_SOURCE_DIR "/configs/" + gains.at("config_name").get<std::string>() + ".json";
+    const Config paper = LoadConfig(config_path, "", {}, nullptr);
+    const Config tuned = LoadConfig(config_path, file.string(), {}, nullptr);
+    const double max_spread =
+        paper.check.is_object() ? paper.check.value("max_spread", kDefaultMaxSpread) : kDefaultMaxSpread;
+    ASSERT_EQ(paper.scenarios.size(), tuned.scenarios.size());
+    for (size_t s = 0; s < tuned.scenarios.size(); ++s) {
+      SCOPED_TRACE(tuned.scenarios[s].name);
+      const MetricOptions options = tuned.metrics.ForScenario(tuned.scenarios[s]);
+      const Metrics before = Evaluate(Simulate(paper.arm, paper.controller, paper.scenarios[s]), options);
+      const Metrics after = Evaluate(Simulate(tuned.arm, tuned.controller, tuned.scenarios[s]), options);
+      ASSERT_EQ(after.status, SimulationStatus::kCompleted);
+      EXPECT_LT(after.sync_spread, max_spread);
+      EXPECT_LT(after.TotalIae(), before.TotalIae());
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tstune
