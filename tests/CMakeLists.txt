@@ -25,3 +25,6 @@ tstune_test(cli_test)
 find_package(orocos_kdl REQUIRED)
 target_include_directories(arm_model_test PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(arm_model_test PRIVATE ${orocos_kdl_LIBRARIES})
+
+# The tuner: synthetic optimum, admissible evaluations, reproducibility, resume, bad configs.
+tstune_test(tuner_test)
