@@ -729,7 +729,6 @@ TEST(TuneCommand, BadTuningConfigsNameTheField) {
   ExpectBadTune({"--set", "tuning.global.algorithm=FOO"}, {"tuning.global.algorithm", "FOO"});
   ExpectBadTune({"--set", "tuning.global.algorithm=GD_STOGO"}, {"tuning.global.algorithm"});
   ExpectBadTune({"--set", "tuning.weights.iae=-1"}, {"tuning.weights.iae", ">= 0"});
-  ExpectBadTune({"--set", "tuning.parameters.p1.min=0.4"}, {"tuning.parameters.p1.min = 0.4"});
   ExpectBadTune({"--set", "tuning.parameters.zeta1.max=-1"}, {"tuning.parameters.zeta1.max"});
   ExpectBadTune({"--set", "tuning.global.evaluations=0"}, {"tuning.global.evaluations"});
   ExpectBadTune({"--set", "tuning.bogus=1"}, {"tuning.bogus", "unknown key"});
@@ -737,11 +736,10 @@ TEST(TuneCommand, BadTuningConfigsNameTheField) {
   ExpectBadTune({"--set", "tuning.local.fd_step=0.5"}, {"tuning.local.fd_step"});
 }
 
-// BUG (src/tuning_config.cc:45-46, also src/config.cc:173): in
-// Require(GainSatisfiesRule(name, v, &rule), field, v, "satisfy " + rule) the order in
-// which arguments are evaluated is unspecified; GCC builds "satisfy " + rule before
-// GainSatisfiesRule fills rule, so the message ends in "must satisfy " with no rule.
-TEST(TuneCommand, DISABLED_BadParameterBoundNamesTheRule) {
+// Regression (fixed in 72d71e6): in Require(GainSatisfiesRule(name, v, &rule), field, v,
+// "satisfy " + rule) GCC built "satisfy " + rule before GainSatisfiesRule filled rule, so
+// the message ended in "must satisfy " with no rule.
+TEST(TuneCommand, BadParameterBoundNamesTheRule) {
   ExpectBadTune({"--set", "tuning.parameters.p1.min=0.4"}, {"tuning.parameters.p1.min", "0.5 < p1 < 1"});
   ExpectBadTune({"--set", "tuning.parameters.g2.max=0.9"}, {"tuning.parameters.g2.max", "g2 > 1"});
 }
