@@ -5,7 +5,7 @@
 // islands and the finite-difference Jacobian ask for them); the 16-scenario cost is
 // measured on one point, parallel across its scenarios. Wall clock (UseRealTime).
 //   build-tuner/tests/bench/cost_bench
-//   build-tuner/tests/bench/cost_bench --benchmark_min_time=5s   (steadier numbers)
+//   build-tuner/tests/bench/cost_bench --benchmark_min_time=5   (steadier numbers)
 // "evaluations_per_second" counts cost evaluations (points), not simulations.
 #include <benchmark/benchmark.h>
 
