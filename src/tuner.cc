@@ -195,6 +195,8 @@ void RunIsland(const TuningSettings& settings, const TuningProblem& cost, const 
   bool takes_constraints = false;
   if (settings.algorithm != "auto") LookUpAlgorithm(settings.algorithm, &algorithm, &takes_constraints);
   const int constraints = cost.num_constraints();
+  const long per_island = settings.evaluations / settings.islands +
+                          (s->index < settings.evaluations % settings.islands ? 1 : 0);
   const bool wrap = constraints > 0 && !takes_constraints;
   nlopt_opt inner = nullptr;
   if (wrap) {
@@ -202,6 +204,9 @@ void RunIsland(const TuningSettings& settings, const TuningProblem& cost, const 
     s->opt = nlopt_create(NLOPT_AUGLAG, d);
     inner = nlopt_create(static_cast<nlopt_algorithm>(algorithm), d);
     nlopt_set_ftol_rel(inner, 1e-6);
+    // AUGLAG hands its inner optimizer what is left after x0, and NLopt reads a limit of 0
+    // as none: bound the inner one itself.
+    nlopt_set_maxeval(inner, static_cast<int>(per_island));
   } else {
     s->opt = nlopt_create(static_cast<nlopt_algorithm>(algorithm), d);
   }
@@ -215,8 +220,6 @@ void RunIsland(const TuningSettings& settings, const TuningProblem& cost, const 
     nlopt_set_local_optimizer(s->opt, inner);
     nlopt_destroy(inner);  // set_local_optimizer copied it
   }
-  const long per_island = settings.evaluations / settings.islands +
-                          (s->index < settings.evaluations % settings.islands ? 1 : 0);
   nlopt_set_maxeval(s->opt, static_cast<int>(per_island));
   if (settings.time_limit > 0.0) nlopt_set_maxtime(s->opt, settings.time_limit);
   nlopt_set_min_objective(s->opt, Objective, s);
@@ -234,13 +237,22 @@ void RunIsland(const TuningSettings& settings, const TuningProblem& cost, const 
   }
   nlopt_srand(settings.seed * 7919ULL + static_cast<std::uint64_t>(s->index));  // thread-local in NLopt
   double f = 0.0;
-  s->result = nlopt_optimize(s->opt, x.data(), &f);
+  if (per_island <= 1) {
+    // One evaluation: the start itself (AUGLAG would have nothing left to limit its inner search).
+    Objective(static_cast<unsigned>(d), x.data(), nullptr, s);
+    s->result = NLOPT_MAXEVAL_REACHED;
+  } else {
+    s->result = nlopt_optimize(s->opt, x.data(), &f);
+  }
   nlopt_destroy(s->opt);
   s->opt = nullptr;
 }
 
 // ----------------------------------------------------------------------------------------
 // Local stage: Ceres on residuals with 0.5 |r|^2 = cost, central differences in parallel.
+
+// Constraints are g = value / limit - 1 <= 0: a margin of 2e-3 is 0.2 % of the limit.
+constexpr double kConstraintMargin = 2e-3;
 
 class LocalResiduals : public ceres::CostFunction {
  public:
@@ -299,9 +311,11 @@ class LocalResiduals : public ceres::CostFunction {
  private:
   void Fill(const CostEvaluation& e, double* r) const {
     cost_.Residuals(e, r);
-    // Hard constraints become steep penalties here (Ceres has only bounds).
+    // Hard constraints become steep penalties here (Ceres has only bounds). The penalty
+    // starts kConstraintMargin inside the limit: the minimiser of cost + P (g + margin)^2
+    // then lies on the feasible side whenever |d cost / d g| < 2 P margin.
     for (int c = 0; c < constraints_; ++c) {
-      r[cost_.num_residuals() + c] = penalty_ * std::max(0.0, e.constraints[c]);
+      r[cost_.num_residuals() + c] = penalty_ * std::max(0.0, e.constraints[c] + kConstraintMargin);
     }
   }
   void Track(const Eigen::VectorXd& z, const CostEvaluation& e) const {
@@ -414,6 +428,10 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
   // (2d + 1 simulations) per trial; the box projection alone is enough here.
   solver.max_num_line_search_step_size_iterations = 0;
   solver.num_threads = 1;  // parallelism is inside the residual's finite differences
+  // The iteration budget is the limit: along an active constraint's steep penalty the
+  // steps are small, and Ceres's default tolerances would stop them early.
+  solver.function_tolerance = 1e-12;
+  solver.parameter_tolerance = 1e-12;
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
   InterruptCallback interrupt(options.interrupt);

@@ -26,5 +26,10 @@ find_package(orocos_kdl REQUIRED)
 target_include_directories(arm_model_test PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(arm_model_test PRIVATE ${orocos_kdl_LIBRARIES})
 
+# check, compare and report, end to end (xmllint checks the JUnit file is well-formed).
+tstune_test(gate_test)
+
 # The tuner: synthetic optimum, admissible evaluations, reproducibility, resume, bad configs.
 tstune_test(tuner_test)
+# The committed tuned gains must keep beating the paper's (configs/tuned/).
+tstune_test(tuned_gains_test)

@@ -205,12 +205,12 @@ TEST(Tuner, FindsTheConstrainedOptimumOfASyntheticProblem) {
   ExpectEveryPointInsideTheBox(problem);
 }
 
-// BUG (src/tuner.cc, LocalResiduals::Fill, line ~304, and the IsBetter selection): the
-// local stage turns constraints into the quadratic penalty sqrt(2 P) max(0, g), whose
-// minimiser is always slightly infeasible (here g ~ +1e-3 at (1.5005, 1.5005, 0.8)).
-// IsBetter ranks every infeasible point below every feasible one, so whatever Ceres finds
-// near an active constraint is discarded and the result stays the global stage's best
-// feasible point (here about 0.04 from the optimum, cost 2.008 vs 2.000).
+// KNOWN LIMITATION (src/tuner.cc, LocalResiduals::Fill): the local stage turns constraints
+// into the penalty sqrt(2 P) max(0, g + margin). The margin now keeps its minimiser
+// feasible (the result improves, 2.00818 -> 2.0035 here, with g = -1.8e-4), but along an
+// active constraint the steep penalty makes Levenberg-Marquardt crawl: 15 iterations get
+// 0.04 of the way from the optimum, not 1e-2. An augmented-Lagrangian outer loop
+// (multiplier updates) would fix the conditioning.
 TEST(Tuner, DISABLED_LocalStageRefinesOntoAnActiveConstraint) {
   const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
   TunerSummary summary;
@@ -262,7 +262,7 @@ TEST(Tuner, GlobalBudgetIsRespected) {
 // that is 0, which NLopt reads as "no limit": CRS2 then runs until its ftol_rel (1e-6),
 // here ~750-1400 evaluations; on the real cost `tstune tune configs/paper-sampled.json
 // --budget 2` ran thousands of simulations.
-TEST(Tuner, DISABLED_TinyBudgetWithConstraintsIsRespected) {
+TEST(Tuner, TinyBudgetWithConstraintsIsRespected) {
   for (const long budget : {2L, 3L}) {
     const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
     TunerOptions options = SyntheticOptions();
