@@ -121,7 +121,8 @@ std::string WriteReport(const std::string& run_dir) {
 
   // Per-joint IAE bars (Figure 5).
   std::ostringstream bars;
-  for (int i = 0; i < n; ++i) bars << "'joint " << i + 1 << "' " << mb.iae[i] << ' ' << ma.iae[i] << '\n';
+  // gnuplot data files quote strings with double quotes.
+  for (int i = 0; i < n; ++i) bars << "\"joint " << i + 1 << "\" " << mb.iae[i] << ' ' << ma.iae[i] << '\n';
   data("iae.dat", bars.str());
   plots.push_back({"iae_bars.png",
                    "set terminal pngcairo size 700,450 font ',10'\nset output 'iae_bars.png.tmp'\n"
@@ -156,10 +157,12 @@ std::string WriteReport(const std::string& run_dir) {
      << "set title 'best cost against evaluations'\nset xlabel 'evaluation'\nset ylabel 'best cost'\n"
      << "set logscale y\nset grid\nplot ";
   bool first = true;
+  size_t offset = 0;  // the local stage continues where the global one ended
   for (const std::string stage : {"global", "local"}) {
     if (!costs.count(stage)) continue;
     std::ostringstream d;
-    for (size_t k = 0; k < costs[stage].size(); ++k) d << k + 1 << ' ' << costs[stage][k] << '\n';
+    for (size_t k = 0; k < costs[stage].size(); ++k) d << offset + k + 1 << ' ' << costs[stage][k] << '\n';
+    offset += costs[stage].size();
     data("cost_" + stage + ".dat", d.str());
     gp << (first ? "" : ", ") << "'cost_" << stage << ".dat' using 1:2 with steps lw 2 title '" << stage << " stage'";
     first = false;
