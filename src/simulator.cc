@@ -71,6 +71,19 @@ bool SimulationT<N>::ClampTorque(Vec* tau) const {
 }
 
 template <int N>
+void SimulationT<N>::EvaluateLaw(double t, const Vec& q, const Vec& qd) {
+  if (t != reference_time_) {  // RK4 asks for each time twice in a row
+    scenario_.reference.Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
+    reference_time_ = t;
+  }
+  e_ = q - q_ref_;
+  ed_ = qd - qd_ref_;
+  nominal_->ComputeDynamics(q, qd, &nominal_terms_);
+  nominal_factor_.Compute(nominal_terms_.mass);
+  controller_.Compute(e_, ed_, qdd_ref_, sw_, sw_rate_, v_, s_);
+}
+
+template <int N>
 bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool record) {
   const int n = n_;
   q_ = x.segment(0, n);
@@ -78,15 +91,7 @@ bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool recor
   xa_stage_ = x.segment(2 * n, n);
   xe_hat_stage_ = x.segment(3 * n, n);
 
-  if (t != reference_time_) {
-    scenario_.reference.Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
-    reference_time_ = t;
-  }
-  e_ = q_ - q_ref_;
-  ed_ = qd_ - qd_ref_;
-  nominal_->ComputeDynamics(q_, qd_, &nominal_terms_);
-  nominal_factor_.Compute(nominal_terms_.mass);
-  controller_.Compute(e_, ed_, qdd_ref_, sw_, sw_rate_, v_, s_);
+  EvaluateLaw(t, q_, qd_);
   xe_ = qd_ - xa_stage_;
   x_tilde_ = xe_hat_stage_ - xe_;
 
@@ -154,13 +159,7 @@ void SimulationT<N>::ControllerSample(double t) {
     for (int i = 0; i < n; ++i) qd_meas_[i] += scenario_.noise.velocity_std * normal_(noise_rng_);
   }
 
-  scenario_.reference.Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
-  reference_time_ = t;
-  e_ = q_meas_ - q_ref_;
-  ed_ = qd_meas_ - qd_ref_;
-  nominal_->ComputeDynamics(q_meas_, qd_meas_, &nominal_terms_);
-  nominal_factor_.Compute(nominal_terms_.mass);
-  controller_.Compute(e_, ed_, qdd_ref_, sw_, sw_rate_, v_, s_);
+  EvaluateLaw(t, q_meas_, qd_meas_);
 
   // One-sample-old acceleration estimate: the only xe' a sampled controller has.
   xe_ = qd_meas_ - xa_;
