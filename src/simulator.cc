@@ -38,7 +38,7 @@ SimulationT<N>::SimulationT(std::shared_ptr<const ArmModel> nominal,
   for (State* v : {&x_, &x_stage_, &k1_, &k2_, &k3_, &k4_}) v->setZero(state_size);
   for (Vec* v : {&xa_, &xe_hat_, &xe_previous_, &torque_limit_, &q_, &qd_, &xa_stage_,
                  &xe_hat_stage_, &q_ref_, &qd_ref_, &qdd_ref_, &e_, &ed_, &sw_, &sw_rate_, &v_,
-                 &s_, &tau_, &qdd_, &xe_, &x_tilde_, &xa_rate_, &xe_rate_, &xe_hat_rate_, &d_hat_,
+                 &s_, &tau_, &qdd_, &xe_, &x_tilde_, &xa_rate_, &xe_rate_, &xe_hat_rate_, &x_tilde_rate_, &d_hat_,
                  &d_, &q_meas_, &qd_meas_}) {
     v->setZero(n);
   }
@@ -54,7 +54,7 @@ SimulationT<N>::SimulationT(std::shared_ptr<const ArmModel> nominal,
   xe_hat_ = scenario_.initial_observer_error;
   if (ideal) {
     x_.segment(2 * n, n) = xa_;
-    x_.segment(3 * n, n) = xe_hat_;
+    x_.segment(3 * n, n) = scenario_.initial_observer_error;  // x~, since xe(0) = 0
   }
   trajectory_.end_time = scenario_.duration;
 }
@@ -89,11 +89,12 @@ bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool recor
   q_ = x.segment(0, n);
   qd_ = x.segment(n, n);
   xa_stage_ = x.segment(2 * n, n);
-  xe_hat_stage_ = x.segment(3 * n, n);
+  // The state carries x~ = xe_hat - xe itself: its dynamics are closed (equations.md), and
+  // an x~ that starts at 0 stays exactly 0 instead of drifting by rounding.
+  x_tilde_ = x.segment(3 * n, n);
 
   EvaluateLaw(t, q_, qd_);
   xe_ = qd_ - xa_stage_;
-  x_tilde_ = xe_hat_stage_ - xe_;
 
   if (controller_.settings().observer) {
     // With d_hat in the loop tau depends on itself; solved exactly, the closed loop gives
@@ -118,15 +119,16 @@ bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool recor
   }
 
   observer_.AuxiliaryRate(nominal_terms_, nominal_factor_, tau_, xe_, xa_rate_);
-  xe_rate_ = qdd_ - xa_rate_;
-  observer_.EstimateRate(xe_rate_, x_tilde_, xe_hat_rate_);
+  observer_.ErrorRate(x_tilde_, x_tilde_rate_);
 
   rate->segment(0, n) = qd_;
   rate->segment(n, n) = qdd_;
   rate->segment(2 * n, n) = xa_rate_;
-  rate->segment(3 * n, n) = xe_hat_rate_;
+  rate->segment(3 * n, n) = x_tilde_rate_;
 
   if (record) {
+    xe_rate_ = qdd_ - xa_rate_;
+    xe_hat_stage_ = xe_ + x_tilde_;
     observer_.Estimate(nominal_terms_.mass, xe_rate_, xe_hat_stage_, d_hat_);
     // Everything the nominal model does not explain: d = M q'' + C q' + G - tau.
     d_.noalias() = nominal_terms_.mass.lazyProduct(qdd_);

@@ -29,13 +29,21 @@ class DisturbanceObserver {
     mass_factor.SolveInPlace(xa_rate);
   }
 
-  // xe_hat_rate (n) [rad/s^2] from xe' (n) and the estimation error x~ (n) [rad/s].
+  // The estimation error's own dynamics, x~' = -gamma2 gamma3 x~ - gamma4 sig^beta(x~)
+  // (n) [rad/s^2], given x~ (n) [rad/s].
   template <class Vec>
-  void EstimateRate(const Vec& xe_rate, const Vec& x_tilde, Vec& xe_hat_rate) const {
+  void ErrorRate(const Vec& x_tilde, Vec& x_tilde_rate) const {
     const double r = x_tilde.norm();
     double coefficient = gains_.gamma2 * gains_.gamma3;
     if (r > 0.0) coefficient += gains_.gamma4 * std::exp((gains_.beta - 1.0) * std::log(r));
-    xe_hat_rate = xe_rate - coefficient * x_tilde;
+    x_tilde_rate = -coefficient * x_tilde;
+  }
+
+  // xe_hat_rate (n) [rad/s^2] = xe' + x~' from xe' (n) and the estimation error x~ (n) [rad/s].
+  template <class Vec>
+  void EstimateRate(const Vec& xe_rate, const Vec& x_tilde, Vec& xe_hat_rate) const {
+    ErrorRate(x_tilde, xe_hat_rate);
+    xe_hat_rate += xe_rate;
   }
 
   // d_hat (n) [N m] = M xe' + gamma1 xe_hat.
