@@ -69,7 +69,7 @@ int RunCompare(const CompareArgs& args) {
   text << buffer;
   md << "| metric (" << what << ") |";
   for (const std::string& g : args.gains) {
-    std::snprintf(buffer, sizeof buffer, " %24s", g.size() > 24 ? g.substr(g.size() - 24).c_str() : g.c_str());
+    std::snprintf(buffer, sizeof buffer, " %30s", g.size() > 30 ? ("..." + g.substr(g.size() - 27)).c_str() : g.c_str());
     text << buffer;
     md << " " << g << " |";
   }
@@ -83,7 +83,7 @@ int RunCompare(const CompareArgs& args) {
     md << "| " << MarkdownCell(rows[r].label) << " |";
     for (size_t g = 0; g < sets; ++g) {
       const std::string cell = FormatNumber(table[r][g]) + (g ? Relative(table[r][g], table[r][0]) : "");
-      std::snprintf(buffer, sizeof buffer, " %24s", cell.c_str());
+      std::snprintf(buffer, sizeof buffer, " %30s", cell.c_str());
       text << buffer;
       md << " " << cell << " |";
     }
