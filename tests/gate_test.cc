@@ -58,6 +58,19 @@ TEST_F(CliTest, CheckPassesThePaperLawAndWritesOneCasePerScenarioAndThreshold) {
   EXPECT_THAT(xml, HasSubstr("name=\"iae_total &lt;= 1\""));
 }
 
+TEST_F(CliTest, CheckPassesTheCommittedTunedGainsOnTheirConfigs) {
+  for (const std::string name : {"paper-sampled", "robust"}) {
+    const Result r = Run("check " + Quote(TSTUNE_SOURCE_DIR "/configs/" + name + ".json") + " --gains " +
+                         Quote(TSTUNE_SOURCE_DIR "/configs/tuned/" + name + ".json") +
+                         " --max-spread 0.02 --junit " + name + ".xml");
+    EXPECT_EQ(r.exit_code, 0) << name << "\n" << r.out << r.err;
+    EXPECT_THAT(r.out, HasSubstr(" 0 failed")) << name;
+    EXPECT_TRUE(WellFormedXml(Path(name + ".xml"))) << name;
+  }
+  // The same gate fails the paper's own gains on the robust set (a joint never settles).
+  EXPECT_EQ(Run("check " + Quote(TSTUNE_SOURCE_DIR "/configs/robust.json") + " --max-spread 0.02").exit_code, 1);
+}
+
 TEST_F(CliTest, CheckThresholdFromConfigFailsAndFlagOverridesIt) {
   WriteFile(dir_ / "strict.json", R"({"check": {"max_iae": 0.1}})");
   EXPECT_EQ(Run("check strict.json").exit_code, 1);

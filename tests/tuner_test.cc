@@ -754,24 +754,33 @@ TEST(TuneCommand, ResumeOfAMissingDirectory) {
   EXPECT_FALSE(fs::exists(fs::path(missing) / "gains.json"));
 }
 
-TEST(TuneCommand, RefusesToOverwriteARun) {
+TEST(TuneCommand, ReplaysARunOfTheSameConfigAndRefusesAnother) {
   TempDir dir;
   const std::string out = dir / "run";
-  // Budget 4, not 2: see DISABLED_TinyBudgetWithConstraintsIsRespected.
-  const std::vector<std::string> quick = {"tune", kSampled, "--budget", "4", "--set", "scenario.duration=0.5",
-                                          "--set", "tuning.local.enabled=false", "--threads", "1",
-                                          "--out", out, "--no-report"};
+  // Budget 4, not 2: see TinyBudgetWithConstraintsIsRespected.
+  std::vector<std::string> quick = {"tune", kSampled, "--budget", "4", "--set", "scenario.duration=0.5",
+                                    "--set", "tuning.local.enabled=false", "--threads", "1",
+                                    "--out", out, "--no-report"};
   const Result first = RunTstune(quick, dir);
   ASSERT_EQ(first.exit_code, 0) << Describe(first);
   const std::string gains = ReadFile(fs::path(out) / "gains.json");
   const std::string history = ReadFile(fs::path(out) / "history.jsonl");
   ASSERT_FALSE(gains.empty());
 
-  const Result second = RunTstune(quick, dir);
-  EXPECT_EQ(second.exit_code, 2) << Describe(second);
-  EXPECT_EQ(std::count(second.err.begin(), second.err.end(), '\n'), 1) << Describe(second);
-  EXPECT_THAT(second.err, HasSubstr("--resume " + out));
-  // The first run's files are untouched.
+  // The same config again: replayed from the history, nothing simulated anew.
+  const Result again = RunTstune(quick, dir);
+  ASSERT_EQ(again.exit_code, 0) << Describe(again);
+  EXPECT_THAT(again.out, HasSubstr("replaying"));
+  EXPECT_EQ(ReadFile(fs::path(out) / "history.jsonl"), history);
+  EXPECT_EQ(TunedGains(out), nlohmann::json::parse(gains)["gains"]);
+
+  // Another config (another seed) into the same directory: refused, files untouched.
+  quick.push_back("--seed");
+  quick.push_back("9");
+  const Result other = RunTstune(quick, dir);
+  EXPECT_EQ(other.exit_code, 2) << Describe(other);
+  EXPECT_EQ(std::count(other.err.begin(), other.err.end(), '\n'), 1) << Describe(other);
+  EXPECT_THAT(other.err, HasSubstr("--resume " + out));
   EXPECT_EQ(ReadFile(fs::path(out) / "gains.json"), gains);
   EXPECT_EQ(ReadFile(fs::path(out) / "history.jsonl"), history);
 }

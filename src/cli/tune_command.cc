@@ -79,18 +79,31 @@ int RunTune(const TuneArgs& args) {
   const TuningSettings settings = ParseTuningSettings(config.tuning);
   nlohmann::json resolved = ConfigToJson(config);
   resolved["tuning"] = TuningSettingsToJson(settings);
+  // A directory that already holds a run of this very config (a committed run, say) is
+  // replayed from its history: the same result, without simulating what is on record.
+  bool replay = resume;
   if (!resume) {
     dir = args.out.empty() ? "tuning_runs/" + config.name : args.out;
     if (std::filesystem::exists(dir + "/history.jsonl")) {
-      throw ConfigError("--out " + dir + ": already holds a tuning run; continue it with --resume " +
-                        dir + " or choose another --out");
+      nlohmann::json previous;
+      try {
+        previous = LoadJsonFile(dir + "/config.json");
+      } catch (const ConfigError&) {
+      }
+      if (previous != resolved) {
+        throw ConfigError("--out " + dir + ": already holds a tuning run of another config; continue it with --resume " +
+                          dir + " or choose another --out");
+      }
+      replay = true;
+      std::printf("%s holds a run of this same config and seed: replaying it (choose another --out for a fresh run)\n",
+                  dir.c_str());
     }
   }
   const int threads = args.threads > 0 ? args.threads
                                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 
   CreateDirectories(dir);
-  if (!resume) WriteFileAtomically(dir + "/config.json", resolved.dump(2) + "\n");
+  if (!replay) WriteFileAtomically(dir + "/config.json", resolved.dump(2) + "\n");
 
   std::printf("tstune tune: %s, %zu scenario(s), %d gains, seed %llu, %d thread(s), output %s\n",
               config.name.c_str(), config.scenarios.size(), static_cast<int>(settings.parameters.size()),
@@ -99,8 +112,8 @@ int RunTune(const TuneArgs& args) {
   const ParameterSpace space(settings.parameters, config.controller.gains);
   const TuningCost cost(config.arm, config.controller, config.scenarios, config.metrics, settings.cost,
                         settings.constraints, space, threads);
-  EvaluationLog log(dir + "/history.jsonl", resume);
-  if (resume) std::printf("resuming: %zu evaluations on record\n", log.recorded());
+  EvaluationLog log(dir + "/history.jsonl", replay);
+  if (replay) std::printf("resuming: %zu evaluations on record\n", log.recorded());
 
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
