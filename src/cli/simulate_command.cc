@@ -38,6 +38,10 @@ int RunSimulate(const SimulateArgs& args) {
             << ControlLawToString(config.controller.law) << " law, observer "
             << (config.controller.observer ? "on" : "off") << "), " << config.scenario.duration
             << " s at dt = " << config.scenario.dt << " s in " << FormatNumber(wall, 3) << " s\n\n";
+  if (config.scenarios.size() > 1) {
+    std::cout << "  (the config's scenario_set has " << config.scenarios.size()
+              << " scenarios: simulate runs the base scenario; check and compare run them all)\n\n";
+  }
   std::cout << FormatMetricsTable(metrics, config.controller.gains);
 
   if (!args.out.empty()) {
