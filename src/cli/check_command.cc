@@ -108,13 +108,7 @@ int RunCheck(const CheckArgs& args) {
 
   const auto start = std::chrono::steady_clock::now();
   const int count = static_cast<int>(config.scenarios.size());
-  std::vector<Metrics> metrics(count);
-  const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-#pragma omp parallel for schedule(dynamic) num_threads(threads)
-  for (int s = 0; s < count; ++s) {
-    metrics[s] = Evaluate(Simulate(config.arm, config.controller, config.scenarios[s]),
-                          config.metrics.ForScenario(config.scenarios[s]));
-  }
+  const std::vector<Metrics> metrics = RunScenarios({config}).front();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::vector<Case> cases;

@@ -4,8 +4,11 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <thread>
+#include <utility>
 
 #include "tstune/json_reader.h"
+#include "tstune/simulator.h"
 
 namespace tstune::cli {
 
@@ -19,6 +22,24 @@ int Guarded(const std::function<int()>& body) {
     std::cerr << "tstune: internal error: " << e.what() << "\n";
     return kExitInternal;
   }
+}
+
+std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& configs) {
+  std::vector<std::pair<size_t, size_t>> jobs;  // (config, scenario): one flat parallel loop
+  std::vector<std::vector<Metrics>> out(configs.size());
+  for (size_t c = 0; c < configs.size(); ++c) {
+    out[c].resize(configs[c].scenarios.size());
+    for (size_t s = 0; s < configs[c].scenarios.size(); ++s) jobs.push_back({c, s});
+  }
+  const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+#pragma omp parallel for schedule(dynamic) num_threads(threads)
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    const Config& config = configs[jobs[j].first];
+    const Scenario& scenario = config.scenarios[jobs[j].second];
+    out[jobs[j].first][jobs[j].second] =
+        Evaluate(Simulate(config.arm, config.controller, scenario), config.metrics.ForScenario(scenario));
+  }
+  return out;
 }
 
 nlohmann::json RunMetadata(const nlohmann::json& resolved_config) {

@@ -26,6 +26,10 @@ enum ExitCode : int {
 // kExitInternal, each with one line on stderr.
 int Guarded(const std::function<int()>& body);
 
+// The metrics of every scenario of every config, all runs spread over the machine's cores:
+// result[c][s] is config c on its scenario s.
+std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& configs);
+
 // The metadata every output file carries: tool version and the resolved config.
 nlohmann::json RunMetadata(const nlohmann::json& resolved_config);
 

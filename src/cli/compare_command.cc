@@ -39,22 +39,14 @@ int RunCompare(const CompareArgs& args) {
   std::vector<Config> configs;
   for (const std::string& g : args.gains) configs.push_back(LoadConfig(args.config, g, args.overrides, nullptr));
   const size_t sets = configs.size(), scenarios = configs.front().scenarios.size();
-  const int jobs = static_cast<int>(sets * scenarios);
-  std::vector<Metrics> metrics(jobs);
-  const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-#pragma omp parallel for schedule(dynamic) num_threads(threads)
-  for (int job = 0; job < jobs; ++job) {
-    const Config& c = configs[job / scenarios];
-    const Scenario& s = c.scenarios[job % scenarios];
-    metrics[job] = Evaluate(Simulate(c.arm, c.controller, s), c.metrics.ForScenario(s));
-  }
+  const std::vector<std::vector<Metrics>> metrics = RunScenarios(configs);
   // table[row][set]: the mean over scenarios (a failed run makes its cell inf).
   const auto& rows = Headlines();
   std::vector<std::vector<double>> table(rows.size(), std::vector<double>(sets, 0.0));
   for (size_t r = 0; r < rows.size(); ++r) {
     for (size_t g = 0; g < sets; ++g) {
       for (size_t s = 0; s < scenarios; ++s) {
-        const Metrics& m = metrics[g * scenarios + s];
+        const Metrics& m = metrics[g][s];
         const double v = m.status == SimulationStatus::kCompleted ? rows[r].value(m) : INFINITY;
         table[r][g] += v / scenarios;
       }
