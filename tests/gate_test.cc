@@ -131,6 +131,19 @@ TEST_F(CliTest, ReportRendersPlotsAndTables) {
   }
 }
 
+TEST_F(CliTest, TuneByDefaultLeavesAnotherConfigsRunAlone) {
+  fs::create_directories(dir_ / "tuning_runs" / "paper-sampled");
+  WriteFile(dir_ / "tuning_runs" / "paper-sampled" / "config.json", "{\"name\": \"other\"}\n");
+  WriteFile(dir_ / "tuning_runs" / "paper-sampled" / "history.jsonl", "");
+  const Result r = Run("tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") +
+                       " --budget 4 --set scenario.duration=1 --set tuning.local.enabled=false --threads 2 --no-report");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("this one goes to tuning_runs/paper-sampled-2"));
+  EXPECT_TRUE(fs::exists(dir_ / "tuning_runs" / "paper-sampled-2" / "gains.json"));
+  EXPECT_EQ(ReadFile(dir_ / "tuning_runs" / "paper-sampled" / "config.json"), "{\"name\": \"other\"}\n");
+  EXPECT_FALSE(fs::exists(dir_ / "tuning_runs" / "paper-sampled" / "gains.json"));
+}
+
 TEST_F(CliTest, ReportWithoutGnuplotSaysHowToRender) {
   ASSERT_EQ(Run("tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") +
                 " --budget 4 --set scenario.duration=2 --set tuning.local.enabled=false --threads 2"

@@ -81,22 +81,33 @@ int RunTune(const TuneArgs& args) {
   resolved["tuning"] = TuningSettingsToJson(settings);
   // A directory that already holds a run of this very config (a committed run, say) is
   // replayed from its history: the same result, without simulating what is on record.
+  // Another config's run is never touched: with --out that is an error; by default the
+  // run goes to the first free tuning_runs/<name>-<k>.
   bool replay = resume;
   if (!resume) {
-    dir = args.out.empty() ? "tuning_runs/" + config.name : args.out;
-    if (std::filesystem::exists(dir + "/history.jsonl")) {
-      nlohmann::json previous;
+    auto holds_run = [](const std::string& d) { return std::filesystem::exists(d + "/history.jsonl"); };
+    auto same_config = [&](const std::string& d) {
       try {
-        previous = LoadJsonFile(dir + "/config.json");
+        return LoadJsonFile(d + "/config.json") == resolved;
       } catch (const ConfigError&) {
+        return false;
       }
-      if (previous != resolved) {
+    };
+    const std::string base = "tuning_runs/" + config.name;
+    dir = args.out.empty() ? base : args.out;
+    for (int k = 2; args.out.empty() && holds_run(dir) && !same_config(dir); ++k) {
+      dir = base + "-" + std::to_string(k);
+    }
+    if (holds_run(dir)) {
+      if (!same_config(dir)) {
         throw ConfigError("--out " + dir + ": already holds a tuning run of another config; continue it with --resume " +
                           dir + " or choose another --out");
       }
       replay = true;
       std::printf("%s holds a run of this same config and seed: replaying it (choose another --out for a fresh run)\n",
                   dir.c_str());
+    } else if (dir != (args.out.empty() ? base : args.out)) {
+      std::printf("%s holds a run of another config: this one goes to %s\n", base.c_str(), dir.c_str());
     }
   }
   const int threads = args.threads > 0 ? args.threads
