@@ -1,5 +1,6 @@
 #include "tstune/config.h"
 
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -9,6 +10,15 @@
 
 namespace tstune {
 namespace {
+
+// Names become directory names and plot titles: nothing a shell or gnuplot would read.
+bool IsPlainName(const std::string& name) {
+  if (name.empty() || name.size() > 100 || name == "." || name == "..") return false;
+  for (char c : name) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+  }
+  return true;
+}
 
 nlohmann::json ToJsonArray(const Eigen::VectorXd& v) {
   return nlohmann::json(std::vector<double>(v.data(), v.data() + v.size()));
@@ -57,7 +67,6 @@ Waveform ParseWaveform(JsonReader r, const Waveform& defaults, int dof) {
     r.Get("offset");
     w = defaults;
   }
-  if (r.Has("terms")) w.terms().clear();
   for (JsonReader t : r.ObjectArray("terms")) {
     SinusoidTerm term;
     const long joint = t.Integer("joint", 0);
@@ -185,6 +194,7 @@ nlohmann::json GainsToJson(const Gains& g) {
 Scenario ParseScenario(JsonReader r, const Scenario& d, int dof) {
   Scenario s = d;
   s.name = r.String("name", d.name);
+  Require(IsPlainName(s.name), r.Field("name"), s.name, "be a plain name: letters, digits, '_', '-', '.'");
   s.duration = r.Number("duration", d.duration);
   Require(s.duration > 0.0, r.Field("duration"), s.duration, "be > 0 [s]");
   s.dt = r.Number("dt", d.dt);
@@ -197,8 +207,12 @@ Scenario ParseScenario(JsonReader r, const Scenario& d, int dof) {
   const double steps = std::round(ts / s.dt);
   Require(steps >= 1.0 && std::abs(steps * s.dt - ts) <= 1e-9 * ts, r.Field("dt"), s.dt,
           "divide the sample period " + Brief(ts) + " s (1 / scenario.sample_rate)");
-  Require(s.duration >= ts, r.Field("duration"), s.duration,
-          "be at least one sample period " + Brief(ts) + " s");
+  const double samples = std::round(s.duration / ts);
+  Require(samples >= 1.0 && std::abs(samples * ts - s.duration) <= 1e-9 * s.duration, r.Field("duration"),
+          s.duration, "be a whole number of sample periods " + Brief(ts) + " s");
+  // Memory: the trajectory keeps 9 n-vectors per sample.
+  Require(samples <= 5e6 && s.duration / s.dt <= 2e9, r.Field("duration"), s.duration,
+          "need at most 5e6 samples and 2e9 steps");
 
   JsonReader init = r.Object("initial_state");
   s.initial_q = init.Vector("q", d.initial_q, dof);
@@ -273,8 +287,7 @@ Config ParseConfig(const nlohmann::json& document) {
   JsonReader r(document, "");
   Config c;
   c.name = r.String("name", "paper");
-  Require(!c.name.empty() && c.name.find('/') == std::string::npos, "name", c.name,
-          "be a non-empty name without '/'");
+  Require(IsPlainName(c.name), "name", c.name, "be a plain name: letters, digits, '_', '-', '.'");
   c.arm = ParseArm(r.Object("arm"));
   const int dof = c.arm->dof();
 
@@ -350,11 +363,10 @@ void ApplyOverride(nlohmann::json* document, const std::string& assignment) {
     if (key.empty()) throw ConfigError("--set " + assignment + ": empty name in the path");
     walked += (walked.empty() ? "" : ".") + key;
     if (node->is_array()) {
-      const bool numeric = key.find_first_not_of("0123456789") == std::string::npos;
+      const bool numeric = !key.empty() && key.size() < 10 && key.find_first_not_of("0123456789") == std::string::npos;
       if (!numeric || std::stoul(key) >= node->size()) {
-        throw ConfigError("--set " + walked + ": must index the array of " +
-                          std::to_string(node->size()) + " entries with 0.." +
-                          std::to_string(node->size() - 1));
+        throw ConfigError("--set " + walked + ": must index the array of " + std::to_string(node->size()) +
+                          " entries" + (node->empty() ? "" : " with 0.." + std::to_string(node->size() - 1)));
       }
       node = &(*node)[std::stoul(key)];
     } else {
@@ -372,8 +384,13 @@ void ApplyOverride(nlohmann::json* document, const std::string& assignment) {
 void ApplyGainsFile(nlohmann::json* document, const nlohmann::json& gains_file,
                     const std::string& file_name) {
   if (!gains_file.is_object()) throw ConfigError(file_name + ": must be a JSON object");
+  if (!document->is_object()) throw ConfigError("config: must be a JSON object");
   nlohmann::json& controller = (*document)["controller"];
   if (controller.is_null()) controller = nlohmann::json::object();
+  if (!controller.is_object()) throw ConfigError("controller: must be an object, got " + Brief(controller));
+  if (controller.contains("gains") && !controller["gains"].is_object()) {
+    throw ConfigError("controller.gains: must be an object, got " + Brief(controller["gains"]));
+  }
   if (auto it = gains_file.find("controller"); it != gains_file.end()) {
     ControlLaw law;
     if (!it->is_string() || !StringToControlLaw(it->get<std::string>(), &law)) {

@@ -68,8 +68,10 @@ std::vector<Metrics> TuningCost::MetricsFor(const Gains& gains, int threads) con
 
 namespace {
 
-// value / reference, with a reference that is never 0.
+// value / reference, with a reference that is never 0. A baseline that gave no finite
+// reference (its run failed before the fault, or never converged) normalises by the floor.
 double Ratio(double value, double reference, double floor) {
+  if (!std::isfinite(reference)) reference = floor;
   return value / std::max(reference, floor);
 }
 
@@ -100,7 +102,8 @@ CostEvaluation TuningCost::Combine(const Gains& gains, const std::vector<Metrics
                         : Ratio(m.post_fault_max_error, b.post_fault_max_error, 1e-12);
     double cost = 0.0;
     for (int k = 0; k < kNumCostTerms; ++k) {
-      e.scenario_terms[s][k] = options_.weights[k] * normalised[k];
+      // A term that does not count must not carry a NaN in: 0 * NaN is NaN.
+      e.scenario_terms[s][k] = options_.weights[k] == 0.0 ? 0.0 : options_.weights[k] * normalised[k];
       cost += e.scenario_terms[s][k];
     }
     const bool failed = m.status != SimulationStatus::kCompleted || !std::isfinite(cost);

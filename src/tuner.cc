@@ -55,6 +55,12 @@ class Evaluator {
                             "/" + std::to_string(island) + "/" + std::to_string(key.index) +
                             " was at another point); resume with the run's own config.json");
         }
+        if (static_cast<int>(record->evaluation.constraints.size()) != cost_.num_constraints()) {
+          throw ConfigError("--resume: evaluation " + stage + "/" + std::to_string(island) + "/" +
+                            std::to_string(key.index) + " of the history has " +
+                            std::to_string(record->evaluation.constraints.size()) +
+                            " constraint values; this config has " + std::to_string(cost_.num_constraints()));
+        }
         out[p] = record->evaluation;
         std::lock_guard<std::mutex> lock(mutex_);
         ++summary->replayed;
@@ -167,6 +173,10 @@ double Objective(unsigned n, const double* x, double* /*gradient*/, void* data) 
 double Constraint(unsigned n, const double* x, double* /*gradient*/, void* data) {
   auto* c = static_cast<ConstraintCallback*>(data);
   try {
+    if (c->island->interrupt && c->island->interrupt->load()) {
+      nlopt_force_stop(c->island->opt);
+      return HUGE_VAL;
+    }
     return EvaluateAt(c->island, n, x).constraints[c->index];
   } catch (...) {
     if (!c->island->error) c->island->error = std::current_exception();
@@ -271,8 +281,22 @@ class LocalResiduals : public ceres::CostFunction {
     mutable_parameter_block_sizes()->push_back(cost.dimension());
   }
 
+  // Exceptions must not cross Ceres: keep the first, fail this evaluation, and let the
+  // iteration callback abort; Tune rethrows it after Solve.
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
+    if (error_) return false;
+    try {
+      return EvaluateOrThrow(parameters, residuals, jacobians);
+    } catch (...) {
+      error_ = std::current_exception();
+      return false;
+    }
+  }
+
+  std::exception_ptr error() const { return error_; }
+
+  bool EvaluateOrThrow(double const* const* parameters, double* residuals, double** jacobians) const {
     const int d = cost_.dimension();
     const int m = num_residuals();
     const Eigen::VectorXd z = Eigen::Map<const Eigen::VectorXd>(parameters[0], d).cwiseMax(lo_).cwiseMin(hi_);
@@ -334,20 +358,25 @@ class LocalResiduals : public ceres::CostFunction {
   double penalty_;
   int constraints_;
   mutable long count_ = 0;
+  mutable std::exception_ptr error_;
   mutable bool has_best_ = false;
   mutable Eigen::VectorXd best_z_;
   mutable CostEvaluation best_;
 };
 
-class InterruptCallback : public ceres::IterationCallback {
+// Stops Ceres on Ctrl-C, or once the residuals have caught an exception.
+class StopCallback : public ceres::IterationCallback {
  public:
-  explicit InterruptCallback(const std::atomic<bool>* flag) : flag_(flag) {}
+  StopCallback(const std::atomic<bool>* flag, const LocalResiduals* residuals)
+      : flag_(flag), residuals_(residuals) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
-    return flag_ && flag_->load() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+    const bool stop = (flag_ && flag_->load()) || residuals_->error();
+    return stop ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
   }
 
  private:
   const std::atomic<bool>* flag_;
+  const LocalResiduals* residuals_;
 };
 
 }  // namespace
@@ -410,7 +439,7 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
   const auto local_start = Clock::now();
   // Roughly one Jacobian (2d + 1 points) and one trial step per iteration.
   evaluator.BeginStage(static_cast<long>(settings.local_iterations + 1) * (2 * cost.dimension() + 2));
-  Eigen::VectorXd z = summary->best_z;
+  Eigen::VectorXd z = cost.space().Clamp(summary->best_z);  // a start Ceres accepts as feasible
   auto* residuals = new LocalResiduals(cost, &evaluator, &summary->local, settings, threads);
   ceres::Problem problem;
   problem.AddResidualBlock(residuals, nullptr, z.data());
@@ -434,10 +463,11 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
   solver.parameter_tolerance = 1e-12;
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
-  InterruptCallback interrupt(options.interrupt);
-  solver.callbacks.push_back(&interrupt);
+  StopCallback stop(options.interrupt, residuals);
+  solver.callbacks.push_back(&stop);
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(solver, &problem, &ceres_summary);
+  if (residuals->error()) std::rethrow_exception(residuals->error());
   summary->interrupted = options.interrupt && options.interrupt->load();
   summary->local.termination = summary->interrupted ? "interrupted"
                                                     : ceres::TerminationTypeToString(ceres_summary.termination_type) +

@@ -2,6 +2,7 @@
 // and times, nothing of controllers: the caller passes the window and the fault times.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,7 +35,7 @@ struct PostFaultError {
 
 struct Metrics {
   SimulationStatus status = SimulationStatus::kCompleted;
-  double failure_time = 0.0;         // [s], NaN when completed
+  double failure_time = std::numeric_limits<double>::quiet_NaN();  // [s], NaN when completed
   Eigen::VectorXd iae, ise, itae;    // per joint: [rad s], [rad^2 s], [rad s^2]
   Eigen::VectorXd convergence_time;  // T_i [s]: +inf not converged, NaN excluded
   std::vector<ConvergenceStatus> convergence;

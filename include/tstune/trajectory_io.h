@@ -1,5 +1,5 @@
 // The trajectory as CSV: one row per recorded instant, columns
-//   t, then per joint i (1-based): q_i, dq_i, qref_i, e_i, tau_i, d_i, dhat_i, s_i
+//   t, q_1..q_n, dq_1..dq_n, qref_1..qref_n, e_.., tau_.., d_.., dhat_.., s_..
 #pragma once
 
 #include <string>

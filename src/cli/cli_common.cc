@@ -18,6 +18,10 @@ int Guarded(const std::function<int()>& body) {
   } catch (const ConfigError& e) {
     std::cerr << "tstune: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const nlohmann::json::exception& e) {
+    // A file of ours (gains.json, summary.json) that parses but lacks what it should hold.
+    std::cerr << "tstune: error: unexpected JSON content: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "tstune: internal error: " << e.what() << "\n";
     return kExitInternal;

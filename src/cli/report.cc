@@ -58,11 +58,18 @@ std::string LinePlot(const std::string& png, const std::string& title, const std
   return gp.str();
 }
 
+// 'text' for /bin/sh, with any ' inside written as '\''.
+std::string ShellQuote(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
 bool HaveGnuplot() { return std::system("gnuplot --version >/dev/null 2>&1") == 0; }
 
 // Runs a script in dir; the PNG it writes as NAME.tmp is renamed into place.
 bool Render(const std::string& dir, const std::string& script, const std::string& png) {
-  const std::string command = "cd '" + dir + "' && gnuplot '" + script + "' 2>/dev/null";
+  const std::string command = "cd " + ShellQuote(dir) + " && gnuplot " + ShellQuote(script) + " 2>/dev/null";
   if (std::system(command.c_str()) != 0) return false;
   std::error_code error;
   std::filesystem::rename(dir + "/" + png + ".tmp", dir + "/" + png, error);

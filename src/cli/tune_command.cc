@@ -1,5 +1,6 @@
 // tstune tune CONFIG [--budget N] [--seed S] [--threads T] [--out DIR] [--set P=V]...
 // tstune tune --resume DIR [--threads T]
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -123,6 +124,14 @@ int RunTune(const TuneArgs& args) {
   const ParameterSpace space(settings.parameters, config.controller.gains);
   const TuningCost cost(config.arm, config.controller, config.scenarios, config.metrics, settings.cost,
                         settings.constraints, space, threads);
+  for (size_t s = 0; s < config.scenarios.size(); ++s) {
+    const Metrics& b = cost.baseline()[s];
+    if (b.status != SimulationStatus::kCompleted || std::isinf(b.sync_spread)) {
+      std::fprintf(stderr, "tstune: warning: the baseline gains %s on scenario %s: its terms are normalised by floors\n",
+                   b.status != SimulationStatus::kCompleted ? "diverge" : "leave a joint unconverged",
+                   config.scenarios[s].name.c_str());
+    }
+  }
   EvaluationLog log(dir + "/history.jsonl", replay);
   if (replay) std::printf("resuming: %zu evaluations on record\n", log.recorded());
 
