@@ -107,6 +107,20 @@ TEST_F(CliTest, OutOfRangeGainNamesTheRule) {
   ExpectBadInput("simulate " + Quote(kPaper) + " --gains bad-gains.json", {"bad-gains.json", "1 < g1 < 4"});
 }
 
+TEST_F(CliTest, NamesArePlain) {
+  // Names become directories and plot titles: nothing for a shell or gnuplot to read.
+  ExpectBadInput("simulate " + Quote(kPaper) + " --set \"name=x';rm -rf y'\"", {"name", "plain name"});
+  ExpectBadInput("simulate " + Quote(kPaper) + " --set scenario.name=a/b", {"scenario.name", "plain name"});
+  WriteFile(dir_ / "list.json", R"({"scenario_set": {"list": [{"name": "ok"}, {"name": "b\"ad"}]}})");
+  ExpectBadInput("simulate list.json", {"scenario_set.list.1.name", "plain name"});
+}
+
+TEST_F(CliTest, DurationIsAWholeNumberOfSamples) {
+  ExpectBadInput("simulate " + Quote(kPaper) + " --set scenario.duration=0.0015",
+                 {"scenario.duration", "whole number of sample periods"});
+  ExpectBadInput("simulate " + Quote(kPaper) + " --set scenario.duration=1e7", {"scenario.duration", "5e6 samples"});
+}
+
 TEST_F(CliTest, StepThatDoesNotDivideTheSamplePeriod) {
   ExpectBadInput("simulate " + Quote(kPaper) + " --set scenario.dt=3e-4",
                  {"scenario.dt", "divide the sample period"});

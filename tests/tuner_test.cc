@@ -734,6 +734,69 @@ TEST(TuneCommand, BadTuningConfigsNameTheField) {
   ExpectBadTune({"--set", "tuning.bogus=1"}, {"tuning.bogus", "unknown key"});
   ExpectBadTune({"--set", "scenario_set.generate.count=0"}, {"scenario_set.generate.count"});
   ExpectBadTune({"--set", "tuning.local.fd_step=0.5"}, {"tuning.local.fd_step"});
+  // Algorithms that would crash (MLSL, AUGLAG without a local optimizer) or leave the box
+  // (NEWUOA) are not accepted.
+  ExpectBadTune({"--set", "tuning.global.algorithm=GN_MLSL"}, {"tuning.global.algorithm", "GN_CRS2_LM"});
+  ExpectBadTune({"--set", "tuning.global.algorithm=LN_NEWUOA"}, {"tuning.global.algorithm"});
+  ExpectBadTune({"--set", "tuning.global.algorithm=LN_AUGLAG"}, {"tuning.global.algorithm"});
+}
+
+// An exception thrown inside the local stage (a failed history write, a bad replay) must
+// not cross Ceres: Tune rethrows it, with its message, after the solver has stopped.
+class ThrowingInLocalStage final : public TuningProblem {
+ public:
+  explicit ThrowingInLocalStage(const QuadraticProblem& inner) : inner_(inner) {}
+  const ParameterSpace& space() const override { return inner_.space(); }
+  int num_constraints() const override { return inner_.num_constraints(); }
+  int num_residuals() const override { return inner_.num_residuals(); }
+  void Residuals(const CostEvaluation& e, double* r) const override { inner_.Residuals(e, r); }
+  std::vector<CostEvaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points, int threads) const override {
+    // The global stage asks one point at a time; the local stage's Jacobian asks 2d + 1.
+    if (points.size() > 1) throw std::runtime_error("disk full");
+    return inner_.EvaluateBatch(points, threads);
+  }
+
+ private:
+  const QuadraticProblem& inner_;
+};
+
+// On configs/robust.json the paper gains leave a joint unconverged on some scenarios
+// (infinite baseline spread): the normaliser falls back to the floor, and no term, cost or
+// residual is NaN or infinite.
+TEST(TuningCost, BaselineWithoutFiniteNormalisersStillGivesFiniteCosts) {
+  const Config config = LoadConfig(TSTUNE_SOURCE_DIR "/configs/robust.json", "", {}, nullptr);
+  const TuningSettings settings = ParseTuningSettings(config.tuning);
+  const ParameterSpace space(settings.parameters, config.controller.gains);
+  const TuningCost cost(config.arm, config.controller, config.scenarios, config.metrics, settings.cost,
+                        settings.constraints, space, 2);
+  int unconverged = 0;
+  for (const Metrics& b : cost.baseline()) unconverged += std::isinf(b.sync_spread);
+  ASSERT_GT(unconverged, 0) << "the premise: some baseline spread is infinite";
+  const nlohmann::json tuned = LoadJsonFile(TSTUNE_SOURCE_DIR "/configs/tuned/robust.json");
+  const Gains gains = ParseGains(JsonReader(tuned.at("gains"), "gains"), config.controller.gains);
+  const CostEvaluation e = cost.Evaluate(space.FromGains(gains), 2);
+  EXPECT_TRUE(std::isfinite(e.cost));
+  EXPECT_EQ(e.failures, 0);
+  for (const auto& terms : e.scenario_terms) {
+    for (double t : terms) EXPECT_TRUE(std::isfinite(t));
+  }
+  std::vector<double> r(cost.num_residuals());
+  cost.Residuals(e, r.data());
+  for (double x : r) EXPECT_TRUE(std::isfinite(x));
+}
+
+TEST(Tuner, ExceptionInTheLocalStageIsRethrownNotLost) {
+  const QuadraticProblem quadratic(Eigen::Vector3d(1.0, 1.2, 0.8), /*constrained=*/false);
+  const ThrowingInLocalStage problem(quadratic);
+  TunerOptions options = SyntheticOptions();
+  options.settings.evaluations = 40;
+  TunerSummary summary;
+  try {
+    Tune(options, problem, &summary);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "disk full");
+  }
 }
 
 // Regression (fixed in 72d71e6): in Require(GainSatisfiesRule(name, v, &rule), field, v,
