@@ -183,10 +183,13 @@ void SimulationT<N>::ControllerSample(double t) {
   xa_ += ts * xa_rate_;
   xe_hat_ += ts * xe_hat_rate_;
   xe_previous_ = xe_;
+}
 
-  // Record the true state and the true lumped disturbance at this instant.
-  plant_.Acceleration(t, q_, qd_, tau_, &plant_ws_, qdd_);
-  nominal_->ComputeDynamics(q_, qd_, &nominal_terms_);
+template <int N>
+void SimulationT<N>::RecordSample(double t) {
+  // PlantRate(t, x_) has just set q_, qd_ to the true state and qdd_ to its acceleration.
+  // The nominal terms are those of the measurement: recompute them when noise makes it differ.
+  if (scenario_.noise.enabled()) nominal_->ComputeDynamics(q_, qd_, &nominal_terms_);
   d_.noalias() = nominal_terms_.mass.lazyProduct(qdd_);
   d_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity - tau_;
   trajectory_.Append(t, q_, qd_, q_ref_, tau_, d_, d_hat_, s_);
@@ -214,6 +217,7 @@ void SimulationT<N>::Rk4Step(bool record) {
     }
   } else {
     PlantRate(t0, x_, &k1_);
+    if (record) RecordSample(t0);  // k1 is the acceleration the record needs
     x_stage_ = x_ + (0.5 * h) * k1_;
     PlantRate(tm, x_stage_, &k2_);
     x_stage_ = x_ + (0.5 * h) * k2_;
@@ -253,7 +257,7 @@ bool SimulationT<N>::Advance(long max_steps) {
     const double t = static_cast<double>(step_) * scenario_.dt;
     const bool sample = step_ % steps_per_sample_ == 0;
     if (!ideal && sample) ControllerSample(t);
-    Rk4Step(ideal && sample);
+    Rk4Step(sample);
     if (sample_failed_) {
       Finish(SimulationStatus::kActuatorLost, t);
       break;
@@ -267,6 +271,8 @@ bool SimulationT<N>::Advance(long max_steps) {
         IdealRate(t_next, x_, &k1_, true);
       } else {
         ControllerSample(t_next);
+        PlantRate(t_next, x_, &k1_);
+        RecordSample(t_next);
       }
       Finish(SimulationStatus::kCompleted, t_next);
     }

@@ -53,9 +53,11 @@ class SimulationT {
   void EvaluateLaw(double t, const Vec& q, const Vec& qd);
   // Sampled mode: the rate of the plant state under the held torque.
   void PlantRate(double t, const State& x, State* rate);
-  // Sampled mode: measure, compute and hold tau, step the observer, record.
+  // Sampled mode: measure, compute and hold tau, step the observer.
   void ControllerSample(double t);
-  void Rk4Step(bool record);  // one step from t = step_ dt
+  // Sampled mode: the column for t, right after PlantRate(t, x_) gave the true acceleration.
+  void RecordSample(double t);
+  void Rk4Step(bool record);  // one step from t = step_ dt; record: append the column for t
   bool CheckState(double t);
   void Finish(SimulationStatus status, double t);
   bool ClampTorque(Vec* tau) const;
