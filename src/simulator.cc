@@ -268,7 +268,10 @@ bool SimulationT<N>::Advance(long max_steps) {
     if (step_ == total_steps_) {
       // The closing column at t = duration.
       if (ideal) {
-        IdealRate(t_next, x_, &k1_, true);
+        if (!IdealRate(t_next, x_, &k1_, true)) {
+          Finish(SimulationStatus::kActuatorLost, t_next);
+          break;
+        }
       } else {
         ControllerSample(t_next);
         PlantRate(t_next, x_, &k1_);
