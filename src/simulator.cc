@@ -34,10 +34,9 @@ SimulationT<N>::SimulationT(std::shared_ptr<const ArmModel> nominal,
       plant_ws_(n_) {
   const int n = n_;
   const bool ideal = scenario_.mode == SimulationMode::kIdeal;
-  const int state_size = ideal ? 4 * n : 2 * n;
+  const int state_size = ideal ? 3 * n : 2 * n;
   for (State* v : {&x_, &x_stage_, &k1_, &k2_, &k3_, &k4_}) v->setZero(state_size);
-  for (Vec* v : {&xa_, &xe_hat_, &xe_previous_, &torque_limit_, &q_, &qd_, &xa_stage_,
-                 &xe_hat_stage_, &q_ref_, &qd_ref_, &qdd_ref_, &e_, &ed_, &sw_, &sw_rate_, &v_,
+  for (Vec* v : {&xa_, &xe_hat_, &xe_previous_, &torque_limit_, &q_, &qd_, &q_ref_, &qd_ref_, &qdd_ref_, &e_, &ed_, &sw_, &sw_rate_, &v_,
                  &s_, &tau_, &qdd_, &xe_, &x_tilde_, &xa_rate_, &xe_rate_, &xe_hat_rate_, &x_tilde_rate_, &d_hat_,
                  &d_, &q_meas_, &qd_meas_}) {
     v->setZero(n);
@@ -53,8 +52,7 @@ SimulationT<N>::SimulationT(std::shared_ptr<const ArmModel> nominal,
   xa_ = scenario_.initial_qd;
   xe_hat_ = scenario_.initial_observer_error;
   if (ideal) {
-    x_.segment(2 * n, n) = xa_;
-    x_.segment(3 * n, n) = scenario_.initial_observer_error;  // x~, since xe(0) = 0
+    x_.segment(2 * n, n) = scenario_.initial_observer_error;  // x~(0)
   }
   trajectory_.end_time = scenario_.duration;
 }
@@ -88,13 +86,13 @@ bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool recor
   const int n = n_;
   q_ = x.segment(0, n);
   qd_ = x.segment(n, n);
-  xa_stage_ = x.segment(2 * n, n);
   // The state carries x~ = xe_hat - xe itself: its dynamics are closed (equations.md), and
-  // an x~ that starts at 0 stays exactly 0 instead of drifting by rounding.
-  x_tilde_ = x.segment(3 * n, n);
+  // an x~ that starts at 0 stays exactly 0 instead of drifting by rounding. With xe' exact,
+  // nothing else of the observer feeds back: d_hat = M xe' + gamma1 xe_hat = d + gamma1 x~
+  // identically, so the auxiliary state xa need not be integrated in this mode.
+  x_tilde_ = x.segment(2 * n, n);
 
   EvaluateLaw(t, q_, qd_);
-  xe_ = qd_ - xa_stage_;
 
   if (controller_.settings().observer) {
     // With d_hat in the loop tau depends on itself; solved exactly, the closed loop gives
@@ -118,21 +116,17 @@ bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool recor
     plant_.Acceleration(t, q_, qd_, tau_, &plant_ws_, qdd_);
   }
 
-  observer_.AuxiliaryRate(nominal_terms_, nominal_factor_, tau_, xe_, xa_rate_);
   observer_.ErrorRate(x_tilde_, x_tilde_rate_);
 
   rate->segment(0, n) = qd_;
   rate->segment(n, n) = qdd_;
-  rate->segment(2 * n, n) = xa_rate_;
-  rate->segment(3 * n, n) = x_tilde_rate_;
+  rate->segment(2 * n, n) = x_tilde_rate_;
 
   if (record) {
-    xe_rate_ = qdd_ - xa_rate_;
-    xe_hat_stage_ = xe_ + x_tilde_;
-    observer_.Estimate(nominal_terms_.mass, xe_rate_, xe_hat_stage_, d_hat_);
     // Everything the nominal model does not explain: d = M q'' + C q' + G - tau.
     d_.noalias() = nominal_terms_.mass.lazyProduct(qdd_);
     d_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity - tau_;
+    d_hat_ = d_ + controller_.settings().gains.gamma1 * x_tilde_;
     trajectory_.Append(t, q_, qd_, q_ref_, tau_, d_, d_hat_, s_);
   }
   return true;

@@ -3,8 +3,9 @@
 //   xe_hat' = xe' - gamma2 gamma3 x~ - gamma4 sig^beta(x~),   x~ = xe_hat - xe
 //   d_hat   = M xe' + gamma1 xe_hat
 // so d_hat - d = gamma1 x~ and x~' = -gamma2 gamma3 x~ - gamma4 sig^beta(x~): finite time,
-// all components arriving together. The observer is stateless: xa and xe_hat live in the
-// simulator's state, which integrates them (ideal mode) or steps them (sampled mode).
+// all components arriving together. The observer is stateless: its state lives in the
+// simulator, which steps xa and xe_hat by forward Euler in sampled mode, and in ideal mode
+// (xe' exact) integrates x~ by its closed dynamics, since there d_hat = d + gamma1 x~.
 #pragma once
 
 #include <cmath>

@@ -29,8 +29,8 @@ template <int N>
 class SimulationT {
  public:
   using Vec = Eigen::Matrix<double, N, 1>;
-  // [q, q', xa, x~] in ideal mode (4n), [q, q'] in sampled mode (2n).
-  using State = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N == Eigen::Dynamic ? Eigen::Dynamic : 4 * N, 1>;
+  // [q, q', x~] in ideal mode (3n), [q, q'] in sampled mode (2n).
+  using State = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N == Eigen::Dynamic ? Eigen::Dynamic : 3 * N, 1>;
 
   // nominal: the controller's model. The plant is nominal perturbed by scenario.plant.
   // controller.gains must be admissible and scenario valid (config.h checks both).
@@ -87,7 +87,7 @@ class SimulationT {
   DynamicsTermsT<N> nominal_terms_;
   SmallCholeskyT<N> nominal_factor_;
   PlantWorkspaceT<N> plant_ws_;
-  Vec q_, qd_, xa_stage_, xe_hat_stage_, q_ref_, qd_ref_, qdd_ref_, e_, ed_, sw_, sw_rate_, v_,
+  Vec q_, qd_, q_ref_, qd_ref_, qdd_ref_, e_, ed_, sw_, sw_rate_, v_,
       s_, tau_, qdd_, xe_, x_tilde_, xa_rate_, xe_rate_, xe_hat_rate_, x_tilde_rate_, d_hat_, d_, q_meas_,
       qd_meas_;
 };
