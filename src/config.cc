@@ -44,10 +44,12 @@ std::shared_ptr<const ArmModel> ParseArm(JsonReader r) {
   pair("link_mass", &p.link_mass, true);
   pair("link_length", &p.link_length, true);
   if (!pair("com_distance", &p.com_distance, true)) {
-    for (int i = 0; i < 2; ++i) p.com_distance[i] = p.link_length[i] / 2.0;
+    for (int i = 0; i < 2; ++i) p.com_distance[i] = TwoLinkParameters::DefaultComDistance(p.link_length[i]);
   }
   if (!pair("link_inertia", &p.link_inertia, false)) {
-    for (int i = 0; i < 2; ++i) p.link_inertia[i] = p.link_mass[i] * p.link_length[i] * p.link_length[i] / 4.0;
+    for (int i = 0; i < 2; ++i) {
+      p.link_inertia[i] = TwoLinkParameters::DefaultInertia(p.link_mass[i], p.link_length[i]);
+    }
   }
   for (int i = 0; i < 2; ++i) {
     Require(p.com_distance[i] <= p.link_length[i], r.Field("com_distance") + "." + std::to_string(i),

@@ -12,27 +12,32 @@ const std::array<const char*, kNumGains>& GainNames() {
   return names;
 }
 
-double* GainByName(Gains* g, const std::string& name) {
-  if (name == "zeta1") return &g->zeta1;
-  if (name == "zeta2") return &g->zeta2;
-  if (name == "varrho1") return &g->varrho1;
-  if (name == "varrho2") return &g->varrho2;
-  if (name == "p1") return &g->p1;
-  if (name == "p2") return &g->p2;
-  if (name == "g1") return &g->g1;
-  if (name == "g2") return &g->g2;
-  if (name == "xi") return &g->xi;
-  if (name == "gamma1") return &g->gamma1;
-  if (name == "gamma2") return &g->gamma2;
-  if (name == "gamma3") return &g->gamma3;
-  if (name == "gamma4") return &g->gamma4;
-  if (name == "beta") return &g->beta;
+namespace {
+const double* Field(const Gains& g, const std::string& name) {
+  if (name == "zeta1") return &g.zeta1;
+  if (name == "zeta2") return &g.zeta2;
+  if (name == "varrho1") return &g.varrho1;
+  if (name == "varrho2") return &g.varrho2;
+  if (name == "p1") return &g.p1;
+  if (name == "p2") return &g.p2;
+  if (name == "g1") return &g.g1;
+  if (name == "g2") return &g.g2;
+  if (name == "xi") return &g.xi;
+  if (name == "gamma1") return &g.gamma1;
+  if (name == "gamma2") return &g.gamma2;
+  if (name == "gamma3") return &g.gamma3;
+  if (name == "gamma4") return &g.gamma4;
+  if (name == "beta") return &g.beta;
   return nullptr;
+}
+}  // namespace
+
+double* GainByName(Gains* gains, const std::string& name) {
+  return const_cast<double*>(Field(*gains, name));
 }
 
 double GainByName(const Gains& gains, const std::string& name) {
-  Gains copy = gains;
-  const double* field = GainByName(&copy, name);
+  const double* field = Field(gains, name);
   return field ? *field : std::nan("");
 }
 

@@ -77,7 +77,6 @@ void SimulationT<N>::EvaluateLaw(double t, const Vec& q, const Vec& qd) {
   e_ = q - q_ref_;
   ed_ = qd - qd_ref_;
   nominal_->ComputeDynamics(q, qd, &nominal_terms_);
-  nominal_factor_.Compute(nominal_terms_.mass);
   controller_.Compute(e_, ed_, qdd_ref_, sw_, sw_rate_, v_, s_);
 }
 
@@ -98,7 +97,8 @@ bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool recor
     // With d_hat in the loop tau depends on itself; solved exactly, the closed loop gives
     // M q'' = M v - gamma1 x~, and tau is the plant's inverse dynamics for that q''.
     qdd_ = v_;
-    if (!x_tilde_.isZero(0.0)) {
+    if (!x_tilde_.isZero(0.0)) {  // the only solve of this mode: factor M here, not every stage
+      nominal_factor_.Compute(nominal_terms_.mass);
       xe_rate_ = controller_.settings().gains.gamma1 * x_tilde_;
       nominal_factor_.SolveInPlace(xe_rate_);
       qdd_ -= xe_rate_;
@@ -172,6 +172,7 @@ void SimulationT<N>::ControllerSample(double t) {
 
   // Advance the observer by one forward-Euler step of Ts.
   x_tilde_ = xe_hat_ - xe_;
+  nominal_factor_.Compute(nominal_terms_.mass);
   observer_.AuxiliaryRate(nominal_terms_, nominal_factor_, tau_, xe_, xa_rate_);
   observer_.EstimateRate(xe_rate_, x_tilde_, xe_hat_rate_);
   xa_ += ts * xa_rate_;
@@ -285,8 +286,7 @@ template <int N>
 Trajectory RunToEnd(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
                     const Scenario& scenario) {
   SimulationT<N> simulation(std::move(nominal), controller, scenario);
-  while (simulation.Advance(scenario.TotalSteps())) {
-  }
+  simulation.Advance(scenario.TotalSteps());
   return simulation.TakeTrajectory();
 }
 }  // namespace

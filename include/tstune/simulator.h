@@ -48,8 +48,9 @@ class SimulationT {
   // Ideal mode: the rate of the full state at time t. With record set, appends the
   // column for this instant to the trajectory. False when the loop has no solution.
   bool IdealRate(double t, const State& x, State* rate, bool record);
-  // The reference at t, the errors, the nominal model at (q, qd) and its factor, and the
-  // law's v and s: what both modes compute from a (true or measured) state.
+  // The reference at t, the errors, the nominal model at (q, qd), and the law's v and s:
+  // what both modes compute from a (true or measured) state. M is factored by the callers
+  // that solve with it.
   void EvaluateLaw(double t, const Vec& q, const Vec& qd);
   // Sampled mode: the rate of the plant state under the held torque.
   void PlantRate(double t, const State& x, State* rate);

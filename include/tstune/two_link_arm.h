@@ -11,12 +11,18 @@ namespace tstune {
 struct TwoLinkParameters {
   std::array<double, 2> link_mass{2.0, 0.85};      // m_i [kg]
   std::array<double, 2> link_length{0.35, 0.31};   // l_i [m]
-  std::array<double, 2> com_distance{0.175, 0.155};  // lc_i, joint to centre of mass [m] (project default l_i / 2)
-  std::array<double, 2> link_inertia{0.06125, 0.02042125};  // I_i about the centre of mass [kg m^2] (m_i l_i^2 / 4)
+  // lc_i, joint to centre of mass [m] (project default l_i / 2)
+  std::array<double, 2> com_distance{DefaultComDistance(link_length[0]), DefaultComDistance(link_length[1])};
+  // I_i about the centre of mass [kg m^2] (project default m_i l_i^2 / 4)
+  std::array<double, 2> link_inertia{DefaultInertia(link_mass[0], link_length[0]),
+                                     DefaultInertia(link_mass[1], link_length[1])};
   double gravity = 9.81;                            // [m/s^2]
 
   // The paper's arm with the project defaults lc_i = l_i / 2, I_i = m_i l_i^2 / 4.
   static TwoLinkParameters Paper();
+  // What the paper leaves open (a uniform rod): centre of mass at mid-length, inertia m l^2 / 4.
+  static constexpr double DefaultComDistance(double length) { return length / 2.0; }
+  static constexpr double DefaultInertia(double mass, double length) { return mass * length * length / 4.0; }
 };
 
 class TwoLinkArm final : public ArmModel {

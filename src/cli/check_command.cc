@@ -83,8 +83,12 @@ int RunCheck(const CheckArgs& args) {
   // Flags first, then the config's "check" object.
   JsonReader from_config(config.check, "check");
   auto pick = [&](double flag, const char* key) {
-    const double v = std::isnan(flag) ? from_config.Number(key, NAN) : (from_config.Get(key), flag);
-    if (!std::isnan(v)) Require(v > 0.0, std::isnan(flag) ? std::string("check.") + key : std::string("--") + key, v, "be > 0");
+    const double from_file = from_config.Number(key, NAN);  // read (and validated) either way
+    const bool from_flag = !std::isnan(flag);
+    const double v = from_flag ? flag : from_file;
+    if (!std::isnan(v)) {
+      Require(v > 0.0, from_flag ? std::string("--") + key : std::string("check.") + key, v, "be > 0");
+    }
     return v;
   };
   std::vector<Threshold> thresholds;
