@@ -18,6 +18,7 @@ add_library(tstune_core
   src/arm_model.cc
   src/two_link_arm.cc
   src/waveform.cc
+  src/waveform_sampler.cc
   src/actuator_faults.cc
   src/friction.cc
   src/gains.cc

@@ -31,28 +31,30 @@ SimulationT<N>::SimulationT(std::shared_ptr<const ArmModel> nominal,
       noise_rng_(scenario.noise.seed),
       nominal_terms_(n_),
       nominal_factor_(n_),
-      plant_ws_(n_) {
+      // RK4 asks for the time signals at multiples of dt / 2.
+      reference_signal_(scenario.reference, 0.5 * scenario.dt),
+      plant_ws_(plant_, 0.5 * scenario.dt) {
   const int n = n_;
   const bool ideal = scenario_.mode == SimulationMode::kIdeal;
-  const int state_size = ideal ? 3 * n : 2 * n;
-  for (State* v : {&x_, &x_stage_, &k1_, &k2_, &k3_, &k4_}) v->setZero(state_size);
+  for (State* v : {&x_, &x_stage_, &k1_, &k2_, &k3_, &k4_}) v->setZero(3 * n);
   for (Vec* v : {&xa_, &xe_hat_, &xe_previous_, &torque_limit_, &q_, &qd_, &q_ref_, &qd_ref_, &qdd_ref_, &e_, &ed_, &sw_, &sw_rate_, &v_,
                  &s_, &tau_, &qdd_, &xe_, &x_tilde_, &xa_rate_, &xe_rate_, &xe_hat_rate_, &x_tilde_rate_, &d_hat_,
                  &d_, &q_meas_, &qd_meas_}) {
     v->setZero(n);
   }
-  if (scenario_.torque_limit.size() == n) {
+  has_torque_limit_ = scenario_.torque_limit.size() == n;
+  if (has_torque_limit_) {
     torque_limit_ = scenario_.torque_limit;
   } else {
     torque_limit_.setConstant(std::numeric_limits<double>::infinity());
   }
   x_.head(n) = scenario_.initial_q;
-  x_.segment(n, n) = scenario_.initial_qd;
+  x_.template segment<N>(n, n) = scenario_.initial_qd;
   // xa(0) = q'(0) so that xe(0) = 0; the estimate starts off by the configured x~(0).
   xa_ = scenario_.initial_qd;
   xe_hat_ = scenario_.initial_observer_error;
   if (ideal) {
-    x_.segment(2 * n, n) = scenario_.initial_observer_error;  // x~(0)
+    x_.template segment<N>(2 * n, n) = scenario_.initial_observer_error;  // x~(0)
   }
   trajectory_.end_time = scenario_.duration;
 }
@@ -71,45 +73,54 @@ bool SimulationT<N>::ClampTorque(Vec* tau) const {
 template <int N>
 void SimulationT<N>::EvaluateLaw(double t, const Vec& q, const Vec& qd) {
   if (t != reference_time_) {  // RK4 asks for each time twice in a row
-    scenario_.reference.Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
+    reference_signal_.Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
     reference_time_ = t;
   }
   e_ = q - q_ref_;
   ed_ = qd - qd_ref_;
-  nominal_->ComputeDynamics(q, qd, &nominal_terms_);
   controller_.Compute(e_, ed_, qdd_ref_, sw_, sw_rate_, v_, s_);
 }
 
 template <int N>
 bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool record) {
   const int n = n_;
-  q_ = x.segment(0, n);
-  qd_ = x.segment(n, n);
+  q_ = x.template segment<N>(0, n);
+  qd_ = x.template segment<N>(n, n);
   // The state carries x~ = xe_hat - xe itself: its dynamics are closed (equations.md), and
   // an x~ that starts at 0 stays exactly 0 instead of drifting by rounding. With xe' exact,
   // nothing else of the observer feeds back: d_hat = M xe' + gamma1 xe_hat = d + gamma1 x~
   // identically, so the auxiliary state xa need not be integrated in this mode.
-  x_tilde_ = x.segment(2 * n, n);
+  x_tilde_ = x.template segment<N>(2 * n, n);
 
   EvaluateLaw(t, q_, qd_);
 
   if (controller_.settings().observer) {
     // With d_hat in the loop tau depends on itself; solved exactly, the closed loop gives
-    // M q'' = M v - gamma1 x~, and tau is the plant's inverse dynamics for that q''.
+    // M q'' = M v - gamma1 x~ whatever the plant, and tau is the plant's inverse dynamics
+    // for that q''. So tau is needed only where it is recorded or may be clamped: the other
+    // stages skip the model, friction and disturbance (the trajectory is the same to the bit).
+    const bool x_tilde_zero = x_tilde_.isZero(0.0);
+    const bool need_torque = record || has_torque_limit_;
+    if (need_torque || !x_tilde_zero) nominal_->ComputeDynamics(q_, qd_, &nominal_terms_);
     qdd_ = v_;
-    if (!x_tilde_.isZero(0.0)) {  // the only solve of this mode: factor M here, not every stage
+    if (!x_tilde_zero) {  // the only solve of this mode: factor M here, not every stage
       nominal_factor_.Compute(nominal_terms_.mass);
       xe_rate_ = controller_.settings().gains.gamma1 * x_tilde_;
       nominal_factor_.SolveInPlace(xe_rate_);
       qdd_ -= xe_rate_;
     }
-    const bool solvable =
-        plant_is_nominal_
-            ? plant_.TorqueForAcceleration(t, nominal_terms_, qd_, qdd_, &plant_ws_, tau_)
-            : plant_.TorqueForAcceleration(t, q_, qd_, qdd_, &plant_ws_, tau_);
-    if (!solvable) return false;
-    if (ClampTorque(&tau_)) plant_.Acceleration(t, q_, qd_, tau_, &plant_ws_, qdd_);
+    if (need_torque) {
+      const bool solvable =
+          plant_is_nominal_
+              ? plant_.TorqueForAcceleration(t, nominal_terms_, qd_, qdd_, &plant_ws_, tau_)
+              : plant_.TorqueForAcceleration(t, q_, qd_, qdd_, &plant_ws_, tau_);
+      if (!solvable) return false;
+      if (ClampTorque(&tau_)) plant_.Acceleration(t, q_, qd_, tau_, &plant_ws_, qdd_);
+    } else if (!plant_.ActuatorsEffective(t, &plant_ws_)) {
+      return false;
+    }
   } else {
+    nominal_->ComputeDynamics(q_, qd_, &nominal_terms_);
     tau_.noalias() = nominal_terms_.mass.lazyProduct(v_);
     tau_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity;
     ClampTorque(&tau_);
@@ -118,9 +129,9 @@ bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool recor
 
   observer_.ErrorRate(x_tilde_, x_tilde_rate_);
 
-  rate->segment(0, n) = qd_;
-  rate->segment(n, n) = qdd_;
-  rate->segment(2 * n, n) = x_tilde_rate_;
+  rate->template segment<N>(0, n) = qd_;
+  rate->template segment<N>(n, n) = qdd_;
+  rate->template segment<N>(2 * n, n) = x_tilde_rate_;
 
   if (record) {
     // Everything the nominal model does not explain: d = M q'' + C q' + G - tau.
@@ -135,19 +146,19 @@ bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool recor
 template <int N>
 void SimulationT<N>::PlantRate(double t, const State& x, State* rate) {
   const int n = n_;
-  q_ = x.segment(0, n);
-  qd_ = x.segment(n, n);
+  q_ = x.template segment<N>(0, n);
+  qd_ = x.template segment<N>(n, n);
   plant_.Acceleration(t, q_, qd_, tau_, &plant_ws_, qdd_);
-  rate->segment(0, n) = qd_;
-  rate->segment(n, n) = qdd_;
+  rate->template segment<N>(0, n) = qd_;
+  rate->template segment<N>(n, n) = qdd_;
 }
 
 template <int N>
 void SimulationT<N>::ControllerSample(double t) {
   const int n = n_;
   const double ts = scenario_.sample_period();
-  q_ = x_.segment(0, n);
-  qd_ = x_.segment(n, n);
+  q_ = x_.template segment<N>(0, n);
+  qd_ = x_.template segment<N>(n, n);
   q_meas_ = q_;
   qd_meas_ = qd_;
   if (scenario_.noise.enabled()) {
@@ -156,6 +167,7 @@ void SimulationT<N>::ControllerSample(double t) {
   }
 
   EvaluateLaw(t, q_meas_, qd_meas_);
+  nominal_->ComputeDynamics(q_meas_, qd_meas_, &nominal_terms_);
 
   // One-sample-old acceleration estimate: the only xe' a sampled controller has.
   xe_ = qd_meas_ - xa_;

@@ -14,6 +14,7 @@ function(tstune_test name)
 endfunction()
 
 tstune_test(sig_power_test)
+tstune_test(waveform_test)
 tstune_test(arm_model_test)
 tstune_test(controller_test)
 tstune_test(observer_test)

@@ -242,7 +242,7 @@ double EnergyDrift(const TwoLinkParameters& parameters, double dt, double durati
                    double* energy_scale) {
   auto arm = std::make_shared<TwoLinkArm>(parameters);
   const Plant plant(arm, Friction::None(2), Waveform(2), ActuatorFaults());
-  PlantWorkspace ws(2);
+  PlantWorkspace ws(plant);
   DynamicsTerms terms(2);
   const Eigen::VectorXd tau = Eigen::VectorXd::Zero(2);
   Eigen::VectorXd x(4);
@@ -311,7 +311,7 @@ TEST(Plant, FrictionAndFaultsEnterTheForwardDynamics) {
   fault.effectiveness = 0.4;
   fault.bias = 0.1;
   const Plant plant(arm, Friction::Default(2), disturbance, ActuatorFaults({fault}));
-  PlantWorkspace ws(2);
+  PlantWorkspace ws(plant);
   DynamicsTerms terms(2);
   Eigen::VectorXd q(2), qd(2), tau(2), qdd(2), friction(2);
   q << 0.3, 0.9;

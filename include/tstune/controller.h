@@ -59,19 +59,21 @@ void SlidingModeController::SlidingSurface(const Vec& e, const Vec& ed, Vec& sw,
                                            Vec& sw_rate) const {
   const Gains& g = settings_.gains;
   if (settings_.law == ControlLaw::kTimeSynchronized) {
-    const double r = e.norm();
+    // From ||e||^2: log ||e|| = log(||e||^2) / 2 needs no square root.
+    const double r2 = e.squaredNorm();
     const double radial = e.dot(ed);  // e^T e'
-    if (r > g.xi) {
-      const double log_r = std::log(r);  // one log, two exps: cheaper than two pows
+    if (r2 > g.xi * g.xi) {
+      const double log_r = 0.5 * std::log(r2);  // one log, two exps: cheaper than two pows
       const double a = g.zeta1 * std::exp((g.p1 - 1.0) * log_r);
       const double b = g.varrho1 * std::exp((g.g1 - 1.0) * log_r);
       const double rho2 = a + b;
-      const double rho1 = ((g.p1 - 1.0) * a + (g.g1 - 1.0) * b) / (r * r);
+      const double rho1 = ((g.p1 - 1.0) * a + (g.g1 - 1.0) * b) / r2;
       sw = rho2 * e;
       sw_rate = (rho1 * radial) * e + rho2 * ed;
     } else {
       // Polynomial surface: no ||e||^(p1-3) near e = 0 (singularity avoidance).
-      const double r3 = r * r * r;
+      const double r = std::sqrt(r2);
+      const double r3 = r2 * r;
       sw = (k_.k1 + k_.k2 * r3) * e;
       sw_rate = (3.0 * k_.k2 * r * radial) * e + (k_.k1 + k_.k2 * r3) * ed;
     }
@@ -100,9 +102,9 @@ void SlidingModeController::Compute(const Vec& e, const Vec& ed, const Vec& qdd_
   s = ed + sw;
   v = qdd_ref - sw_rate;
   if (settings_.law == ControlLaw::kTimeSynchronized) {
-    const double r = s.norm();
-    if (r > 0.0) {
-      const double log_r = std::log(r);
+    const double r2 = s.squaredNorm();
+    if (r2 > 0.0) {
+      const double log_r = 0.5 * std::log(r2);
       v -= (g.zeta2 * std::exp((g.p2 - 1.0) * log_r) + g.varrho2 * std::exp((g.g2 - 1.0) * log_r)) * s;
     }
     return;

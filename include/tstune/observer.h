@@ -34,9 +34,9 @@ class DisturbanceObserver {
   // (n) [rad/s^2], given x~ (n) [rad/s].
   template <class Vec>
   void ErrorRate(const Vec& x_tilde, Vec& x_tilde_rate) const {
-    const double r = x_tilde.norm();
+    const double r2 = x_tilde.squaredNorm();  // ||x~||^(beta-1) from ||x~||^2: no square root
     double coefficient = gains_.gamma2 * gains_.gamma3;
-    if (r > 0.0) coefficient += gains_.gamma4 * std::exp((gains_.beta - 1.0) * std::log(r));
+    if (r2 > 0.0) coefficient += gains_.gamma4 * std::exp((0.5 * (gains_.beta - 1.0)) * std::log(r2));
     x_tilde_rate = -coefficient * x_tilde;
   }
 

@@ -14,30 +14,12 @@
 #include "tstune/friction.h"
 #include "tstune/small_cholesky.h"
 #include "tstune/waveform.h"
+#include "tstune/waveform_sampler.h"
 
 namespace tstune {
 
-// Scratch memory for Plant calls, allocated once for n joints (N: compile-time size or
-// Eigen::Dynamic).
 template <int N>
-struct PlantWorkspaceT {
-  using Vec = Eigen::Matrix<double, N, 1>;
-  explicit PlantWorkspaceT(int dof)
-      : terms(dof),
-        mass_factor(dof),
-        friction(Vec::Zero(dof)),
-        disturbance(Vec::Zero(dof)),
-        effectiveness(Vec::Ones(dof)),
-        bias(Vec::Zero(dof)),
-        rhs(Vec::Zero(dof)) {}
-  DynamicsTermsT<N> terms;
-  SmallCholeskyT<N> mass_factor;
-  Vec friction, disturbance, effectiveness, bias, rhs;  // (n) each
-  // disturbance, effectiveness and bias depend on time alone: RK4 asks for each time
-  // twice in a row, so they are kept for the last time evaluated.
-  double signal_time = std::numeric_limits<double>::quiet_NaN();
-};
-using PlantWorkspace = PlantWorkspaceT<Eigen::Dynamic>;
+struct PlantWorkspaceT;
 
 class Plant {
  public:
@@ -51,6 +33,7 @@ class Plant {
   int dof() const { return arm_->dof(); }
   const ArmModel& arm() const { return *arm_; }
   const ActuatorFaults& faults() const { return faults_; }
+  const Waveform& disturbance() const { return disturbance_; }
 
   // Forward dynamics: qdd (n) [rad/s^2] under commanded torque tau (n) [N m] at time t [s].
   template <int N, class VecIn, class VecTau, class Out>
@@ -78,14 +61,23 @@ class Plant {
   template <int N, class VecIn, class Vec>
   bool TorqueForAcceleration(double t, const DynamicsTermsT<N>& terms, const VecIn& qd,
                              const Vec& qdd, PlantWorkspaceT<N>* ws, Vec& tau) const {
+    if (!ActuatorsEffective(t, ws)) return false;
     PrepareForces(t, qd, ws);
     ws->rhs.noalias() = terms.mass.lazyProduct(qdd);
     ws->rhs += terms.coriolis_times_qd + terms.gravity + ws->friction + ws->disturbance - ws->bias;
-    for (Eigen::Index i = 0; i < tau.size(); ++i) {
-      if (ws->effectiveness[i] <= 0.0) return false;
-      tau[i] = ws->rhs[i] / ws->effectiveness[i];
-    }
+    tau = ws->rhs.cwiseQuotient(ws->effectiveness);
     return true;
+  }
+
+  // Whether every actuator keeps some effectiveness at time t [s] (fills ws->effectiveness
+  // and ws->bias): without it no torque reaches the joint.
+  template <int N>
+  bool ActuatorsEffective(double t, PlantWorkspaceT<N>* ws) const {
+    if (t != ws->fault_time) {
+      faults_.Evaluate(t, ws->effectiveness, ws->bias);
+      ws->fault_time = t;
+    }
+    return (ws->effectiveness.array() > 0.0).all();
   }
 
  private:
@@ -93,10 +85,13 @@ class Plant {
   template <int N, class VecIn>
   void PrepareForces(double t, const VecIn& qd, PlantWorkspaceT<N>* ws) const {
     friction_.Evaluate(qd, ws->friction);
-    if (t != ws->signal_time) {
-      disturbance_.Evaluate(t, ws->disturbance);
+    if (t != ws->disturbance_time) {
+      ws->disturbance_signal.Evaluate(t, ws->disturbance);
+      ws->disturbance_time = t;
+    }
+    if (t != ws->fault_time) {
       faults_.Evaluate(t, ws->effectiveness, ws->bias);
-      ws->signal_time = t;
+      ws->fault_time = t;
     }
   }
 
@@ -105,5 +100,33 @@ class Plant {
   Waveform disturbance_;
   ActuatorFaults faults_;
 };
+
+// Scratch memory for the calls on one Plant, allocated once for its n joints (N:
+// compile-time size or Eigen::Dynamic). signal_spacing [s]: the time grid the disturbance
+// is fastest on (see WaveformSampler; 0: none, every time exact).
+template <int N>
+struct PlantWorkspaceT {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  explicit PlantWorkspaceT(const Plant& plant, double signal_spacing = 0.0)
+      : disturbance_signal(plant.disturbance(), signal_spacing),
+        terms(plant.dof()),
+        mass_factor(plant.dof()),
+        friction(Vec::Zero(plant.dof())),
+        disturbance(Vec::Zero(plant.dof())),
+        effectiveness(Vec::Ones(plant.dof())),
+        bias(Vec::Zero(plant.dof())),
+        rhs(Vec::Zero(plant.dof())) {}
+  WaveformSampler disturbance_signal;
+  DynamicsTermsT<N> terms;
+  SmallCholeskyT<N> mass_factor;
+  Vec friction, disturbance, effectiveness, bias, rhs;  // (n) each
+  // disturbance, effectiveness and bias depend on time alone: RK4 asks for each time
+  // twice in a row, so they are kept for the last time evaluated (one time for each,
+  // since the faults are also asked for alone).
+  double disturbance_time = std::numeric_limits<double>::quiet_NaN();
+  double fault_time = std::numeric_limits<double>::quiet_NaN();
+};
+
+using PlantWorkspace = PlantWorkspaceT<Eigen::Dynamic>;
 
 }  // namespace tstune

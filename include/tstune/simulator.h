@@ -18,6 +18,7 @@
 #include "tstune/plant.h"
 #include "tstune/scenario.h"
 #include "tstune/trajectory.h"
+#include "tstune/waveform_sampler.h"
 
 namespace tstune {
 
@@ -29,8 +30,9 @@ template <int N>
 class SimulationT {
  public:
   using Vec = Eigen::Matrix<double, N, 1>;
-  // [q, q', x~] in ideal mode (3n), [q, q'] in sampled mode (2n).
-  using State = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N == Eigen::Dynamic ? Eigen::Dynamic : 3 * N, 1>;
+  // [q, q', x~] (3n). Sampled mode leaves x~ at 0: its observer steps once per sample,
+  // outside RK4. (One size for both modes keeps the two-joint state fixed-size.)
+  using State = Eigen::Matrix<double, N == Eigen::Dynamic ? Eigen::Dynamic : 3 * N, 1>;
 
   // nominal: the controller's model. The plant is nominal perturbed by scenario.plant.
   // controller.gains must be admissible and scenario valid (config.h checks both).
@@ -48,9 +50,8 @@ class SimulationT {
   // Ideal mode: the rate of the full state at time t. With record set, appends the
   // column for this instant to the trajectory. False when the loop has no solution.
   bool IdealRate(double t, const State& x, State* rate, bool record);
-  // The reference at t, the errors, the nominal model at (q, qd), and the law's v and s:
-  // what both modes compute from a (true or measured) state. M is factored by the callers
-  // that solve with it.
+  // The reference at t, the errors, and the law's v and s: what both modes compute from a
+  // (true or measured) state. The nominal model is left to the callers that need it.
   void EvaluateLaw(double t, const Vec& q, const Vec& qd);
   // Sampled mode: the rate of the plant state under the held torque.
   void PlantRate(double t, const State& x, State* rate);
@@ -80,6 +81,7 @@ class SimulationT {
   State x_, x_stage_, k1_, k2_, k3_, k4_;
   Vec xa_, xe_hat_, xe_previous_;  // sampled mode observer state (n)
   Vec torque_limit_;               // +inf where there is no limit
+  bool has_torque_limit_ = false;
   double reference_time_ = std::numeric_limits<double>::quiet_NaN();  // q_ref_.. hold this time
   std::mt19937_64 noise_rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
@@ -87,6 +89,7 @@ class SimulationT {
   // Workspace (n) for one evaluation of the loop.
   DynamicsTermsT<N> nominal_terms_;
   SmallCholeskyT<N> nominal_factor_;
+  WaveformSampler reference_signal_;
   PlantWorkspaceT<N> plant_ws_;
   Vec q_, qd_, q_ref_, qd_ref_, qdd_ref_, e_, ed_, sw_, sw_rate_, v_,
       s_, tau_, qdd_, xe_, x_tilde_, xa_rate_, xe_rate_, xe_hat_rate_, x_tilde_rate_, d_hat_, d_, q_meas_,

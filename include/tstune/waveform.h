@@ -24,6 +24,30 @@ struct SinusoidTerm {
   double phase = 0.0;        // [rad]
 };
 
+// The argument omega t + chirp t^2 + phase [rad] of a term at time t [s].
+inline double TermArgument(const SinusoidTerm& term, double t) {
+  return (term.omega + term.chirp * t) * t + term.phase;
+}
+
+// Adds a term's value at t to *value, given the sine and cosine of its argument at t.
+inline void AddTermValue(const SinusoidTerm& term, double sin_arg, double cos_arg, double* value) {
+  *value += term.amplitude * (term.shape == WaveShape::kSin ? sin_arg : cos_arg);
+}
+
+// Adds a term's value and first and second time derivatives at t [s], given the sine and
+// cosine of its argument at t.
+inline void AddTermWithDerivatives(const SinusoidTerm& term, double t, double sin_arg,
+                                   double cos_arg, double* value, double* first, double* second) {
+  const double rate = term.omega + 2.0 * term.chirp * t;  // d arg / dt
+  // f = sin: f' = cos, f'' = -sin.  f = cos: f' = -sin, f'' = -cos.
+  const double f = term.shape == WaveShape::kSin ? sin_arg : cos_arg;
+  const double df = term.shape == WaveShape::kSin ? cos_arg : -sin_arg;
+  const double a = term.amplitude;
+  *value += a * f;
+  *first += a * df * rate;
+  *second += a * (-f * rate * rate + df * 2.0 * term.chirp);
+}
+
 class Waveform {
  public:
   Waveform() = default;
