@@ -11,6 +11,16 @@ double ActuatorFaults::FirstOnset() const {
   return first;
 }
 
+bool ActuatorFaults::SameLevels(double a, double b) const {
+  if (a == b) return true;
+  for (const ActuatorFault& f : faults_) {
+    const bool began_a = a >= f.onset, began_b = b >= f.onset;
+    if (std::isnan(a) || std::isnan(b) || began_a != began_b) return false;
+    if (began_a && !std::isinf(f.rate)) return false;  // still growing
+  }
+  return true;
+}
+
 void ActuatorFaults::Evaluate(double t, Eigen::Ref<Eigen::VectorXd> effectiveness,
                               Eigen::Ref<Eigen::VectorXd> bias) const {
   effectiveness.setOnes();

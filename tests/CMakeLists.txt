@@ -15,6 +15,7 @@ endfunction()
 
 tstune_test(sig_power_test)
 tstune_test(waveform_test)
+tstune_test(small_ldlt_test)
 tstune_test(arm_model_test)
 tstune_test(controller_test)
 tstune_test(observer_test)

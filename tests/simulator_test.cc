@@ -394,6 +394,56 @@ TEST(Simulation, FixedAndDynamicSizeGiveTheSameTrajectory) {
   EXPECT_LT((a.tau.leftCols(a.size()) - b.tau.leftCols(b.size())).cwiseAbs().maxCoeff(), 1e-9);
 }
 
+// Ideal mode computes tau only at recorded stages unless a limit may clamp it: the closed
+// loop M q'' = M v - gamma1 x~ needs no plant. A limit that never binds forces tau at every
+// stage; the trajectory must not change by a bit, with a perturbed plant and observer error.
+TEST(Simulation, IdealTorqueOnlyWhereRecordedChangesNothing) {
+  const std::vector<std::string> settings = {"scenario.plant.payload_mass=0.3",
+                                             "scenario.initial_state.observer_error=[0.4, -0.2]"};
+  std::vector<std::string> limited = settings;
+  limited.push_back("scenario.torque_limit=1e30");
+  const Config skipping = PaperConfig(settings);
+  const Config every_stage = PaperConfig(limited);
+  const Trajectory a = Simulate(skipping.arm, skipping.controller, skipping.scenario);
+  const Trajectory b = Simulate(every_stage.arm, every_stage.controller, every_stage.scenario);
+  ASSERT_EQ(a.status, SimulationStatus::kCompleted);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.q.leftCols(a.size()), b.q.leftCols(b.size()));
+  EXPECT_EQ(a.qd.leftCols(a.size()), b.qd.leftCols(b.size()));
+  EXPECT_EQ(a.tau.leftCols(a.size()), b.tau.leftCols(b.size()));
+  EXPECT_EQ(a.d_hat.leftCols(a.size()), b.d_hat.leftCols(b.size()));
+}
+
+TEST(Plant, FaultLevelsAreReusedOnlyWhereTheyAreConstant) {
+  ActuatorFault abrupt;
+  abrupt.joint = 0;
+  abrupt.onset = 1.0;
+  abrupt.effectiveness = 0.5;
+  abrupt.bias = 0.2;
+  ActuatorFault incipient = abrupt;
+  incipient.joint = 1;
+  incipient.onset = 2.0;
+  incipient.rate = 3.0;
+  const ActuatorFaults faults({abrupt, incipient});
+  EXPECT_TRUE(faults.SameLevels(0.2, 0.9));
+  EXPECT_FALSE(faults.SameLevels(0.9, 1.0));
+  EXPECT_TRUE(faults.SameLevels(1.0, 1.9));
+  EXPECT_FALSE(faults.SameLevels(2.1, 2.2)) << "an incipient fault keeps growing";
+  EXPECT_FALSE(faults.SameLevels(0.5, std::nan(""))) << "no time evaluated yet";
+  // Wherever levels are declared the same, they are.
+  Eigen::VectorXd ea(2), ba(2), eb(2), bb(2);
+  for (double a = 0.0; a < 3.0; a += 0.05) {
+    for (double b = 0.0; b < 3.0; b += 0.05) {
+      if (!faults.SameLevels(a, b)) continue;
+      faults.Evaluate(a, ea, ba);
+      faults.Evaluate(b, eb, bb);
+      EXPECT_EQ(ea, eb) << a << " " << b;
+      EXPECT_EQ(ba, bb) << a << " " << b;
+    }
+  }
+  EXPECT_TRUE(ActuatorFaults().SameLevels(0.0, std::nan(""))) << "no faults: always identity";
+}
+
 // ---------------------------------------------------------------------------------------
 // Numerical trouble is a status, never an exception.
 

@@ -26,6 +26,9 @@ class ActuatorFaults {
   const std::vector<ActuatorFault>& faults() const { return faults_; }
   // Earliest onset [s], +infinity without faults.
   double FirstOnset() const;
+  // Whether Omega and Delta are the same at times a and b [s]: no onset of an abrupt fault
+  // between them, and no incipient fault begun at either (lets callers skip re-evaluation).
+  bool SameLevels(double a, double b) const;
   // The diagonal of Omega(t) (n) and Delta(t) (n) [N m] at time t [s].
   void Evaluate(double t, Eigen::Ref<Eigen::VectorXd> effectiveness,
                 Eigen::Ref<Eigen::VectorXd> bias) const;

@@ -2,6 +2,8 @@
 // paper names friction but gives no model).
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 namespace tstune {
@@ -15,8 +17,24 @@ struct Friction {
   static Friction Default(int dof);
   static Friction None(int dof);
 
-  // out (n) [N m] = F(qd).
-  void Evaluate(const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> out) const;
+  // out (n) [N m] = F(qd) for joint rates qd (n) [rad/s]. Inline: the plant calls it at
+  // every RK4 stage with fixed-size vectors.
+  template <class VecIn, class VecOut>
+  void Evaluate(const VecIn& qd, VecOut&& out) const {
+    for (Eigen::Index i = 0; i < qd.size(); ++i) {
+      out[i] = viscous[i] * qd[i];
+      if (coulomb[i] != 0.0) out[i] += coulomb[i] * Tanh(qd[i] / smoothing_velocity[i]);
+    }
+  }
+
+  // tanh through one exp (libm's tanh costs three times as much); exact to rounding, and
+  // saturated where exp(-2|x|) no longer changes 1.
+  static double Tanh(double x) {
+    const double m = std::abs(x);
+    if (m > 20.0) return std::copysign(1.0, x);
+    const double e = std::exp(-2.0 * m);
+    return std::copysign((1.0 - e) / (1.0 + e), x);
+  }
 };
 
 }  // namespace tstune

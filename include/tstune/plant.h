@@ -12,7 +12,7 @@
 #include "tstune/actuator_faults.h"
 #include "tstune/arm_model.h"
 #include "tstune/friction.h"
-#include "tstune/small_cholesky.h"
+#include "tstune/small_ldlt.h"
 #include "tstune/waveform.h"
 #include "tstune/waveform_sampler.h"
 
@@ -73,14 +73,19 @@ class Plant {
   // and ws->bias): without it no torque reaches the joint.
   template <int N>
   bool ActuatorsEffective(double t, PlantWorkspaceT<N>* ws) const {
-    if (t != ws->fault_time) {
-      faults_.Evaluate(t, ws->effectiveness, ws->bias);
-      ws->fault_time = t;
-    }
+    UpdateFaults(t, ws);
     return (ws->effectiveness.array() > 0.0).all();
   }
 
  private:
+  // Fills ws->effectiveness and ws->bias for time t, unless they hold for it already.
+  template <int N>
+  void UpdateFaults(double t, PlantWorkspaceT<N>* ws) const {
+    if (t == ws->fault_time) return;
+    if (!faults_.SameLevels(t, ws->fault_time)) faults_.Evaluate(t, ws->effectiveness, ws->bias);
+    ws->fault_time = t;
+  }
+
   // Fills ws->friction, and (when t is new) disturbance, effectiveness, bias.
   template <int N, class VecIn>
   void PrepareForces(double t, const VecIn& qd, PlantWorkspaceT<N>* ws) const {
@@ -89,10 +94,7 @@ class Plant {
       ws->disturbance_signal.Evaluate(t, ws->disturbance);
       ws->disturbance_time = t;
     }
-    if (t != ws->fault_time) {
-      faults_.Evaluate(t, ws->effectiveness, ws->bias);
-      ws->fault_time = t;
-    }
+    UpdateFaults(t, ws);
   }
 
   std::shared_ptr<const ArmModel> arm_;
@@ -118,7 +120,7 @@ struct PlantWorkspaceT {
         rhs(Vec::Zero(plant.dof())) {}
   WaveformSampler disturbance_signal;
   DynamicsTermsT<N> terms;
-  SmallCholeskyT<N> mass_factor;
+  SmallLdltT<N> mass_factor;
   Vec friction, disturbance, effectiveness, bias, rhs;  // (n) each
   // disturbance, effectiveness and bias depend on time alone: RK4 asks for each time
   // twice in a row, so they are kept for the last time evaluated (one time for each,

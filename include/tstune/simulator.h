@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 
 #include "tstune/arm_model.h"
-#include "tstune/small_cholesky.h"
+#include "tstune/small_ldlt.h"
 #include "tstune/controller.h"
 #include "tstune/observer.h"
 #include "tstune/plant.h"
@@ -88,7 +88,7 @@ class SimulationT {
 
   // Workspace (n) for one evaluation of the loop.
   DynamicsTermsT<N> nominal_terms_;
-  SmallCholeskyT<N> nominal_factor_;
+  SmallLdltT<N> nominal_factor_;
   WaveformSampler reference_signal_;
   PlantWorkspaceT<N> plant_ws_;
   Vec q_, qd_, q_ref_, qd_ref_, qdd_ref_, e_, ed_, sw_, sw_rate_, v_,
