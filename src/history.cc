@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
@@ -25,7 +26,8 @@ nlohmann::json EvaluationRecordToJson(const EvaluationRecord& r) {
           {"failures", e.failures},
           {"nonconverged", e.nonconverged},
           {"scenario_costs", e.scenario_costs},
-          {"scenario_terms", e.scenario_terms}};
+          {"scenario_terms", e.scenario_terms},
+          {"elapsed", std::isfinite(r.elapsed) ? nlohmann::json(r.elapsed) : nlohmann::json()}};
 }
 
 EvaluationRecord EvaluationRecordFromJson(const nlohmann::json& j) {
@@ -44,6 +46,7 @@ EvaluationRecord EvaluationRecordFromJson(const nlohmann::json& j) {
   e.nonconverged = j.at("nonconverged").get<int>();
   e.scenario_costs = j.at("scenario_costs").get<std::vector<double>>();
   e.scenario_terms = j.at("scenario_terms").get<std::vector<std::array<double, kNumCostTerms>>>();
+  if (const auto it = j.find("elapsed"); it != j.end() && it->is_number()) r.elapsed = it->get<double>();
   return r;
 }
 

@@ -64,6 +64,7 @@ class Evaluator {
         out[p] = record->evaluation;
         std::lock_guard<std::mutex> lock(mutex_);
         ++summary->replayed;
+        if (record->elapsed > replayed_elapsed_) replayed_elapsed_ = record->elapsed;
       } else {
         missing.push_back(points[p]);
         missing_at.push_back(p);
@@ -76,7 +77,7 @@ class Evaluator {
         out[p] = fresh[m];
         if (options_.log) {
           EvaluationRecord record{{stage, island, first_index + static_cast<long>(p)}, points[p],
-                                  GainsToJson(cost_.space().ToGains(points[p])), fresh[m]};
+                                  GainsToJson(cost_.space().ToGains(points[p])), fresh[m], StageElapsed()};
           options_.log->Append(record);
         }
       }
@@ -91,7 +92,7 @@ class Evaluator {
     }
     summary->best_cost = best_.cost;
     if (options_.progress) {
-      TunerProgress progress{stage, summary->evaluations, budget_, best_.cost, Seconds(stage_start_)};
+      TunerProgress progress{stage, summary->evaluations, budget_, best_.cost, StageElapsedLocked()};
       options_.progress(progress);
     }
     return out;
@@ -103,6 +104,14 @@ class Evaluator {
     budget_ = budget;
     has_best_ = false;
     stage_start_ = Clock::now();
+    replayed_elapsed_ = 0.0;
+  }
+
+  // The stage's wall time [s] so far: what the replayed records took when they were
+  // evaluated, plus this session's time.
+  double StageElapsed() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return StageElapsedLocked();
   }
 
  private:
@@ -113,6 +122,9 @@ class Evaluator {
   bool has_best_ = false;
   long budget_ = 0;
   Clock::time_point stage_start_ = Clock::now();
+  double replayed_elapsed_ = 0.0;  // the largest elapsed time among this stage's replayed records
+
+  double StageElapsedLocked() const { return replayed_elapsed_ + Seconds(stage_start_); }
 };
 
 // ----------------------------------------------------------------------------------------
@@ -397,7 +409,6 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
 
   // Global stage: islands in parallel, each with its own seed; the best is kept
   // (ties go to the lower island, so the result does not depend on timing).
-  const auto global_start = Clock::now();
   evaluator.BeginStage(settings.evaluations);
   std::vector<Island> islands(settings.islands);
   const int concurrent = std::min(settings.islands, threads);
@@ -431,12 +442,11 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
   for (const std::string& r : reasons) termination += (termination.empty() ? "" : "; ") + r;
   summary->global.termination = summary->interrupted ? "interrupted" : termination;
   summary->global.best_cost = summary->best.cost;
-  summary->global.wall_time = Seconds(global_start);
+  summary->global.wall_time = evaluator.StageElapsed();
 
   if (!settings.local || summary->interrupted) return;
 
   // Local stage from the global best.
-  const auto local_start = Clock::now();
   // Roughly one Jacobian (2d + 1 points) and one trial step per iteration.
   evaluator.BeginStage(static_cast<long>(settings.local_iterations + 1) * (2 * cost.dimension() + 2));
   Eigen::VectorXd z = cost.space().Clamp(summary->best_z);  // a start Ceres accepts as feasible
@@ -477,7 +487,7 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
     summary->best_z = residuals->best_z();
   }
   summary->local.best_cost = residuals->has_best() ? residuals->best().cost : summary->best.cost;
-  summary->local.wall_time = Seconds(local_start);
+  summary->local.wall_time = evaluator.StageElapsed();
 }
 
 std::string TunerSummary::BriefReport() const {

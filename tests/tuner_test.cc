@@ -62,8 +62,15 @@ std::vector<std::string> Lines(const std::string& text) {
   return lines;
 }
 
+// A history's records, sorted, without their wall-clock field: what must not depend on
+// timing or thread count.
 std::vector<std::string> SortedLines(const fs::path& path) {
-  std::vector<std::string> lines = Lines(ReadFile(path));
+  std::vector<std::string> lines;
+  for (const std::string& line : Lines(ReadFile(path))) {
+    nlohmann::json record = nlohmann::json::parse(line);
+    record.erase("elapsed");
+    lines.push_back(record.dump());
+  }
   std::sort(lines.begin(), lines.end());
   return lines;
 }
@@ -828,6 +835,7 @@ TEST(TuneCommand, ReplaysARunOfTheSameConfigAndRefusesAnother) {
   ASSERT_EQ(first.exit_code, 0) << Describe(first);
   const std::string gains = ReadFile(fs::path(out) / "gains.json");
   const std::string history = ReadFile(fs::path(out) / "history.jsonl");
+  const std::string first_summary = ReadFile(fs::path(out) / "summary.json");
   ASSERT_FALSE(gains.empty());
 
   // The same config again: replayed from the history, nothing simulated anew.
@@ -836,6 +844,13 @@ TEST(TuneCommand, ReplaysARunOfTheSameConfigAndRefusesAnother) {
   EXPECT_THAT(again.out, HasSubstr("replaying"));
   EXPECT_EQ(ReadFile(fs::path(out) / "history.jsonl"), history);
   EXPECT_EQ(TunedGains(out), nlohmann::json::parse(gains)["gains"]);
+  // The replay reports the original run's wall time from the record, not its own.
+  const double original_wall = nlohmann::json::parse(first_summary)["global"]["wall_time"].get<double>();
+  const double replayed_wall =
+      nlohmann::json::parse(ReadFile(fs::path(out) / "summary.json"))["global"]["wall_time"].get<double>();
+  ASSERT_GT(original_wall, 0.0);
+  EXPECT_GT(replayed_wall, 0.9 * original_wall);
+  EXPECT_LT(replayed_wall, original_wall + 1.0);
 
   // Another config (another seed) into the same directory: refused, files untouched.
   quick.push_back("--seed");

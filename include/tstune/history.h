@@ -5,6 +5,7 @@
 // ignored and evaluated again.
 #pragma once
 
+#include <limits>
 #include <map>
 #include <mutex>
 #include <string>
@@ -31,6 +32,10 @@ struct EvaluationRecord {
   Eigen::VectorXd z;        // the optimizer's coordinates
   nlohmann::json gains;     // the gains they map to
   CostEvaluation evaluation;
+  // Wall time [s] from the start of the stage to this record, summed over the sessions of
+  // a resumed run; NaN in histories written before it was recorded. A replay reports the
+  // stage's wall time from it, not the milliseconds the replay itself takes.
+  double elapsed = std::numeric_limits<double>::quiet_NaN();
 };
 
 nlohmann::json EvaluationRecordToJson(const EvaluationRecord& record);
