@@ -14,7 +14,32 @@ find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# The git revision, rewritten at every build (a configure-time value would go stale after a
+# commit), and only when it changes, so that nothing rebuilds needlessly.
+set(TSTUNE_BUILD_INFO_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/build_info.cc)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/write_build_info.cmake [=[
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY "${SOURCE_DIR}" OUTPUT_VARIABLE revision
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE failed)
+if(failed OR revision STREQUAL "")
+  set(revision "unknown")
+endif()
+set(content "// Generated at build time.\n#include \"tstune/build_info.h\"\nnamespace tstune {\nconst char* BuildRevision() { return \"${revision}\"; }\n}  // namespace tstune\n")
+if(EXISTS "${OUTPUT}")
+  file(READ "${OUTPUT}" previous)
+endif()
+if(NOT previous STREQUAL content)
+  file(WRITE "${OUTPUT}" "${content}")
+endif()
+]=])
+add_custom_target(tstune_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUTPUT=${TSTUNE_BUILD_INFO_SOURCE}
+          -P ${CMAKE_CURRENT_BINARY_DIR}/write_build_info.cmake
+  BYPRODUCTS ${TSTUNE_BUILD_INFO_SOURCE}
+  COMMENT "Recording the git revision")
+
 add_library(tstune_core
+  ${TSTUNE_BUILD_INFO_SOURCE}
   src/arm_model.cc
   src/two_link_arm.cc
   src/waveform.cc
@@ -39,6 +64,7 @@ add_library(tstune_core
   src/trajectory_io.cc
 )
 add_library(tstune::core ALIAS tstune_core)
+add_dependencies(tstune_core tstune_build_info)
 target_include_directories(tstune_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(tstune_core PUBLIC cxx_std_17)
 target_compile_definitions(tstune_core PUBLIC

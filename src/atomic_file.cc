@@ -1,5 +1,6 @@
 #include "tstune/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -19,6 +20,14 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   if (!(written && flushed && closed) || std::rename(temporary.c_str(), path.c_str()) != 0) {
     std::remove(temporary.c_str());
     throw std::runtime_error(path + ": cannot write");
+  }
+  // Make the rename itself durable: it lives in the directory. Best effort: some file
+  // systems cannot sync a directory, and the file is complete either way.
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const int directory = ::open(parent.empty() ? "." : parent.c_str(), O_RDONLY | O_DIRECTORY);
+  if (directory >= 0) {
+    ::fsync(directory);
+    ::close(directory);
   }
 }
 

@@ -34,7 +34,7 @@ TEST_F(CliTest, SimulateWritesMetricsAndTrajectory) {
   const nlohmann::json metrics = nlohmann::json::parse(ReadFile(out / "metrics.json"));
   for (const char* key : {"iae", "ise", "itae", "convergence_time", "sync_spread", "direction_drift",
                           "torque_effort", "torque_peak", "torque_tv", "post_fault_max_error", "status",
-                          "k1", "k2", "settling_bound", "tstune_version", "config"}) {
+                          "k1", "k2", "settling_bound", "tstune_version", "tstune_build", "config"}) {
     EXPECT_TRUE(metrics.contains(key)) << key;
   }
   EXPECT_EQ(metrics["status"], "completed");

@@ -1,5 +1,6 @@
 // Files appear whole or not at all: written to a temporary beside the target, flushed,
-// then renamed over it (rename is atomic within a file system).
+// synced, then renamed over it (rename is atomic within a file system), and the directory
+// synced so that the rename survives a crash.
 #pragma once
 
 #include <string>

@@ -7,6 +7,7 @@
 #include <thread>
 #include <utility>
 
+#include "tstune/build_info.h"
 #include "tstune/json_reader.h"
 #include "tstune/simulator.h"
 
@@ -47,7 +48,7 @@ std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& config
 }
 
 nlohmann::json RunMetadata(const nlohmann::json& resolved_config) {
-  return {{"tstune_version", TSTUNE_VERSION}, {"config", resolved_config}};
+  return {{"tstune_version", TSTUNE_VERSION}, {"tstune_build", BuildRevision()}, {"config", resolved_config}};
 }
 
 nlohmann::json GainFactsToJson(const Gains& gains, double initial_observer_error) {

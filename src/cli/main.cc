@@ -7,13 +7,14 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "tstune/build_info.h"
 
 int main(int argc, char** argv) {
   using namespace tstune::cli;
   google::InitGoogleLogging(argv[0]);  // Ceres logs through glog
   FLAGS_minloglevel = 2;
   CLI::App app{"tstune: simulate and tune time-synchronized sliding-mode control of manipulators"};
-  app.set_version_flag("--version", std::string("tstune ") + TSTUNE_VERSION);
+  app.set_version_flag("--version", std::string("tstune ") + TSTUNE_VERSION + " (build " + tstune::BuildRevision() + ")");
   app.require_subcommand(1);
   std::vector<std::function<int()>> commands = {
       AddSimulateCommand(&app), AddTuneCommand(&app), AddCheckCommand(&app),

@@ -17,6 +17,7 @@
 #include "cli/progress.h"
 #include "cli/report.h"
 #include "tstune/atomic_file.h"
+#include "tstune/build_info.h"
 #include "tstune/config.h"
 #include "tstune/cost.h"
 #include "tstune/history.h"
@@ -150,6 +151,7 @@ int RunTune(const TuneArgs& args) {
 
   nlohmann::json summary_json = {
       {"tstune_version", TSTUNE_VERSION},
+      {"tstune_build", BuildRevision()},
       {"seed", settings.seed},
       {"threads", threads},
       {"interrupted", summary.interrupted},
@@ -181,6 +183,7 @@ int RunTune(const TuneArgs& args) {
                           {"config_name", config.name},
                           {"seed", settings.seed},
                           {"tstune_version", TSTUNE_VERSION},
+                          {"tstune_build", BuildRevision()},
                           {"cost", {{"baseline", summary.initial.cost}, {"tuned", summary.best.cost}}},
                           {"feasible", summary.best.feasible()},
                           {"scenarios", scenarios}};
