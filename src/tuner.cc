@@ -8,10 +8,12 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <random>
 #include <sstream>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "tstune/config.h"
@@ -53,7 +55,8 @@ class Evaluator {
             (record->z - points[p]).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + points[p].cwiseAbs().maxCoeff())) {
           throw ConfigError("--resume: the history does not match this config (evaluation " + stage +
                             "/" + std::to_string(island) + "/" + std::to_string(key.index) +
-                            " was at another point); resume with the run's own config.json");
+                            " was at another point); resume with the run's own config.json, and a build whose search "
+                            "is the same (summary.json names the build that wrote the run)");
         }
         if (static_cast<int>(record->evaluation.constraints.size()) != cost_.num_constraints()) {
           throw ConfigError("--resume: evaluation " + stage + "/" + std::to_string(island) + "/" +
@@ -273,8 +276,21 @@ void RunIsland(const TuningSettings& settings, const TuningProblem& cost, const 
 // ----------------------------------------------------------------------------------------
 // Local stage: Ceres on residuals with 0.5 |r|^2 = cost, central differences in parallel.
 
-// Constraints are g = value / limit - 1 <= 0: a margin of 2e-3 is 0.2 % of the limit.
-constexpr double kConstraintMargin = 2e-3;
+// Constraints are g = value / limit - 1 <= 0, held at g <= -margin in the local stage so
+// that iterates converging onto the limit from either side land feasible (1e-4 is 0.01 %
+// of the limit).
+constexpr double kConstraintMargin = 1e-4;
+
+// The augmented Lagrangian of the local stage (Powell-Hestenes-Rockafellar, for
+// inequalities): each constraint adds the residual sqrt(mu) max(0, g + margin + lambda/mu),
+// i.e. (mu/2) max(0, g + margin + lambda/mu)^2 to the cost. Between Ceres solves the
+// multipliers move, lambda <- max(0, lambda + mu (g + margin)), and mu grows tenfold when
+// the violation did not shrink to a quarter. With lambda near its optimum, the constrained
+// minimiser lies where the hinge is smooth and mu need not be steep, which a plain penalty
+// cannot offer: along an active limit it made Levenberg-Marquardt crawl.
+constexpr double kInitialPenalty = 100.0;
+constexpr double kMaximumPenalty = 1e6;
+constexpr int kIterationsPerRound = 5;  // Ceres iterations between multiplier updates
 
 class LocalResiduals : public ceres::CostFunction {
  public:
@@ -287,10 +303,69 @@ class LocalResiduals : public ceres::CostFunction {
         lo_(cost.space().LowerBounds()),
         hi_(cost.space().UpperBounds()),
         step_(settings.fd_step * (hi_ - lo_)),
-        penalty_(std::sqrt(2.0 * settings.cost.failure_penalty)),
-        constraints_(cost.num_constraints()) {
+        constraints_(cost.num_constraints()),
+        multipliers_(Eigen::VectorXd::Zero(constraints_)) {
     set_num_residuals(cost.num_residuals() + constraints_);
     mutable_parameter_block_sizes()->push_back(cost.dimension());
+  }
+
+  // The augmented Lagrangian's multipliers (one per constraint, >= 0) and penalty mu > 0.
+  void SetLagrangian(const Eigen::VectorXd& multipliers, double penalty) {
+    multipliers_ = multipliers;
+    penalty_ = penalty;
+  }
+
+  // First-order multiplier estimates at z: for each constraint within 5 % of its limit,
+  // lambda = max(0, -grad g . grad f / |grad g|^2), from one central-difference sweep.
+  // A first round with lambda = 0 would leave the limit out of the Gauss-Newton model
+  // wherever the hinge is off, and Levenberg-Marquardt would waste its iterations on
+  // steps across the limit that it then rejects.
+  Eigen::VectorXd FirstOrderMultipliers(const Eigen::VectorXd& z_in) const {
+    const int d = cost_.dimension();
+    const int n = cost_.num_residuals();
+    const Eigen::VectorXd z = z_in.cwiseMax(lo_).cwiseMin(hi_);
+    std::vector<Eigen::VectorXd> points = {z};
+    for (int i = 0; i < d; ++i) {
+      Eigen::VectorXd plus = z, minus = z;
+      plus[i] = std::min(hi_[i], z[i] + step_[i]);
+      minus[i] = std::max(lo_[i], z[i] - step_[i]);
+      points.push_back(plus);
+      points.push_back(minus);
+    }
+    const std::vector<CostEvaluation> e = evaluator_->Run("local", 0, count_, points, threads_, summary_);
+    count_ += static_cast<long>(points.size());
+    for (size_t p = 0; p < points.size(); ++p) Track(points[p], e[p]);
+    centres_.emplace_back(z, e[0]);
+    Eigen::VectorXd r0(n), rp(n), rm(n), grad_f(d);
+    Eigen::MatrixXd grad_g(constraints_, d);
+    cost_.Residuals(e[0], r0.data());
+    for (int i = 0; i < d; ++i) {
+      const double h = points[1 + 2 * i][i] - points[2 + 2 * i][i];
+      cost_.Residuals(e[1 + 2 * i], rp.data());
+      cost_.Residuals(e[2 + 2 * i], rm.data());
+      grad_f[i] = h > 0.0 ? r0.dot(rp - rm) / h : 0.0;  // d (|r|^2 / 2) / dz_i
+      for (int c = 0; c < constraints_; ++c) {
+        grad_g(c, i) = h > 0.0 ? (e[1 + 2 * i].constraints[c] - e[2 + 2 * i].constraints[c]) / h : 0.0;
+      }
+    }
+    Eigen::VectorXd multipliers = Eigen::VectorXd::Zero(constraints_);
+    for (int c = 0; c < constraints_; ++c) {
+      const double norm2 = grad_g.row(c).squaredNorm();
+      if (e[0].constraints[c] < -0.05 || !(norm2 > 0.0)) continue;
+      const double lambda = -grad_g.row(c).dot(grad_f) / norm2;
+      if (std::isfinite(lambda)) multipliers[c] = std::max(0.0, lambda);
+    }
+    return multipliers;
+  }
+
+  // The evaluation of a point evaluated as a residual centre (not as a finite-difference
+  // probe), or nullptr.
+  const CostEvaluation* Find(const Eigen::VectorXd& z) const {
+    const Eigen::VectorXd clamped = z.cwiseMax(lo_).cwiseMin(hi_);
+    for (auto it = centres_.rbegin(); it != centres_.rend(); ++it) {
+      if (it->first == clamped) return &it->second;
+    }
+    return nullptr;
   }
 
   // Exceptions must not cross Ceres: keep the first, fail this evaluation, and let the
@@ -327,6 +402,7 @@ class LocalResiduals : public ceres::CostFunction {
     const std::vector<CostEvaluation> e = evaluator_->Run("local", 0, count_, points, threads_, summary_);
     count_ += static_cast<long>(points.size());
     for (size_t p = 0; p < points.size(); ++p) Track(points[p], e[p]);
+    centres_.emplace_back(z, e[0]);
     Fill(e[0], residuals);
     if (jacobian) {
       Eigen::VectorXd rp(m), rm(m);
@@ -347,11 +423,11 @@ class LocalResiduals : public ceres::CostFunction {
  private:
   void Fill(const CostEvaluation& e, double* r) const {
     cost_.Residuals(e, r);
-    // Hard constraints become steep penalties here (Ceres has only bounds). The penalty
-    // starts kConstraintMargin inside the limit: the minimiser of cost + P (g + margin)^2
-    // then lies on the feasible side whenever |d cost / d g| < 2 P margin.
+    // Hard constraints enter through the augmented Lagrangian (Ceres has only bounds).
+    const double root = std::sqrt(penalty_);
     for (int c = 0; c < constraints_; ++c) {
-      r[cost_.num_residuals() + c] = penalty_ * std::max(0.0, e.constraints[c] + kConstraintMargin);
+      const double shifted = e.constraints[c] + kConstraintMargin + multipliers_[c] / penalty_;
+      r[cost_.num_residuals() + c] = root * std::max(0.0, shifted);
     }
   }
   void Track(const Eigen::VectorXd& z, const CostEvaluation& e) const {
@@ -367,9 +443,11 @@ class LocalResiduals : public ceres::CostFunction {
   StageSummary* summary_;
   int threads_;
   Eigen::VectorXd lo_, hi_, step_;
-  double penalty_;
   int constraints_;
+  Eigen::VectorXd multipliers_;
+  double penalty_ = kInitialPenalty;
   mutable long count_ = 0;
+  mutable std::vector<std::pair<Eigen::VectorXd, CostEvaluation>> centres_;
   mutable std::exception_ptr error_;
   mutable bool has_best_ = false;
   mutable Eigen::VectorXd best_z_;
@@ -462,26 +540,63 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
   solver.minimizer_type = ceres::TRUST_REGION;
   solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   solver.linear_solver_type = ceres::DENSE_QR;
-  solver.max_num_iterations = settings.local_iterations;
   // With bounds Ceres follows a projected step by a line search that needs a Jacobian
   // (2d + 1 simulations) per trial; the box projection alone is enough here.
   solver.max_num_line_search_step_size_iterations = 0;
   solver.num_threads = 1;  // parallelism is inside the residual's finite differences
-  // The iteration budget is the limit: along an active constraint's steep penalty the
-  // steps are small, and Ceres's default tolerances would stop them early.
+  // The iteration budget is the limit: Ceres's default tolerances would stop the small
+  // steps of a nearly converged round early.
   solver.function_tolerance = 1e-12;
   solver.parameter_tolerance = 1e-12;
   solver.logging_type = ceres::SILENT;
   solver.minimizer_progress_to_stdout = false;
   StopCallback stop(options.interrupt, residuals);
   solver.callbacks.push_back(&stop);
+
+  // Without constraints one solve takes the whole budget; with them, rounds of
+  // kIterationsPerRound Ceres iterations alternate with multiplier updates.
+  const int constraints = cost.num_constraints();
+  Eigen::VectorXd multipliers =
+      constraints > 0 ? residuals->FirstOrderMultipliers(z) : Eigen::VectorXd::Zero(0);
+  double penalty = kInitialPenalty;
+  double previous_violation = std::numeric_limits<double>::infinity();
+  int iterations_left = settings.local_iterations;
+  int rounds = 0;
   ceres::Solver::Summary ceres_summary;
-  ceres::Solve(solver, &problem, &ceres_summary);
-  if (residuals->error()) std::rethrow_exception(residuals->error());
+  while (iterations_left > 0) {
+    residuals->SetLagrangian(multipliers, penalty);
+    solver.max_num_iterations = constraints > 0 ? std::min(iterations_left, kIterationsPerRound) : iterations_left;
+    ceres_summary = ceres::Solver::Summary();
+    ceres::Solve(solver, &problem, &ceres_summary);
+    ++rounds;
+    if (residuals->error()) std::rethrow_exception(residuals->error());
+    if (options.interrupt && options.interrupt->load()) break;
+    const int used = ceres_summary.num_successful_steps + ceres_summary.num_unsuccessful_steps;
+    iterations_left -= std::max(1, used);
+    if (constraints == 0) break;
+    // The multiplier update needs g at the round's result, which its last evaluations hold.
+    const CostEvaluation* at_result = residuals->Find(z);
+    if (!at_result) break;  // not evaluated as a centre: nothing sound to update from
+    double violation = 0.0, moved = 0.0;
+    for (int c = 0; c < constraints; ++c) {
+      const double g = at_result->constraints[c] + kConstraintMargin;
+      const double updated = std::max(0.0, multipliers[c] + penalty * g);
+      moved = std::max(moved, std::abs(updated - multipliers[c]) / (1.0 + multipliers[c]));
+      multipliers[c] = updated;
+      violation = std::max(violation, g);
+    }
+    // Converged with multipliers that no longer move: another round would repeat this one.
+    if (ceres_summary.termination_type == ceres::CONVERGENCE && moved < 1e-9) break;
+    if (violation > 0.25 * previous_violation) penalty = std::min(kMaximumPenalty, 10.0 * penalty);
+    previous_violation = violation;
+  }
   summary->interrupted = options.interrupt && options.interrupt->load();
-  summary->local.termination = summary->interrupted ? "interrupted"
-                                                    : ceres::TerminationTypeToString(ceres_summary.termination_type) +
-                                                          std::string(": ") + ceres_summary.message;
+  const std::string last = ceres::TerminationTypeToString(ceres_summary.termination_type) +
+                           std::string(": ") + ceres_summary.message;
+  summary->local.termination =
+      summary->interrupted ? "interrupted"
+      : constraints > 0    ? "augmented Lagrangian, " + std::to_string(rounds) + " round(s); last: " + last
+                           : last;
   if (residuals->has_best() && IsBetter(residuals->best(), summary->best)) {
     summary->best = residuals->best();
     summary->best_z = residuals->best_z();

@@ -193,12 +193,10 @@ TEST(Tuner, FindsTheConstrainedOptimumOfASyntheticProblem) {
   Tune(options, problem, &summary);
 
   ASSERT_EQ(summary.best_z.size(), 3);
-  // 5e-2, not 1e-2: the local stage cannot refine onto an active constraint (see
-  // DISABLED_LocalStageRefinesOntoAnActiveConstraint); this is the global stage's accuracy.
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(summary.best_z[i], kConstrainedOptimum[i], 5e-2) << i;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(summary.best_z[i], kConstrainedOptimum[i], 1e-2) << i;
   EXPECT_TRUE(summary.best.feasible()) << "g = " << summary.best.constraints.at(0);
   EXPECT_LE(summary.best_z[0] + summary.best_z[1] - 3.0, 0.0);
-  EXPECT_NEAR(summary.best.cost, 2.0, 0.02);
+  EXPECT_NEAR(summary.best.cost, 2.0, 2e-3);
   EXPECT_LT(summary.best.cost, summary.initial.cost);
   EXPECT_FALSE(summary.interrupted);
   EXPECT_EQ(summary.global.termination.find("NLopt failure"), std::string::npos)
@@ -212,13 +210,10 @@ TEST(Tuner, FindsTheConstrainedOptimumOfASyntheticProblem) {
   ExpectEveryPointInsideTheBox(problem);
 }
 
-// KNOWN LIMITATION (src/tuner.cc, LocalResiduals::Fill): the local stage turns constraints
-// into the penalty sqrt(2 P) max(0, g + margin). The margin now keeps its minimiser
-// feasible (the result improves, 2.00818 -> 2.0035 here, with g = -1.8e-4), but along an
-// active constraint the steep penalty makes Levenberg-Marquardt crawl: 15 iterations get
-// 0.04 of the way from the optimum, not 1e-2. An augmented-Lagrangian outer loop
-// (multiplier updates) would fix the conditioning.
-TEST(Tuner, DISABLED_LocalStageRefinesOntoAnActiveConstraint) {
+// The local stage's augmented Lagrangian (src/tuner.cc) carries the global stage's point,
+// feasible but 0.04 short of the optimum along the limit, onto the limit: a plain penalty
+// made Levenberg-Marquardt crawl there (15 iterations got 2.00818 -> 2.0035).
+TEST(Tuner, LocalStageRefinesOntoAnActiveConstraint) {
   const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
   TunerSummary summary;
   Tune(SyntheticOptions(), problem, &summary);
