@@ -323,19 +323,8 @@ class LocalResiduals : public ceres::CostFunction {
   Eigen::VectorXd FirstOrderMultipliers(const Eigen::VectorXd& z_in) const {
     const int d = cost_.dimension();
     const int n = cost_.num_residuals();
-    const Eigen::VectorXd z = z_in.cwiseMax(lo_).cwiseMin(hi_);
-    std::vector<Eigen::VectorXd> points = {z};
-    for (int i = 0; i < d; ++i) {
-      Eigen::VectorXd plus = z, minus = z;
-      plus[i] = std::min(hi_[i], z[i] + step_[i]);
-      minus[i] = std::max(lo_[i], z[i] - step_[i]);
-      points.push_back(plus);
-      points.push_back(minus);
-    }
-    const std::vector<CostEvaluation> e = evaluator_->Run("local", 0, count_, points, threads_, summary_);
-    count_ += static_cast<long>(points.size());
-    for (size_t p = 0; p < points.size(); ++p) Track(points[p], e[p]);
-    centres_.emplace_back(z, e[0]);
+    std::vector<Eigen::VectorXd> points;
+    const std::vector<CostEvaluation> e = Sweep(z_in, /*probes=*/true, &points);
     Eigen::VectorXd r0(n), rp(n), rm(n), grad_f(d);
     Eigen::MatrixXd grad_g(constraints_, d);
     cost_.Residuals(e[0], r0.data());
@@ -386,23 +375,10 @@ class LocalResiduals : public ceres::CostFunction {
   bool EvaluateOrThrow(double const* const* parameters, double* residuals, double** jacobians) const {
     const int d = cost_.dimension();
     const int m = num_residuals();
-    const Eigen::VectorXd z = Eigen::Map<const Eigen::VectorXd>(parameters[0], d).cwiseMax(lo_).cwiseMin(hi_);
-    std::vector<Eigen::VectorXd> points = {z};
+    const Eigen::VectorXd z = Eigen::Map<const Eigen::VectorXd>(parameters[0], d);
     const bool jacobian = jacobians != nullptr && jacobians[0] != nullptr;
-    if (jacobian) {
-      // Central differences, one-sided at a bound: no probe leaves the box.
-      for (int i = 0; i < d; ++i) {
-        Eigen::VectorXd plus = z, minus = z;
-        plus[i] = std::min(hi_[i], z[i] + step_[i]);
-        minus[i] = std::max(lo_[i], z[i] - step_[i]);
-        points.push_back(plus);
-        points.push_back(minus);
-      }
-    }
-    const std::vector<CostEvaluation> e = evaluator_->Run("local", 0, count_, points, threads_, summary_);
-    count_ += static_cast<long>(points.size());
-    for (size_t p = 0; p < points.size(); ++p) Track(points[p], e[p]);
-    centres_.emplace_back(z, e[0]);
+    std::vector<Eigen::VectorXd> points;
+    const std::vector<CostEvaluation> e = Sweep(z, jacobian, &points);
     Fill(e[0], residuals);
     if (jacobian) {
       Eigen::VectorXd rp(m), rm(m);
@@ -421,6 +397,39 @@ class LocalResiduals : public ceres::CostFunction {
   const CostEvaluation& best() const { return best_; }
 
  private:
+  // The evaluations at z (clamped into the box) and, with probes, at its central-difference
+  // probes (one-sided at a bound: no probe leaves the box); *points receives the points.
+  // Points already evaluated are not simulated again: each round of the augmented
+  // Lagrangian starts where the last one ended, and the first where the multiplier
+  // estimate swept.
+  std::vector<CostEvaluation> Sweep(const Eigen::VectorXd& z_in, bool probes,
+                                    std::vector<Eigen::VectorXd>* points) const {
+    const int d = cost_.dimension();
+    const Eigen::VectorXd z = z_in.cwiseMax(lo_).cwiseMin(hi_);
+    *points = {z};
+    if (probes) {
+      for (int i = 0; i < d; ++i) {
+        Eigen::VectorXd plus = z, minus = z;
+        plus[i] = std::min(hi_[i], z[i] + step_[i]);
+        minus[i] = std::max(lo_[i], z[i] - step_[i]);
+        points->push_back(plus);
+        points->push_back(minus);
+      }
+      if (!last_sweep_.empty() && last_sweep_z_ == z) return last_sweep_;
+    } else if (const CostEvaluation* known = Find(z)) {
+      return {*known};
+    }
+    std::vector<CostEvaluation> e = evaluator_->Run("local", 0, count_, *points, threads_, summary_);
+    count_ += static_cast<long>(points->size());
+    for (size_t p = 0; p < points->size(); ++p) Track((*points)[p], e[p]);
+    centres_.emplace_back(z, e[0]);
+    if (probes) {
+      last_sweep_z_ = z;
+      last_sweep_ = e;
+    }
+    return e;
+  }
+
   void Fill(const CostEvaluation& e, double* r) const {
     cost_.Residuals(e, r);
     // Hard constraints enter through the augmented Lagrangian (Ceres has only bounds).
@@ -448,6 +457,8 @@ class LocalResiduals : public ceres::CostFunction {
   double penalty_ = kInitialPenalty;
   mutable long count_ = 0;
   mutable std::vector<std::pair<Eigen::VectorXd, CostEvaluation>> centres_;
+  mutable Eigen::VectorXd last_sweep_z_;
+  mutable std::vector<CostEvaluation> last_sweep_;  // at last_sweep_z_ and its probes
   mutable std::exception_ptr error_;
   mutable bool has_best_ = false;
   mutable Eigen::VectorXd best_z_;

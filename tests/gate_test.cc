@@ -92,11 +92,16 @@ TEST_F(CliTest, CheckBadInputIsExitCodeTwo) {
   r = Run("check " + Quote(kPaper) + " --max-iae 1 --gains missing.json --junit j.xml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_FALSE(fs::exists(dir_ / "j.xml"));
+  r = Run("check " + Quote(kPaper) + " --max-iae 1 --threads -2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--threads"));
+  EXPECT_EQ(r.ErrLines(), 1);
 }
 
 TEST_F(CliTest, CompareShowsRelativeDifferencesAgainstTheFirst) {
   WriteFile(dir_ / "slow.json", R"({"controller": "time_synchronized", "gains": {"zeta1": 0.5}})");
-  const Result r = Run("compare " + Quote(kPaper) + " " + Quote(kPaperGains) + " slow.json --markdown table.md");
+  const Result r = Run("compare " + Quote(kPaper) + " " + Quote(kPaperGains) +
+                       " slow.json --markdown table.md --threads 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Halving zeta1 slows convergence: IAE goes up, shown as a positive relative change.
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(IAE total \[rad s\]\s+0\.464\d*\s+\S+ \(\+\d+%\))"))) << r.out;

@@ -28,6 +28,7 @@ struct CheckArgs {
   std::string config, gains, junit;
   std::vector<std::string> overrides;
   double max_spread = NAN, max_iae = NAN, max_post_fault_error = NAN, max_torque = NAN;
+  int threads = 0;  // 0: all cores
 };
 
 struct Threshold {
@@ -112,7 +113,7 @@ int RunCheck(const CheckArgs& args) {
 
   const auto start = std::chrono::steady_clock::now();
   const int count = static_cast<int>(config.scenarios.size());
-  const std::vector<Metrics> metrics = RunScenarios({config}).front();
+  const std::vector<Metrics> metrics = RunScenarios({config}, args.threads).front();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::vector<Case> cases;
@@ -159,6 +160,8 @@ std::function<int()> AddCheckCommand(CLI::App* app) {
   cmd->add_option("--max-iae", args->max_iae, "Summed IAE limit [rad s]");
   cmd->add_option("--max-post-fault-error", args->max_post_fault_error, "Post-fault max |e| limit [rad]");
   cmd->add_option("--max-torque", args->max_torque, "Peak |tau| limit [N m]");
+  cmd->add_option("--threads", args->threads, "Simulations at once (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--junit", args->junit, "Write a JUnit XML report: one test case per scenario and threshold");
   return [cmd, args]() { return cmd->parsed() ? Guarded([&] { return RunCheck(*args); }) : -1; };
 }

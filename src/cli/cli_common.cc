@@ -29,15 +29,18 @@ int Guarded(const std::function<int()>& body) {
   }
 }
 
-std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& configs) {
+int ResolveThreads(int requested) {
+  return requested > 0 ? requested : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& configs, int threads) {
   std::vector<std::pair<size_t, size_t>> jobs;  // (config, scenario): one flat parallel loop
   std::vector<std::vector<Metrics>> out(configs.size());
   for (size_t c = 0; c < configs.size(); ++c) {
     out[c].resize(configs[c].scenarios.size());
     for (size_t s = 0; s < configs[c].scenarios.size(); ++s) jobs.push_back({c, s});
   }
-  const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-#pragma omp parallel for schedule(dynamic) num_threads(threads)
+#pragma omp parallel for schedule(dynamic) num_threads(ResolveThreads(threads))
   for (size_t j = 0; j < jobs.size(); ++j) {
     const Config& config = configs[jobs[j].first];
     const Scenario& scenario = config.scenarios[jobs[j].second];

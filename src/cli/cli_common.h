@@ -26,9 +26,12 @@ enum ExitCode : int {
 // kExitInternal, each with one line on stderr.
 int Guarded(const std::function<int()>& body);
 
-// The metrics of every scenario of every config, all runs spread over the machine's cores:
-// result[c][s] is config c on its scenario s.
-std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& configs);
+// The number of simulations to run at once: requested when > 0, else one per core.
+int ResolveThreads(int requested);
+
+// The metrics of every scenario of every config, runs spread over `threads` threads
+// (ResolveThreads): result[c][s] is config c on its scenario s.
+std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& configs, int threads);
 
 // The metadata every output file carries: tool version and the resolved config.
 nlohmann::json RunMetadata(const nlohmann::json& resolved_config);

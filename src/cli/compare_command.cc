@@ -24,6 +24,7 @@ namespace {
 struct CompareArgs {
   std::string config, markdown;
   std::vector<std::string> gains, overrides;
+  int threads = 0;  // 0: all cores
 };
 
 std::string Relative(double value, double reference) {
@@ -39,7 +40,7 @@ int RunCompare(const CompareArgs& args) {
   std::vector<Config> configs;
   for (const std::string& g : args.gains) configs.push_back(LoadConfig(args.config, g, args.overrides, nullptr));
   const size_t sets = configs.size(), scenarios = configs.front().scenarios.size();
-  const std::vector<std::vector<Metrics>> metrics = RunScenarios(configs);
+  const std::vector<std::vector<Metrics>> metrics = RunScenarios(configs, args.threads);
   // table[row][set]: the mean over scenarios (a failed run makes its cell inf).
   const auto& rows = Headlines();
   std::vector<std::vector<double>> table(rows.size(), std::vector<double>(sets, 0.0));
@@ -99,6 +100,8 @@ std::function<int()> AddCompareCommand(CLI::App* app) {
   cmd->add_option("gains", args->gains, "Gains files; differences are against the first")->required();
   cmd->add_option("--set", args->overrides, "Override a config value: dotted.path=value (repeatable)");
   cmd->add_option("--markdown", args->markdown, "Also write the table as Markdown to FILE");
+  cmd->add_option("--threads", args->threads, "Simulations at once (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
   return [cmd, args]() { return cmd->parsed() ? Guarded([&] { return RunCompare(*args); }) : -1; };
 }
 

@@ -112,8 +112,7 @@ int RunTune(const TuneArgs& args) {
       std::printf("%s holds a run of another config: this one goes to %s\n", base.c_str(), dir.c_str());
     }
   }
-  const int threads = args.threads > 0 ? args.threads
-                                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = ResolveThreads(args.threads);
 
   CreateDirectories(dir);
   if (!replay) WriteFileAtomically(dir + "/config.json", resolved.dump(2) + "\n");
@@ -209,7 +208,8 @@ std::function<int()> AddTuneCommand(CLI::App* app) {
   cmd->add_option("--set", args->overrides, "Override a config value: dotted.path=value (repeatable)");
   cmd->add_option("--budget", args->budget, "Global-stage evaluations (tuning.global.evaluations)");
   cmd->add_option("--seed", args->seed, "Seed of every random choice (tuning.seed)");
-  cmd->add_option("--threads", args->threads, "Simulations at once (default: all cores)");
+  cmd->add_option("--threads", args->threads, "Simulations at once (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", args->out, "Run directory (default tuning_runs/<config name>)");
   cmd->add_option("--resume", args->resume, "Continue an interrupted run in DIR");
   cmd->add_flag("--no-report", args->no_report, "Do not write report.md and plots");
