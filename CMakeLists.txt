@@ -18,11 +18,18 @@ find_package(CLI11 REQUIRED)
 # commit), and only when it changes, so that nothing rebuilds needlessly.
 set(TSTUNE_BUILD_INFO_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/build_info.cc)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/write_build_info.cmake [=[
-execute_process(COMMAND git describe --always --dirty --abbrev=12
+execute_process(COMMAND git describe --always --abbrev=12
                 WORKING_DIRECTORY "${SOURCE_DIR}" OUTPUT_VARIABLE revision
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE failed)
 if(failed OR revision STREQUAL "")
   set(revision "unknown")
+else()
+  # Dirty means the code differs from the revision: outputs and docs do not count.
+  execute_process(COMMAND git diff --quiet HEAD -- CMakeLists.txt src include
+                  WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE code_changed ERROR_QUIET)
+  if(code_changed)
+    set(revision "${revision}-dirty")
+  endif()
 endif()
 set(content "// Generated at build time.\n#include \"tstune/build_info.h\"\nnamespace tstune {\nconst char* BuildRevision() { return \"${revision}\"; }\n}  // namespace tstune\n")
 if(EXISTS "${OUTPUT}")

@@ -4,8 +4,9 @@
 
 namespace tstune {
 
-// The source's git revision at build time ("git describe --always --dirty"), refreshed at
-// every build; "unknown" when the source is not a git checkout.
+// The source's git revision at build time ("git describe --always"), with "-dirty" when
+// CMakeLists.txt, src or include differ from it; refreshed at every build; "unknown" when
+// the source is not a git checkout.
 const char* BuildRevision();
 
 }  // namespace tstune
