@@ -584,6 +584,11 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
     if (options.interrupt && options.interrupt->load()) break;
     const int used = ceres_summary.num_successful_steps + ceres_summary.num_unsuccessful_steps;
     iterations_left -= std::max(1, used);
+    // The next round goes on with the trust region this one ended with: restarting from
+    // Ceres's default radius would spend each round's first steps shrinking it again.
+    if (!ceres_summary.iterations.empty()) {
+      solver.initial_trust_region_radius = ceres_summary.iterations.back().trust_region_radius;
+    }
     if (constraints == 0) break;
     // The multiplier update needs g at the round's result, which its last evaluations hold.
     const CostEvaluation* at_result = residuals->Find(z);
