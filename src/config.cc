@@ -372,6 +372,15 @@ void ApplyOverride(nlohmann::json* document, const std::string& assignment) {
       }
       node = &(*node)[std::stoul(key)];
     } else {
+      const bool numeric = key.find_first_not_of("0123456789") == std::string::npos;
+      if (node->is_null() && numeric && i > 0) {
+        // An index into something the file leaves to its default: the default is not in
+        // the document to index, and an object {"0": ...} would only confuse the parser.
+        const std::string parent = walked.substr(0, walked.rfind('.'));
+        throw ConfigError("--set " + walked + ": " + parent +
+                          " is not in the config (its default applies); set it whole, as --set '" + parent +
+                          "=[...]'");
+      }
       if (node->is_null()) *node = nlohmann::json::object();
       if (!node->is_object()) {
         throw ConfigError("--set " + walked + ": " + walked.substr(0, walked.rfind('.')) +

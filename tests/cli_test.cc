@@ -138,6 +138,12 @@ TEST_F(CliTest, InvalidJson) {
 
 TEST_F(CliTest, BadSetSyntax) {
   ExpectBadInput("simulate " + Quote(kPaper) + " --set foo", {"foo", "dotted.path=value"});
+  ExpectBadInput("simulate " + Quote(kPaper) + " --set scenario.faults.5.onset=1",
+                 {"scenario.faults.5", "array of 2 entries with 0..1"});
+  // An index into an array the file omits (its default applies) names the way out.
+  WriteFile(dir_ / "minimal.json", R"({"name": "minimal"})");
+  ExpectBadInput("simulate minimal.json --set scenario.faults.0.onset=3",
+                 {"scenario.faults.0", "not in the config", "--set 'scenario.faults=[...]'"});
 }
 
 TEST_F(CliTest, UnknownLaw) {
