@@ -15,21 +15,31 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # The git revision, rewritten at every build (a configure-time value would go stale after a
-# commit), and only when it changes, so that nothing rebuilds needlessly.
+# commit), and only when it changes, so that nothing rebuilds needlessly. Without git, or
+# when this tree is not the checkout git sees (a tarball unpacked inside another
+# repository), it is "unknown"; -DTSTUNE_REVISION=... names it by hand.
+find_package(Git QUIET)
+set(TSTUNE_REVISION "" CACHE STRING "Build revision to record when the source is not a git checkout")
 set(TSTUNE_BUILD_INFO_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/build_info.cc)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/write_build_info.cmake [=[
-execute_process(COMMAND git describe --always --abbrev=12
-                WORKING_DIRECTORY "${SOURCE_DIR}" OUTPUT_VARIABLE revision
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE failed)
-if(failed OR revision STREQUAL "")
-  set(revision "unknown")
-else()
-  # Dirty means the code differs from the revision: outputs and docs do not count.
-  execute_process(COMMAND git diff --quiet HEAD -- CMakeLists.txt src include
-                  WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE code_changed ERROR_QUIET)
-  if(code_changed)
-    set(revision "${revision}-dirty")
+set(revision "${FIXED}")
+if(revision STREQUAL "" AND GIT)
+  execute_process(COMMAND "${GIT}" ls-files --error-unmatch CMakeLists.txt
+                  WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE untracked OUTPUT_QUIET ERROR_QUIET)
+  if(NOT untracked)
+    execute_process(COMMAND "${GIT}" describe --always --abbrev=12
+                    WORKING_DIRECTORY "${SOURCE_DIR}" OUTPUT_VARIABLE revision
+                    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    # Dirty means the code differs from the revision: outputs and docs do not count.
+    execute_process(COMMAND "${GIT}" diff --quiet HEAD -- CMakeLists.txt src include
+                    WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE code_changed ERROR_QUIET)
+    if(code_changed AND NOT revision STREQUAL "")
+      set(revision "${revision}-dirty")
+    endif()
   endif()
+endif()
+if(revision STREQUAL "")
+  set(revision "unknown")
 endif()
 set(content "// Generated at build time.\n#include \"tstune/build_info.h\"\nnamespace tstune {\nconst char* BuildRevision() { return \"${revision}\"; }\n}  // namespace tstune\n")
 if(EXISTS "${OUTPUT}")
@@ -41,9 +51,11 @@ endif()
 ]=])
 add_custom_target(tstune_build_info
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUTPUT=${TSTUNE_BUILD_INFO_SOURCE}
+          -DGIT=${GIT_EXECUTABLE} -DFIXED=${TSTUNE_REVISION}
           -P ${CMAKE_CURRENT_BINARY_DIR}/write_build_info.cmake
   BYPRODUCTS ${TSTUNE_BUILD_INFO_SOURCE}
-  COMMENT "Recording the git revision")
+  COMMENT "Recording the git revision"
+  VERBATIM)
 
 add_library(tstune_core
   ${TSTUNE_BUILD_INFO_SOURCE}

@@ -87,6 +87,15 @@ const EvaluationRecord* EvaluationLog::Find(const EvaluationKey& key) const {
   return it == records_.end() ? nullptr : &it->second;
 }
 
+double EvaluationLog::LargestElapsed(const std::string& stage) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  double largest = 0.0;
+  for (const auto& [key, record] : records_) {
+    if (key.stage == stage && record.elapsed > largest) largest = record.elapsed;
+  }
+  return largest;
+}
+
 void EvaluationLog::Append(const EvaluationRecord& record) {
   const std::string line = EvaluationRecordToJson(record).dump() + "\n";
   std::lock_guard<std::mutex> lock(mutex_);

@@ -98,15 +98,17 @@ bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool recor
     // With d_hat in the loop tau depends on itself; solved exactly, the closed loop gives
     // M q'' = M v - gamma1 x~ whatever the plant, and tau is the plant's inverse dynamics
     // for that q''. So tau is needed only where it is recorded or may be clamped: the other
-    // stages skip the model, friction and disturbance (the trajectory is the same to the bit).
+    // stages skip the model, friction and disturbance (the trajectory is the same to the bit
+    // wherever tau is finite).
     const bool x_tilde_zero = x_tilde_.isZero(0.0);
     const bool need_torque = record || has_torque_limit_;
     if (need_torque || !x_tilde_zero) nominal_->ComputeDynamics(q_, qd_, &nominal_terms_);
     qdd_ = v_;
     if (!x_tilde_zero) {  // the only solve of this mode: factor M here, not every stage
-      nominal_factor_.Compute(nominal_terms_.mass);
       xe_rate_ = controller_.settings().gains.gamma1 * x_tilde_;
-      nominal_factor_.SolveInPlace(xe_rate_);
+      // Not positive definite only at a non-finite state: NaN, reported as a status.
+      if (nominal_factor_.Compute(nominal_terms_.mass)) nominal_factor_.SolveInPlace(xe_rate_);
+      else xe_rate_.setConstant(std::numeric_limits<double>::quiet_NaN());
       qdd_ -= xe_rate_;
     }
     if (need_torque) {
@@ -184,8 +186,11 @@ void SimulationT<N>::ControllerSample(double t) {
 
   // Advance the observer by one forward-Euler step of Ts.
   x_tilde_ = xe_hat_ - xe_;
-  nominal_factor_.Compute(nominal_terms_.mass);
-  observer_.AuxiliaryRate(nominal_terms_, nominal_factor_, tau_, xe_, xa_rate_);
+  if (nominal_factor_.Compute(nominal_terms_.mass)) {
+    observer_.AuxiliaryRate(nominal_terms_, nominal_factor_, tau_, xe_, xa_rate_);
+  } else {  // a non-finite measurement: NaN, reported as a status after the step
+    xa_rate_.setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
   observer_.EstimateRate(xe_rate_, x_tilde_, xe_hat_rate_);
   xa_ += ts * xa_rate_;
   xe_hat_ += ts * xe_hat_rate_;

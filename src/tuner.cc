@@ -67,7 +67,6 @@ class Evaluator {
         out[p] = record->evaluation;
         std::lock_guard<std::mutex> lock(mutex_);
         ++summary->replayed;
-        if (record->elapsed > replayed_elapsed_) replayed_elapsed_ = record->elapsed;
       } else {
         missing.push_back(points[p]);
         missing_at.push_back(p);
@@ -101,13 +100,16 @@ class Evaluator {
     return out;
   }
 
-  // Starts counting a new stage for progress reports.
-  void BeginStage(long budget) {
+  // Starts counting a new stage for progress reports. A resumed stage's clock goes on
+  // from the largest elapsed time on record for it (all islands' records, replayed or not
+  // yet), so that fresh records never get a smaller one.
+  void BeginStage(const std::string& stage, long budget) {
+    const double on_record = options_.log ? options_.log->LargestElapsed(stage) : 0.0;
     std::lock_guard<std::mutex> lock(mutex_);
     budget_ = budget;
     has_best_ = false;
     stage_start_ = Clock::now();
-    replayed_elapsed_ = 0.0;
+    replayed_elapsed_ = on_record;
   }
 
   // The stage's wall time [s] so far: what the replayed records took when they were
@@ -125,7 +127,7 @@ class Evaluator {
   bool has_best_ = false;
   long budget_ = 0;
   Clock::time_point stage_start_ = Clock::now();
-  double replayed_elapsed_ = 0.0;  // the largest elapsed time among this stage's replayed records
+  double replayed_elapsed_ = 0.0;  // the largest elapsed time on record for this stage
 
   double StageElapsedLocked() const { return replayed_elapsed_ + Seconds(stage_start_); }
 };
@@ -291,6 +293,7 @@ constexpr double kConstraintMargin = 1e-4;
 constexpr double kInitialPenalty = 100.0;
 constexpr double kMaximumPenalty = 1e6;
 constexpr int kIterationsPerRound = 5;  // Ceres iterations between multiplier updates
+constexpr double kSmallestCarriedRadius = 1e-3;  // below it a round starts from Ceres's default
 
 class LocalResiduals : public ceres::CostFunction {
  public:
@@ -337,13 +340,30 @@ class LocalResiduals : public ceres::CostFunction {
         grad_g(c, i) = h > 0.0 ? (e[1 + 2 * i].constraints[c] - e[2 + 2 * i].constraints[c]) / h : 0.0;
       }
     }
-    Eigen::VectorXd multipliers = Eigen::VectorXd::Zero(constraints_);
+    // min |grad f + G^T lambda| over lambda >= 0, by projected Gauss-Seidel on the normal
+    // equations (a few constraints; parallel ones, such as two torque limits, share the
+    // force instead of each taking all of it). Constraints far from their limit, or whose
+    // gradient is lost in the difference noise, keep lambda = 0.
+    std::vector<int> near;
     for (int c = 0; c < constraints_; ++c) {
-      const double norm2 = grad_g.row(c).squaredNorm();
-      if (e[0].constraints[c] < -0.05 || !(norm2 > 0.0)) continue;
-      const double lambda = -grad_g.row(c).dot(grad_f) / norm2;
-      if (std::isfinite(lambda)) multipliers[c] = std::max(0.0, lambda);
+      if (e[0].constraints[c] >= -0.05 && grad_g.row(c).norm() > 1e-8 && grad_g.row(c).allFinite()) near.push_back(c);
     }
+    Eigen::VectorXd multipliers = Eigen::VectorXd::Zero(constraints_);
+    if (near.empty() || !grad_f.allFinite()) return multipliers;
+    const int k = static_cast<int>(near.size());
+    Eigen::MatrixXd g(k, d);
+    for (int a = 0; a < k; ++a) g.row(a) = grad_g.row(near[a]);
+    const Eigen::MatrixXd normal = g * g.transpose();
+    const Eigen::VectorXd rhs = -g * grad_f;
+    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(k);
+    for (int sweep = 0; sweep < 100; ++sweep) {
+      for (int a = 0; a < k; ++a) {
+        const double off = normal.row(a).dot(lambda) - normal(a, a) * lambda[a];
+        lambda[a] = std::max(0.0, (rhs[a] - off) / normal(a, a));
+      }
+    }
+    // At most a 5 % shift of the hinge (lambda / mu): an estimate, not a certainty.
+    for (int a = 0; a < k; ++a) multipliers[near[a]] = std::min(lambda[a], 0.05 * kInitialPenalty);
     return multipliers;
   }
 
@@ -416,13 +436,19 @@ class LocalResiduals : public ceres::CostFunction {
         points->push_back(minus);
       }
       if (!last_sweep_.empty() && last_sweep_z_ == z) return last_sweep_;
-    } else if (const CostEvaluation* known = Find(z)) {
-      return {*known};
     }
-    std::vector<CostEvaluation> e = evaluator_->Run("local", 0, count_, *points, threads_, summary_);
-    count_ += static_cast<long>(points->size());
-    for (size_t p = 0; p < points->size(); ++p) Track((*points)[p], e[p]);
-    centres_.emplace_back(z, e[0]);
+    const CostEvaluation* known = Find(z);
+    if (known && !probes) return {*known};
+    // A Jacobian at a point just evaluated alone (an accepted step): only the probes are new.
+    const size_t first = known ? 1 : 0;
+    const std::vector<Eigen::VectorXd> fresh_points(points->begin() + static_cast<long>(first), points->end());
+    const std::vector<CostEvaluation> fresh = evaluator_->Run("local", 0, count_, fresh_points, threads_, summary_);
+    count_ += static_cast<long>(fresh_points.size());
+    for (size_t p = 0; p < fresh_points.size(); ++p) Track(fresh_points[p], fresh[p]);
+    std::vector<CostEvaluation> e;
+    if (known) e.push_back(*known);
+    e.insert(e.end(), fresh.begin(), fresh.end());
+    if (!known) centres_.emplace_back(z, e[0]);
     if (probes) {
       last_sweep_z_ = z;
       last_sweep_ = e;
@@ -491,14 +517,14 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
   // The baseline gains, clamped into the box: the reference every stage must beat.
   StageSummary initial_stage;
   summary->initial_z = cost.space().FromGains(cost.space().base());
-  evaluator.BeginStage(1);
+  evaluator.BeginStage("initial", 1);
   summary->initial = evaluator.Run("initial", 0, 0, {summary->initial_z}, threads, &initial_stage).front();
   summary->best = summary->initial;
   summary->best_z = summary->initial_z;
 
   // Global stage: islands in parallel, each with its own seed; the best is kept
   // (ties go to the lower island, so the result does not depend on timing).
-  evaluator.BeginStage(settings.evaluations);
+  evaluator.BeginStage("global", settings.evaluations);
   std::vector<Island> islands(settings.islands);
   const int concurrent = std::min(settings.islands, threads);
   std::atomic<int> next{0};
@@ -537,7 +563,7 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
 
   // Local stage from the global best.
   // Roughly one Jacobian (2d + 1 points) and one trial step per iteration.
-  evaluator.BeginStage(static_cast<long>(settings.local_iterations + 1) * (2 * cost.dimension() + 2));
+  evaluator.BeginStage("local", static_cast<long>(settings.local_iterations + 1) * (2 * cost.dimension() + 2));
   Eigen::VectorXd z = cost.space().Clamp(summary->best_z);  // a start Ceres accepts as feasible
   auto* residuals = new LocalResiduals(cost, &evaluator, &summary->local, settings, threads);
   ceres::Problem problem;
@@ -572,6 +598,7 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
   double penalty = kInitialPenalty;
   double previous_violation = std::numeric_limits<double>::infinity();
   int iterations_left = settings.local_iterations;
+  const double default_radius = solver.initial_trust_region_radius;
   int rounds = 0;
   ceres::Solver::Summary ceres_summary;
   while (iterations_left > 0) {
@@ -582,13 +609,9 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
     ++rounds;
     if (residuals->error()) std::rethrow_exception(residuals->error());
     if (options.interrupt && options.interrupt->load()) break;
-    const int used = ceres_summary.num_successful_steps + ceres_summary.num_unsuccessful_steps;
+    // Iteration 0 (the start) counts as a successful step in Ceres's summary, not here.
+    const int used = ceres_summary.iterations.empty() ? 1 : ceres_summary.iterations.back().iteration;
     iterations_left -= std::max(1, used);
-    // The next round goes on with the trust region this one ended with: restarting from
-    // Ceres's default radius would spend each round's first steps shrinking it again.
-    if (!ceres_summary.iterations.empty()) {
-      solver.initial_trust_region_radius = ceres_summary.iterations.back().trust_region_radius;
-    }
     if (constraints == 0) break;
     // The multiplier update needs g at the round's result, which its last evaluations hold.
     const CostEvaluation* at_result = residuals->Find(z);
@@ -603,8 +626,16 @@ void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* 
     }
     // Converged with multipliers that no longer move: another round would repeat this one.
     if (ceres_summary.termination_type == ceres::CONVERGENCE && moved < 1e-9) break;
+    const double previous_penalty = penalty;
     if (violation > 0.25 * previous_violation) penalty = std::min(kMaximumPenalty, 10.0 * penalty);
     previous_violation = violation;
+    // The next round goes on with the trust region this one ended with: restarting from
+    // Ceres's default would spend its first steps shrinking it again. Not after a failed
+    // round, a collapsed radius or a steeper penalty: those start over.
+    const double radius = ceres_summary.iterations.empty() ? 0.0 : ceres_summary.iterations.back().trust_region_radius;
+    const bool carry = ceres_summary.termination_type != ceres::FAILURE && penalty == previous_penalty &&
+                       radius >= kSmallestCarriedRadius;
+    solver.initial_trust_region_radius = carry ? std::min(radius, solver.max_trust_region_radius) : default_radius;
   }
   summary->interrupted = options.interrupt && options.interrupt->load();
   const std::string last = ceres::TerminationTypeToString(ceres_summary.termination_type) +

@@ -66,11 +66,10 @@ void WaveformSampler::Rotate() {
 
 void WaveformSampler::MoveTo(long k) {
   if (k == index_) return;
-  if (k == index_ + 1 && k % kAnchorInterval != 0) {
-    Rotate();
-    return;
-  }
-  Anchor(k - k % kAnchorInterval);
+  const long anchor = k - k % kAnchorInterval;
+  // Every path to k rotates from the same anchor, so going on from index_ when it lies
+  // between them gives the same bits as starting over (and strided calls stay cheap).
+  if (!(index_ >= anchor && index_ < k)) Anchor(anchor);
   while (index_ < k) Rotate();
 }
 

@@ -104,6 +104,16 @@ TEST(WaveformSampler, ValueDependsOnTheGridPointNotOnTheOrderOfCalls) {
   jumping.Evaluate(3 * spacing, b, b1, b2);
   sequential.Evaluate(3 * spacing, a, a1, a2);
   EXPECT_EQ(a, b);
+  // Strided calls (a controller sampling every 20 grid points) rotate on from the last
+  // point within an anchor interval, and still give the bits of a sequential walk.
+  WaveformSampler walk(w, spacing), strided(w, spacing);
+  for (long k = 0; k <= 2000; ++k) {
+    walk.Evaluate(k * spacing, a, a1, a2);
+    if (k % 20 != 0) continue;
+    strided.Evaluate(k * spacing, b, b1, b2);
+    ASSERT_EQ(a, b) << "k = " << k;
+    ASSERT_EQ(a2, b2) << "k = " << k;
+  }
 }
 
 TEST(WaveformSampler, TimesOffTheGridAndNoGridAreExact) {

@@ -54,6 +54,9 @@ class EvaluationLog {
   // Appends one line (thread-safe; a single write, flushed to the OS).
   void Append(const EvaluationRecord& record);
   size_t recorded() const { return records_.size(); }
+  // The largest elapsed time [s] on record for a stage (0 without one): where a resumed
+  // stage's clock goes on from.
+  double LargestElapsed(const std::string& stage) const;
 
  private:
   std::map<EvaluationKey, EvaluationRecord> records_;

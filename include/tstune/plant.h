@@ -43,9 +43,11 @@ class Plant {
     PrepareForces(t, qd, ws);
     ws->rhs = ws->effectiveness.cwiseProduct(tau) + ws->bias - ws->terms.coriolis_times_qd -
               ws->terms.gravity - ws->friction - ws->disturbance;
-    ws->mass_factor.Compute(ws->terms.mass);
     qdd = ws->rhs;
-    ws->mass_factor.SolveInPlace(qdd);
+    // A mass matrix that is not positive definite (a non-finite state): a NaN acceleration,
+    // which the simulator reports as a status, instead of a solve with a stale factor.
+    if (!ws->mass_factor.Compute(ws->terms.mass)) qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
+    else ws->mass_factor.SolveInPlace(qdd);
   }
 
   // Inverse dynamics through the faults: the commanded torque tau (n) [N m] that makes the

@@ -5,10 +5,11 @@
 // multiplication instead of a sin and a cos: arg(t_k+1) - arg(t_k) = omega spacing +
 // chirp spacing^2 (2k + 1), so the increment is itself a phasor that turns by the constant
 // exp(i 2 chirp spacing^2). Every kAnchorInterval points the phasors are re-anchored
-// exactly (sin and cos), so rounding cannot accumulate: values differ from
-// Waveform::Evaluate by a few units in the last place (bounded in waveform_test). A value
-// depends on k alone, never on the order of the calls: a jump re-anchors at the interval
-// start and rotates forward. Times off the grid are evaluated exactly.
+// exactly (sin and cos), so rounding cannot accumulate past 63 rotations: values stay
+// within twice the error of Waveform::Evaluate's own rounded argument (bounded in
+// waveform_test). A value depends on k alone, never on the order of the calls: every
+// point is reached by rotating forward from its interval's anchor. Times off the grid
+// are evaluated exactly.
 #pragma once
 
 #include <vector>

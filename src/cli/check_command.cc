@@ -161,7 +161,7 @@ std::function<int()> AddCheckCommand(CLI::App* app) {
   cmd->add_option("--max-post-fault-error", args->max_post_fault_error, "Post-fault max |e| limit [rad]");
   cmd->add_option("--max-torque", args->max_torque, "Peak |tau| limit [N m]");
   cmd->add_option("--threads", args->threads, "Simulations at once (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1024));
   cmd->add_option("--junit", args->junit, "Write a JUnit XML report: one test case per scenario and threshold");
   return [cmd, args]() { return cmd->parsed() ? Guarded([&] { return RunCheck(*args); }) : -1; };
 }

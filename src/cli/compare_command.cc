@@ -101,7 +101,7 @@ std::function<int()> AddCompareCommand(CLI::App* app) {
   cmd->add_option("--set", args->overrides, "Override a config value: dotted.path=value (repeatable)");
   cmd->add_option("--markdown", args->markdown, "Also write the table as Markdown to FILE");
   cmd->add_option("--threads", args->threads, "Simulations at once (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1024));
   return [cmd, args]() { return cmd->parsed() ? Guarded([&] { return RunCompare(*args); }) : -1; };
 }
 

@@ -209,7 +209,7 @@ std::function<int()> AddTuneCommand(CLI::App* app) {
   cmd->add_option("--budget", args->budget, "Global-stage evaluations (tuning.global.evaluations)");
   cmd->add_option("--seed", args->seed, "Seed of every random choice (tuning.seed)");
   cmd->add_option("--threads", args->threads, "Simulations at once (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1024));
   cmd->add_option("--out", args->out, "Run directory (default tuning_runs/<config name>)");
   cmd->add_option("--resume", args->resume, "Continue an interrupted run in DIR");
   cmd->add_flag("--no-report", args->no_report, "Do not write report.md and plots");
