@@ -364,15 +364,15 @@ void ApplyOverride(nlohmann::json* document, const std::string& assignment) {
     const std::string& key = keys[i];
     if (key.empty()) throw ConfigError("--set " + assignment + ": empty name in the path");
     walked += (walked.empty() ? "" : ".") + key;
+    const bool numeric = key.find_first_not_of("0123456789") == std::string::npos;
     if (node->is_array()) {
-      const bool numeric = !key.empty() && key.size() < 10 && key.find_first_not_of("0123456789") == std::string::npos;
-      if (!numeric || std::stoul(key) >= node->size()) {
+      const unsigned long index = numeric && key.size() < 10 ? std::stoul(key) : node->size();
+      if (index >= node->size()) {
         throw ConfigError("--set " + walked + ": must index the array of " + std::to_string(node->size()) +
                           " entries" + (node->empty() ? "" : " with 0.." + std::to_string(node->size() - 1)));
       }
-      node = &(*node)[std::stoul(key)];
+      node = &(*node)[index];
     } else {
-      const bool numeric = key.find_first_not_of("0123456789") == std::string::npos;
       if (node->is_null() && numeric && i > 0) {
         // An index into something the file leaves to its default: the default is not in
         // the document to index, and an object {"0": ...} would only confuse the parser.

@@ -92,6 +92,7 @@ std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const
     std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     auto draw = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+    const nlohmann::json base_faults = ScenarioToJson(base)["faults"];  // once, not per scenario
     for (long k = 0; k < count; ++k) {
       nlohmann::json patch;
       const std::string name = base.name + "-" + std::to_string(k);
@@ -103,7 +104,6 @@ std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const
       if (inertia.set) patch["plant"]["inertia_scale"] = draw(inertia.min, inertia.max);
       if ((onset.set || severity.set) && !base.faults.faults().empty()) {
         nlohmann::json faults = nlohmann::json::array();
-        const nlohmann::json base_faults = ScenarioToJson(base)["faults"];
         for (nlohmann::json f : base_faults) {
           if (onset.set) f["onset"] = std::max(0.0, f["onset"].get<double>() + draw(onset.min, onset.max));
           if (severity.set) {

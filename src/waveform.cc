@@ -16,7 +16,8 @@ void Waveform::Evaluate(double t, Eigen::Ref<Eigen::VectorXd> value) const {
   value = offset_;
   for (const SinusoidTerm& term : terms_) {
     const double arg = TermArgument(term, t);
-    AddTermValue(term, std::sin(arg), std::cos(arg), &value[term.channel]);
+    // Only the function the term uses (AddTermValue takes both, as the sampler holds both).
+    value[term.channel] += term.amplitude * (term.shape == WaveShape::kSin ? std::sin(arg) : std::cos(arg));
   }
 }
 

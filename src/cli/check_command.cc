@@ -5,11 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -78,8 +76,7 @@ std::string JUnit(const std::string& suite, const std::vector<Case>& cases, doub
 }
 
 int RunCheck(const CheckArgs& args) {
-  nlohmann::json resolved;
-  const Config config = LoadConfig(args.config, args.gains, args.overrides, &resolved);
+  const Config config = LoadConfig(args.config, args.gains, args.overrides, nullptr);
 
   // Flags first, then the config's "check" object.
   JsonReader from_config(config.check, "check");
@@ -155,13 +152,12 @@ std::function<int()> AddCheckCommand(CLI::App* app) {
   CLI::App* cmd = app->add_subcommand("check", "CI gate: exit 1 when a threshold fails on any scenario");
   cmd->add_option("config", args->config, "Config file (JSON)")->required();
   cmd->add_option("--gains", args->gains, "Gains file (default: the config's own gains)");
-  cmd->add_option("--set", args->overrides, "Override a config value: dotted.path=value (repeatable)");
+  AddOverridesOption(cmd, &args->overrides);
   cmd->add_option("--max-spread", args->max_spread, "Synchronization spread limit [s]");
   cmd->add_option("--max-iae", args->max_iae, "Summed IAE limit [rad s]");
   cmd->add_option("--max-post-fault-error", args->max_post_fault_error, "Post-fault max |e| limit [rad]");
   cmd->add_option("--max-torque", args->max_torque, "Peak |tau| limit [N m]");
-  cmd->add_option("--threads", args->threads, "Simulations at once (default: all cores)")
-      ->check(CLI::Range(0, 1024));
+  AddThreadsOption(cmd, &args->threads);
   cmd->add_option("--junit", args->junit, "Write a JUnit XML report: one test case per scenario and threshold");
   return [cmd, args]() { return cmd->parsed() ? Guarded([&] { return RunCheck(*args); }) : -1; };
 }

@@ -1,11 +1,14 @@
 #include "cli/cli_common.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
 #include <thread>
 #include <utility>
+
+#include <CLI/CLI.hpp>
 
 #include "tstune/build_info.h"
 #include "tstune/json_reader.h"
@@ -50,8 +53,20 @@ std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& config
   return out;
 }
 
+void AddOverridesOption(CLI::App* command, std::vector<std::string>* overrides) {
+  command->add_option("--set", *overrides, "Override a config value: dotted.path=value (repeatable)");
+}
+
+void AddThreadsOption(CLI::App* command, int* threads) {
+  command->add_option("--threads", *threads, "Simulations at once (default: all cores)")->check(CLI::Range(0, 1024));
+}
+
+nlohmann::json BuildStamp() { return {{"tstune_version", TSTUNE_VERSION}, {"tstune_build", BuildRevision()}}; }
+
 nlohmann::json RunMetadata(const nlohmann::json& resolved_config) {
-  return {{"tstune_version", TSTUNE_VERSION}, {"tstune_build", BuildRevision()}, {"config", resolved_config}};
+  nlohmann::json metadata = BuildStamp();
+  metadata["config"] = resolved_config;
+  return metadata;
 }
 
 nlohmann::json GainFactsToJson(const Gains& gains, double initial_observer_error) {

@@ -13,6 +13,10 @@
 #include "tstune/metrics.h"
 #include "tstune/scenario.h"
 
+namespace CLI {
+class App;
+}
+
 namespace tstune::cli {
 
 enum ExitCode : int {
@@ -28,6 +32,14 @@ int Guarded(const std::function<int()>& body);
 
 // The number of simulations to run at once: requested when > 0, else one per core.
 int ResolveThreads(int requested);
+
+// Registers --set (repeatable dotted.path=value overrides) on a subcommand.
+void AddOverridesOption(CLI::App* command, std::vector<std::string>* overrides);
+// Registers --threads on a subcommand: 0..1024, 0 or absent meaning one per core.
+void AddThreadsOption(CLI::App* command, int* threads);
+
+// {"tstune_version", "tstune_build"}: which tool wrote an output.
+nlohmann::json BuildStamp();
 
 // The metrics of every scenario of every config, runs spread over `threads` threads
 // (ResolveThreads): result[c][s] is config c on its scenario s.

@@ -6,7 +6,6 @@
 #include <memory>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -98,10 +97,9 @@ std::function<int()> AddCompareCommand(CLI::App* app) {
   CLI::App* cmd = app->add_subcommand("compare", "Metrics of several gain sets side by side");
   cmd->add_option("config", args->config, "Config file (JSON): the scenarios")->required();
   cmd->add_option("gains", args->gains, "Gains files; differences are against the first")->required();
-  cmd->add_option("--set", args->overrides, "Override a config value: dotted.path=value (repeatable)");
+  AddOverridesOption(cmd, &args->overrides);
   cmd->add_option("--markdown", args->markdown, "Also write the table as Markdown to FILE");
-  cmd->add_option("--threads", args->threads, "Simulations at once (default: all cores)")
-      ->check(CLI::Range(0, 1024));
+  AddThreadsOption(cmd, &args->threads);
   return [cmd, args]() { return cmd->parsed() ? Guarded([&] { return RunCompare(*args); }) : -1; };
 }
 

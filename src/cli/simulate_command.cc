@@ -64,7 +64,7 @@ std::function<int()> AddSimulateCommand(CLI::App* app) {
   CLI::App* cmd = app->add_subcommand("simulate", "One closed-loop run and its metrics");
   cmd->add_option("config", args->config, "Config file (JSON)")->required();
   cmd->add_option("--gains", args->gains, "Gains file {\"controller\": law, \"gains\": {...}}");
-  cmd->add_option("--set", args->overrides, "Override a config value: dotted.path=value (repeatable)");
+  AddOverridesOption(cmd, &args->overrides);
   cmd->add_option("--out", args->out, "Write DIR/metrics.json and DIR/trajectory.csv");
   return [cmd, args]() { return cmd->parsed() ? Guarded([&] { return RunSimulate(*args); }) : -1; };
 }

@@ -4,10 +4,9 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
+#include <atomic>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -17,7 +16,6 @@
 #include "cli/progress.h"
 #include "cli/report.h"
 #include "tstune/atomic_file.h"
-#include "tstune/build_info.h"
 #include "tstune/config.h"
 #include "tstune/cost.h"
 #include "tstune/history.h"
@@ -149,8 +147,6 @@ int RunTune(const TuneArgs& args) {
   progress.Finish();
 
   nlohmann::json summary_json = {
-      {"tstune_version", TSTUNE_VERSION},
-      {"tstune_build", BuildRevision()},
       {"seed", settings.seed},
       {"threads", threads},
       {"interrupted", summary.interrupted},
@@ -161,6 +157,7 @@ int RunTune(const TuneArgs& args) {
       {"local_improvement",
        summary.local.termination == "not run" ? nlohmann::json()
                                               : nlohmann::json(summary.global.best_cost - summary.best.cost)}};
+  summary_json.update(BuildStamp());
   WriteFileAtomically(dir + "/summary.json", summary_json.dump(2) + "\n");
   if (summary.interrupted) {
     std::fprintf(stderr, "tstune: interrupted; nothing is lost: continue with tstune tune --resume %s\n",
@@ -181,12 +178,11 @@ int RunTune(const TuneArgs& args) {
                           {"baseline_gains", GainsToJson(config.controller.gains)},
                           {"config_name", config.name},
                           {"seed", settings.seed},
-                          {"tstune_version", TSTUNE_VERSION},
-                          {"tstune_build", BuildRevision()},
                           {"cost", {{"baseline", summary.initial.cost}, {"tuned", summary.best.cost}}},
                           {"feasible", summary.best.feasible()},
                           {"scenarios", scenarios}};
   gains.update(GainFactsToJson(tuned, config.scenario.initial_observer_error.norm()));
+  gains.update(BuildStamp());
   WriteFileAtomically(dir + "/gains.json", gains.dump(2) + "\n");
 
   std::printf("\n%s\n\n", summary.BriefReport().c_str());
@@ -205,11 +201,10 @@ std::function<int()> AddTuneCommand(CLI::App* app) {
   auto args = std::make_shared<TuneArgs>();
   CLI::App* cmd = app->add_subcommand("tune", "Tune the gains: NLopt global search, then Ceres refinement");
   cmd->add_option("config", args->config, "Config file (JSON) with an optional \"tuning\" section");
-  cmd->add_option("--set", args->overrides, "Override a config value: dotted.path=value (repeatable)");
+  AddOverridesOption(cmd, &args->overrides);
   cmd->add_option("--budget", args->budget, "Global-stage evaluations (tuning.global.evaluations)");
   cmd->add_option("--seed", args->seed, "Seed of every random choice (tuning.seed)");
-  cmd->add_option("--threads", args->threads, "Simulations at once (default: all cores)")
-      ->check(CLI::Range(0, 1024));
+  AddThreadsOption(cmd, &args->threads);
   cmd->add_option("--out", args->out, "Run directory (default tuning_runs/<config name>)");
   cmd->add_option("--resume", args->resume, "Continue an interrupted run in DIR");
   cmd->add_flag("--no-report", args->no_report, "Do not write report.md and plots");
