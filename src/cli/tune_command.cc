@@ -63,21 +63,14 @@ int RunTune(const TuneArgs& args) {
   if (!resume && args.config.empty()) throw ConfigError("config: is required (or --resume DIR)");
   if (args.budget < 0) throw ConfigError("--budget = " + std::to_string(args.budget) + ": must be >= 1");
 
-  // The document: the run's own config on resume; else the file with flags applied.
-  nlohmann::json document;
-  std::string dir;
-  if (resume) {
-    dir = args.resume;
-    document = LoadJsonFile(dir + "/config.json");
-  } else {
-    document = LoadJsonFile(args.config);
-    for (const std::string& o : args.overrides) ApplyOverride(&document, o);
-    if (args.budget > 0) ApplyOverride(&document, "tuning.global.evaluations=" + std::to_string(args.budget));
-    if (args.seed >= 0) ApplyOverride(&document, "tuning.seed=" + std::to_string(args.seed));
-  }
-  const Config config = ParseConfig(document);
+  // The run's own config on resume; else the file with the flags applied as overrides.
+  std::string dir = args.resume;
+  std::vector<std::string> overrides = args.overrides;
+  if (args.budget > 0) overrides.push_back("tuning.global.evaluations=" + std::to_string(args.budget));
+  if (args.seed >= 0) overrides.push_back("tuning.seed=" + std::to_string(args.seed));
+  nlohmann::json resolved;
+  const Config config = LoadConfig(resume ? dir + "/config.json" : args.config, "", overrides, &resolved);
   const TuningSettings settings = ParseTuningSettings(config.tuning);
-  nlohmann::json resolved = ConfigToJson(config);
   resolved["tuning"] = TuningSettingsToJson(settings);
   // A directory that already holds a run of this very config (a committed run, say) is
   // replayed from its history: the same result, without simulating what is on record.
