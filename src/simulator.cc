@@ -71,18 +71,6 @@ bool SimulationT<N>::ClampTorque(Vec* tau) const {
 }
 
 template <int N>
-void SimulationT<N>::ModelTorque() {
-  tau_.noalias() = nominal_terms_.mass.lazyProduct(v_);
-  tau_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity;
-}
-
-template <int N>
-void SimulationT<N>::LumpedDisturbance() {
-  d_.noalias() = nominal_terms_.mass.lazyProduct(qdd_);
-  d_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity - tau_;
-}
-
-template <int N>
 void SimulationT<N>::EvaluateLaw(double t, const Vec& q, const Vec& qd) {
   if (t != reference_time_) {  // RK4 asks for each time twice in a row
     reference_signal_.Evaluate(t, q_ref_, qd_ref_, qdd_ref_);
@@ -135,7 +123,8 @@ bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool recor
     }
   } else {
     nominal_->ComputeDynamics(q_, qd_, &nominal_terms_);
-    ModelTorque();
+    tau_.noalias() = nominal_terms_.mass.lazyProduct(v_);
+    tau_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity;
     ClampTorque(&tau_);
     plant_.Acceleration(t, q_, qd_, tau_, &plant_ws_, qdd_);
   }
@@ -147,7 +136,9 @@ bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool recor
   rate->template segment<N>(2 * n, n) = x_tilde_rate_;
 
   if (record) {
-    LumpedDisturbance();
+    // Everything the nominal model does not explain: d = M q'' + C q' + G - tau.
+    d_.noalias() = nominal_terms_.mass.lazyProduct(qdd_);
+    d_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity - tau_;
     d_hat_ = d_ + controller_.settings().gains.gamma1 * x_tilde_;
     trajectory_.Append(t, q_, qd_, q_ref_, tau_, d_, d_hat_, s_);
   }
@@ -188,7 +179,8 @@ void SimulationT<N>::ControllerSample(double t) {
     xe_rate_ = (xe_ - xe_previous_) / ts;
   }
   observer_.Estimate(nominal_terms_.mass, xe_rate_, xe_hat_, d_hat_);
-  ModelTorque();
+  tau_.noalias() = nominal_terms_.mass.lazyProduct(v_);
+  tau_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity;
   if (controller_.settings().observer) tau_ -= d_hat_;
   ClampTorque(&tau_);
 
@@ -210,7 +202,8 @@ void SimulationT<N>::RecordSample(double t) {
   // PlantRate(t, x_) has just set q_, qd_ to the true state and qdd_ to its acceleration.
   // The nominal terms are those of the measurement: recompute them when noise makes it differ.
   if (scenario_.noise.enabled()) nominal_->ComputeDynamics(q_, qd_, &nominal_terms_);
-  LumpedDisturbance();
+  d_.noalias() = nominal_terms_.mass.lazyProduct(qdd_);
+  d_ += nominal_terms_.coriolis_times_qd + nominal_terms_.gravity - tau_;
   trajectory_.Append(t, q_, qd_, q_ref_, tau_, d_, d_hat_, s_);
 }
 

@@ -63,10 +63,6 @@ class SimulationT {
   bool CheckState(double t);
   void Finish(SimulationStatus status, double t);
   bool ClampTorque(Vec* tau) const;
-  // tau_ = M v + C q' + G from the nominal terms: the law's torque before d_hat.
-  void ModelTorque();
-  // d_ = M q'' + C q' + G - tau: everything the nominal model does not explain.
-  void LumpedDisturbance();
 
   std::shared_ptr<const ArmModel> nominal_;
   Scenario scenario_;
