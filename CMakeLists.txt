@@ -5,13 +5,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 option(TSTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(TSTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TSTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs (when Google Benchmark is found)" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
 find_package(NLopt 2.7 CONFIG REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
 find_package(OpenMP REQUIRED)
-find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # The git revision, rewritten at every build (a configure-time value would go stale after a
@@ -57,42 +61,56 @@ add_custom_target(tstune_build_info
   COMMENT "Recording the git revision"
   VERBATIM)
 
-add_library(tstune_core
-  ${TSTUNE_BUILD_INFO_SOURCE}
-  src/arm_model.cc
-  src/two_link_arm.cc
-  src/waveform.cc
-  src/waveform_sampler.cc
-  src/actuator_faults.cc
-  src/friction.cc
-  src/gains.cc
-  src/controller.cc
-  src/scenario.cc
-  src/simulator.cc
-  src/trajectory.cc
-  src/metrics.cc
-  src/json_reader.cc
-  src/config.cc
-  src/scenario_set.cc
-  src/parameter_space.cc
-  src/cost.cc
-  src/tuning_config.cc
-  src/history.cc
-  src/tuner.cc
-  src/atomic_file.cc
-  src/trajectory_io.cc
-)
-add_library(tstune::core ALIAS tstune_core)
-add_dependencies(tstune_core tstune_build_info)
-target_include_directories(tstune_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_features(tstune_core PUBLIC cxx_std_17)
-target_compile_definitions(tstune_core PUBLIC
-  TSTUNE_VERSION="${PROJECT_VERSION}"
-  # Lets tests forbid heap allocation inside the step loop (a bool check in Eigen's malloc path only).
-  EIGEN_RUNTIME_NO_MALLOC)
-target_compile_options(tstune_core PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(tstune_core PUBLIC
-  Eigen3::Eigen NLopt::nlopt Ceres::ceres OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+# One library per layer, each linking only what it needs, so that a wrong include fails
+# to link (docs/architecture.md):
+#   model    arm models, friction, actuator faults                       Eigen, JSON
+#   control  gains, the sliding-mode law, the observer                   model
+#   sim      scenarios, time signals, the simulator, trajectories, metrics control
+#   optim    the generic problem, the tuner, the history                 NLopt, Ceres, JSON
+#   tuning   parameter space and the tuning cost over scenarios          sim, optim, OpenMP
+#   io       configs, scenario sets, gains files, outputs                tuning
+# Public headers are include/tstune/<layer>/; headers under src/ are the layers' own.
+function(tstune_library layer)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(tstune_${layer} ${ARG_SOURCES})
+  add_library(tstune::${layer} ALIAS tstune_${layer})
+  set_target_properties(tstune_${layer} PROPERTIES EXPORT_NAME ${layer} OUTPUT_NAME tstune_${layer}
+                        POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(tstune_${layer}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_features(tstune_${layer} PUBLIC cxx_std_17)
+  target_compile_options(tstune_${layer} PRIVATE -Wall -Wextra -Wpedantic)
+  target_link_libraries(tstune_${layer} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+endfunction()
+
+tstune_library(model
+  SOURCES src/model/arm_model.cc src/model/two_link_arm.cc src/model/friction.cc src/model/actuator_faults.cc
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+# Lets tests forbid heap allocation inside the step loop (a bool check in Eigen's malloc
+# path only); every layer that uses Eigen sees it, so all agree on Eigen's code.
+target_compile_definitions(tstune_model PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+tstune_library(control
+  SOURCES src/control/gains.cc src/control/controller.cc
+  PUBLIC tstune::model)
+tstune_library(sim
+  SOURCES src/sim/waveform.cc src/sim/waveform_sampler.cc src/sim/scenario.cc src/sim/simulator.cc
+          src/sim/trajectory.cc src/sim/metrics.cc
+  PUBLIC tstune::control tstune::model)
+tstune_library(optim
+  SOURCES src/optim/history.cc src/optim/tuner.cc
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE NLopt::nlopt Ceres::ceres Threads::Threads)
+tstune_library(tuning
+  SOURCES src/tuning/parameter_space.cc src/tuning/tuning_cost.cc
+  PUBLIC tstune::sim tstune::optim
+  PRIVATE OpenMP::OpenMP_CXX)
+tstune_library(io
+  SOURCES ${TSTUNE_BUILD_INFO_SOURCE} src/io/json_reader.cc src/io/gains_json.cc src/io/scenario_json.cc
+          src/io/scenario_set.cc src/io/config.cc src/io/tuning_config.cc src/io/trajectory_io.cc
+          src/io/atomic_file.cc
+  PUBLIC tstune::tuning tstune::sim)
+add_dependencies(tstune_io tstune_build_info)
 
 add_executable(tstune
   src/cli/main.cc
@@ -104,14 +122,54 @@ add_executable(tstune
   src/cli/check_command.cc
   src/cli/compare_command.cc
 )
-target_link_libraries(tstune PRIVATE tstune::core CLI11::CLI11)
+target_link_libraries(tstune PRIVATE tstune::io CLI11::CLI11 OpenMP::OpenMP_CXX)
 target_include_directories(tstune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(tstune PRIVATE TSTUNE_VERSION="${PROJECT_VERSION}")
 target_compile_options(tstune PRIVATE -Wall -Wextra -Wpedantic)
+
+# Installed: the command, the layer libraries, their public headers, and a package
+# config, so that another CMake project can find_package(tstune) and link tstune::sim.
+set(TSTUNE_LAYERS model control sim optim tuning io)
+set(TSTUNE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/tstune)
+install(TARGETS tstune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(layer IN LISTS TSTUNE_LAYERS)
+  install(TARGETS tstune_${layer} EXPORT tstuneTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endforeach()
+install(DIRECTORY include/tstune DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT tstuneTargets NAMESPACE tstune:: DESTINATION ${TSTUNE_CMAKE_DIR})
+# The package config's template, kept here (the top level holds no cmake/ folder).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/tstuneConfig.cmake.in [=[
+# find_package(tstune): imported targets tstune::model, tstune::control, tstune::sim,
+# tstune::optim, tstune::tuning and tstune::io (static libraries).
+@PACKAGE_INIT@
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.3 NO_MODULE)
+find_dependency(nlohmann_json 3.10)
+# Private dependencies of the static optim and tuning libraries, needed on their link line.
+find_dependency(NLopt 2.7 CONFIG)
+find_dependency(Ceres 2.1)
+find_dependency(OpenMP)
+find_dependency(Threads)
+include("${CMAKE_CURRENT_LIST_DIR}/tstuneTargets.cmake")
+check_required_components(tstune)
+]=])
+configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/tstuneConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/tstuneConfig.cmake
+                              INSTALL_DESTINATION ${TSTUNE_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tstuneConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tstuneConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/tstuneConfigVersion.cmake
+        DESTINATION ${TSTUNE_CMAKE_DIR})
 
 if(TSTUNE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 if(TSTUNE_BUILD_BENCHMARKS)
-  add_subdirectory(tests/bench)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(tests/bench)
+  else()
+    message(STATUS "Google Benchmark not found: benchmarks are not built (libbenchmark-dev)")
+  endif()
 endif()

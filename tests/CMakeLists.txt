@@ -1,10 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test executable per room; each links the library and GoogleTest's main.
+# One test executable per unit; each links the layer it tests (LAYER, default io: all of
+# them) and GoogleTest's main. Tests of a layer's internals include headers under src/.
 function(tstune_test name)
-  add_executable(${name} ${name}.cc ${ARGN})
-  target_link_libraries(${name} PRIVATE tstune::core GTest::gtest_main GTest::gmock)
+  cmake_parse_arguments(ARG "" "LAYER" "" ${ARGN})
+  if(NOT ARG_LAYER)
+    set(ARG_LAYER io)
+  endif()
+  add_executable(${name} ${name}.cc ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE tstune::${ARG_LAYER} GTest::gtest_main GTest::gmock)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     TSTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -13,14 +18,14 @@ function(tstune_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-tstune_test(sig_power_test)
-tstune_test(waveform_test)
-tstune_test(small_ldlt_test)
-tstune_test(arm_model_test)
-tstune_test(controller_test)
-tstune_test(observer_test)
+tstune_test(sig_power_test LAYER control)
+tstune_test(waveform_test LAYER sim)
+tstune_test(small_ldlt_test LAYER sim)
+tstune_test(arm_model_test LAYER model)
+tstune_test(controller_test LAYER control)
+tstune_test(observer_test LAYER control)
 tstune_test(simulator_test)
-tstune_test(metrics_test)
+tstune_test(metrics_test LAYER sim)
 tstune_test(cli_test)
 
 # The arm model is checked against an independent rigid-body library.

@@ -1,6 +1,6 @@
 // The closed-form two-link model against an independent rigid-body library (orocos KDL),
 // and the structural properties the controller's stability argument relies on.
-#include "tstune/two_link_arm.h"
+#include "tstune/model/two_link_arm.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The sliding surface, its switching coefficients, the fixed-time certificates and the
 // admissible gain set (equations.md, "Controller" and "Fixed-time bounds").
-#include "tstune/controller.h"
+#include "tstune/control/controller.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,8 +10,8 @@
 #include <random>
 #include <string>
 
-#include "tstune/gains.h"
-#include "tstune/sig_power.h"
+#include "tstune/control/gains.h"
+#include "tstune/control/sig_power.h"
 
 namespace tstune {
 namespace {

@@ -1,6 +1,6 @@
 // Run metrics on hand-built trajectories with known analytic errors and torques
 // (equations.md, "Metrics of one run").
-#include "tstune/metrics.h"
+#include "tstune/sim/metrics.h"
 
 #include <gtest/gtest.h>
 

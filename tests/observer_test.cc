@@ -1,7 +1,7 @@
 // The time-synchronized disturbance observer (equations.md, "Lumped disturbance"): with a
 // constant disturbance it must reach d exactly at the settling time T_o, with every
 // component of the estimation error reaching zero together.
-#include "tstune/observer.h"
+#include "tstune/control/observer.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <cmath>
 #include <vector>
 
-#include "tstune/gains.h"
-#include "tstune/sig_power.h"
+#include "tstune/control/gains.h"
+#include "tstune/control/sig_power.h"
 
 namespace tstune {
 namespace {

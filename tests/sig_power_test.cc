@@ -1,4 +1,4 @@
-#include "tstune/sig_power.h"
+#include "tstune/control/sig_power.h"
 
 #include <gtest/gtest.h>
 

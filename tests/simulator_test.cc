@@ -1,7 +1,8 @@
 // The closed-loop simulator: the paper's claims in ideal mode, the cost of sampling, the
 // integrator's order on a conservative system, no heap traffic in the step loop, and
 // numerical trouble reported as a status.
-#include "tstune/simulator.h"
+#include "tstune/sim/simulator.h"
+#include "sim/simulation.h"
 
 #include <gtest/gtest.h>
 
@@ -13,12 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "tstune/config.h"
-#include "tstune/controller.h"
-#include "tstune/metrics.h"
-#include "tstune/plant.h"
-#include "tstune/sig_power.h"
-#include "tstune/two_link_arm.h"
+#include "tstune/io/config.h"
+#include "tstune/control/controller.h"
+#include "tstune/sim/metrics.h"
+#include "sim/plant.h"
+#include "tstune/control/sig_power.h"
+#include "tstune/model/two_link_arm.h"
 
 // ---------------------------------------------------------------------------------------
 // Heap accounting: the executable's malloc family interposes glibc's (operator new and

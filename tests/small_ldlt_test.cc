@@ -1,5 +1,5 @@
 // The mass-matrix solver: LDL^T without square roots, for fixed and dynamic sizes.
-#include "tstune/small_ldlt.h"
+#include "sim/small_ldlt.h"
 
 #include <gtest/gtest.h>
 

@@ -9,9 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "tstune/config.h"
-#include "tstune/cost.h"
-#include "tstune/simulator.h"
+#include "io/json_reader.h"
+#include "tstune/io/config.h"
+#include "tstune/tuning/tuning_cost.h"
+#include "tstune/sim/simulator.h"
 
 namespace tstune {
 namespace {

@@ -3,7 +3,7 @@
 // reproducible for a seed whatever the thread count, and a killed or interrupted run
 // resumes to the very same gains; divergence costs a finite, graded penalty; bad tuning
 // configs are reported as one line naming the field; scenario sets are seeded.
-#include "tstune/tuner.h"
+#include "tstune/optim/tuner.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -28,14 +28,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tstune/config.h"
-#include "tstune/cost.h"
-#include "tstune/gains.h"
-#include "tstune/history.h"
-#include "tstune/json_reader.h"
-#include "tstune/parameter_space.h"
-#include "tstune/scenario_set.h"
-#include "tstune/tuning_config.h"
+#include "tstune/io/config.h"
+#include "tstune/tuning/tuning_cost.h"
+#include "tstune/control/gains.h"
+#include "tstune/optim/history.h"
+#include "io/gains_json.h"
+#include "io/json_reader.h"
+#include "io/scenario_json.h"
+#include "tstune/tuning/parameter_space.h"
+#include "io/scenario_set.h"
+#include "tstune/io/tuning_config.h"
 
 extern char** environ;
 

@@ -14,10 +14,10 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
-#include "tstune/atomic_file.h"
-#include "tstune/config.h"
-#include "tstune/json_reader.h"
-#include "tstune/simulator.h"
+#include "io/atomic_file.h"
+#include "tstune/io/config.h"
+#include "io/json_reader.h"
+#include "tstune/sim/simulator.h"
 
 namespace tstune::cli {
 namespace {

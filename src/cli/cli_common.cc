@@ -11,8 +11,8 @@
 #include <CLI/CLI.hpp>
 
 #include "tstune/build_info.h"
-#include "tstune/json_reader.h"
-#include "tstune/simulator.h"
+#include "io/json_reader.h"
+#include "tstune/sim/simulator.h"
 
 namespace tstune::cli {
 

@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tstune/config.h"
-#include "tstune/gains.h"
-#include "tstune/metrics.h"
-#include "tstune/scenario.h"
+#include "tstune/io/config.h"
+#include "tstune/control/gains.h"
+#include "tstune/sim/metrics.h"
+#include "tstune/sim/scenario.h"
 
 namespace CLI {
 class App;

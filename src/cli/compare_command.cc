@@ -13,9 +13,9 @@
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "cli/report.h"
-#include "tstune/atomic_file.h"
-#include "tstune/config.h"
-#include "tstune/simulator.h"
+#include "io/atomic_file.h"
+#include "tstune/io/config.h"
+#include "tstune/sim/simulator.h"
 
 namespace tstune::cli {
 namespace {

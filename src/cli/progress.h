@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "tstune/tuner.h"
+#include "tstune/optim/tuner.h"
 
 namespace tstune::cli {
 

@@ -12,10 +12,11 @@
 #include <vector>
 
 #include "cli/cli_common.h"
-#include "tstune/atomic_file.h"
-#include "tstune/config.h"
-#include "tstune/history.h"
-#include "tstune/simulator.h"
+#include "io/atomic_file.h"
+#include "io/json_reader.h"
+#include "tstune/io/config.h"
+#include "tstune/optim/history.h"
+#include "tstune/sim/simulator.h"
 
 namespace tstune::cli {
 namespace {

@@ -9,10 +9,10 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
-#include "tstune/atomic_file.h"
-#include "tstune/config.h"
-#include "tstune/simulator.h"
-#include "tstune/trajectory_io.h"
+#include "io/atomic_file.h"
+#include "tstune/io/config.h"
+#include "tstune/sim/simulator.h"
+#include "tstune/io/trajectory_io.h"
 
 namespace tstune::cli {
 namespace {

@@ -15,12 +15,13 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "cli/report.h"
-#include "tstune/atomic_file.h"
-#include "tstune/config.h"
-#include "tstune/cost.h"
-#include "tstune/history.h"
-#include "tstune/tuner.h"
-#include "tstune/tuning_config.h"
+#include "io/atomic_file.h"
+#include "io/json_reader.h"
+#include "tstune/io/config.h"
+#include "tstune/tuning/tuning_cost.h"
+#include "tstune/optim/history.h"
+#include "tstune/optim/tuner.h"
+#include "tstune/io/tuning_config.h"
 
 namespace tstune::cli {
 namespace {

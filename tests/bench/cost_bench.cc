@@ -15,11 +15,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tstune/config.h"
-#include "tstune/cost.h"
-#include "tstune/json_reader.h"
-#include "tstune/parameter_space.h"
-#include "tstune/tuning_config.h"
+#include "tstune/io/config.h"
+#include "tstune/tuning/tuning_cost.h"
+#include "io/json_reader.h"
+#include "tstune/tuning/parameter_space.h"
+#include "tstune/io/tuning_config.h"
 
 namespace tstune {
 namespace {

@@ -5,8 +5,9 @@
 
 #include <string>
 
-#include "tstune/config.h"
-#include "tstune/simulator.h"
+#include "tstune/io/config.h"
+#include "sim/simulation.h"
+#include "tstune/sim/simulator.h"
 
 namespace tstune {
 namespace {

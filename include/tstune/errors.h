@@ -1,0 +1,28 @@
+// The error types of tstune, one place for all. Three kinds of failure, three mechanisms
+// (README, "What tstune refuses"):
+//   - bad input (a config, a gains file, a flag, a history that belongs to another run):
+//     an exception below, whose message is one line naming the file or field and the rule;
+//     the command line prints it and exits with code 2;
+//   - numerical trouble (a diverging simulation, NaN): a status in the result and a
+//     penalty in the cost, never an exception;
+//   - a programmer's error (a broken precondition of the C++ API): an assertion.
+#pragma once
+
+#include <stdexcept>
+
+namespace tstune {
+
+// Bad user input: the message is one line, ready for the user.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A recorded run does not match the problem it is replayed against (another config, or a
+// build whose search differs). Bad input too: the user resumed the wrong run.
+class HistoryMismatch : public ConfigError {
+ public:
+  using ConfigError::ConfigError;
+};
+
+}  // namespace tstune

@@ -1,0 +1,50 @@
+// A run's configuration: the strict JSON schema of configs/*.json <-> structs.
+// Everything omitted takes the paper's value (equations.md); unknown keys are errors.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tstune/model/arm_model.h"
+#include "tstune/control/controller.h"
+#include "tstune/errors.h"
+#include "tstune/sim/metrics.h"
+#include "tstune/sim/scenario.h"
+
+namespace tstune {
+
+struct Config {
+  std::string name = "paper";
+  std::shared_ptr<const ArmModel> arm;  // the controller's nominal model
+  ControllerSettings controller;
+  Scenario scenario;                 // the base scenario ("scenario")
+  std::vector<Scenario> scenarios;   // what costs and checks run over ("scenario_set"; default: the base)
+  MetricOptions metrics;             // tolerances; ForScenario() adds each scenario's times
+  nlohmann::json scenario_set;       // the "scenario_set" object as written (null: none)
+  nlohmann::json tuning;             // the "tuning" object as written, parsed by tuning_config.h
+  nlohmann::json check;              // the "check" object as written (thresholds of tstune check)
+};
+
+// Parses and validates a whole config document. Throws ConfigError.
+Config ParseConfig(const nlohmann::json& document);
+// The fully resolved config, every default written out; ParseConfig(ConfigToJson(c)) == c.
+nlohmann::json ConfigToJson(const Config& config);
+
+// Applies "dotted.path=value" to the document (value parsed as JSON, else taken as a
+// string), creating objects along the way. Throws ConfigError for a malformed assignment.
+void ApplyOverride(nlohmann::json* document, const std::string& assignment);
+
+// Applies a gains file {"controller": "<law>", "gains": {...}, ...}: the law and every
+// gain it names replace the document's. Throws ConfigError naming the file's field.
+void ApplyGainsFile(nlohmann::json* document, const nlohmann::json& gains_file,
+                    const std::string& file_name);
+
+// Reads a config file, applies the gains file (if any) and the overrides in order, and
+// parses the result.
+Config LoadConfig(const std::string& path, const std::string& gains_path,
+                  const std::vector<std::string>& overrides, nlohmann::json* resolved_document);
+
+}  // namespace tstune

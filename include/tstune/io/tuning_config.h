@@ -1,0 +1,50 @@
+// The config's "tuning" object: what is tuned, the cost, the constraints and the budget.
+//
+//   "tuning": {
+//     "parameters": {"zeta1": {"min": 0.05, "max": 50, "scale": "log"}, "p1": true, ...},
+//     "weights": {"iae": 1, "sync_spread": 1, "torque_effort": 0.1, "torque_tv": 0.1,
+//                 "post_fault_error": 0},
+//     "aggregate": "mean" | "worst",
+//     "constraints": {"settling_bound_max": 60, "torque_peak_max": 30,
+//                     "torque_peak_max_relative": 1.2, "sync_spread_max": 0.02},
+//     "global": {"algorithm": "auto", "evaluations": 2400, "time_limit": 0, "islands": 2},
+//     "local": {"enabled": true, "iterations": 15, "fd_step": 0.005},
+//     "seed": 1
+//   }
+// Every key is optional; unknown keys are errors.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tstune/tuning/tuning_cost.h"
+#include "tstune/tuning/parameter_space.h"
+
+namespace tstune {
+
+struct TuningSettings {
+  std::vector<TunedParameter> parameters = ParameterSpace::DefaultParameters();
+  CostOptions cost;
+  CostConstraints constraints;
+  std::string algorithm = "auto";  // an NLopt name such as "GN_CRS2_LM"; auto: CRS2, or AUGLAG(CRS2) with constraints
+  long evaluations = 2400;         // global-stage budget over all islands
+  double time_limit = 0.0;         // global-stage wall-time limit [s]; 0: none (a limit breaks reproducibility)
+  int islands = 2;                 // independent seeded searches, run in parallel
+  std::uint64_t seed = 1;
+  bool local = true;
+  int local_iterations = 15;       // Ceres trust-region iterations
+  double fd_step = 0.005;          // central-difference step, as a fraction of each box width
+};
+
+// Throws ConfigError naming "tuning.<field>".
+TuningSettings ParseTuningSettings(const nlohmann::json& document);
+nlohmann::json TuningSettingsToJson(const TuningSettings& settings);
+
+// The NLopt algorithm for a name (and whether it takes nonlinear constraints itself);
+// false for unknown or gradient-based names.
+bool LookUpAlgorithm(const std::string& name, int* algorithm, bool* takes_constraints);
+
+}  // namespace tstune

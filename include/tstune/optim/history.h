@@ -1,0 +1,68 @@
+// history.jsonl: one line per cost evaluation, appended as it happens. It is also the
+// checkpoint: NLopt and Ceres keep no state we can save, but both are deterministic for a
+// seed, so a resumed run replays the same searches and answers every evaluation already on
+// record from the file (no simulation), then carries on live. A line torn by a kill is
+// ignored and evaluated again.
+#pragma once
+
+#include <limits>
+#include <map>
+#include <mutex>
+#include <string>
+#include <tuple>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "tstune/tuning/tuning_cost.h"
+
+namespace tstune {
+
+struct EvaluationKey {
+  std::string stage;  // "initial", "global", "local"
+  int island = 0;     // global stage: which island; else 0
+  long index = 0;     // 0, 1, 2, ... within (stage, island)
+  bool operator<(const EvaluationKey& o) const {
+    return std::tie(stage, island, index) < std::tie(o.stage, o.island, o.index);
+  }
+};
+
+struct EvaluationRecord {
+  EvaluationKey key;
+  Eigen::VectorXd z;        // the optimizer's coordinates
+  nlohmann::json gains;     // the gains they map to
+  CostEvaluation evaluation;
+  // Wall time [s] from the start of the stage to this record, summed over the sessions of
+  // a resumed run; NaN in histories written before it was recorded. A replay reports the
+  // stage's wall time from it, not the milliseconds the replay itself takes.
+  double elapsed = std::numeric_limits<double>::quiet_NaN();
+};
+
+nlohmann::json EvaluationRecordToJson(const EvaluationRecord& record);
+EvaluationRecord EvaluationRecordFromJson(const nlohmann::json& line);
+
+class EvaluationLog {
+ public:
+  // Opens (creating) path for appending. With resume, loads the records already there.
+  EvaluationLog(const std::string& path, bool resume);
+  ~EvaluationLog();
+  EvaluationLog(const EvaluationLog&) = delete;
+  EvaluationLog& operator=(const EvaluationLog&) = delete;
+
+  // The recorded evaluation for key, or nullptr.
+  const EvaluationRecord* Find(const EvaluationKey& key) const;
+  // Appends one line (thread-safe; a single write, flushed to the OS).
+  void Append(const EvaluationRecord& record);
+  size_t recorded() const { return records_.size(); }
+  // The largest elapsed time [s] on record for a stage (0 without one): where a resumed
+  // stage's clock goes on from.
+  double LargestElapsed(const std::string& stage) const;
+
+ private:
+  std::map<EvaluationKey, EvaluationRecord> records_;
+  mutable std::mutex mutex_;
+  int fd_ = -1;
+  std::string path_;
+};
+
+}  // namespace tstune

@@ -1,0 +1,23 @@
+// One closed-loop run: plant, sliding-mode controller and observer, integrated with
+// fixed-step RK4 in one of two modes (equations.md, "Two ways to close the loop").
+//
+// Numerical trouble is an outcome, not an error: a NaN, a state beyond the bound, or a
+// lost actuator ends the run with a status and the time it happened.
+#pragma once
+
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "tstune/model/arm_model.h"
+#include "tstune/control/controller.h"
+#include "tstune/sim/scenario.h"
+#include "tstune/sim/trajectory.h"
+
+namespace tstune {
+
+// Runs a whole scenario and returns its trajectory (fixed-size code for two joints).
+Trajectory Simulate(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
+                    const Scenario& scenario);
+
+}  // namespace tstune

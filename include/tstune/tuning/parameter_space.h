@@ -1,0 +1,50 @@
+// The tuner's search space: which gains are free, their bounds, and their scale.
+// The optimizers see a vector z in a box; gains spanning decades are searched on a
+// log10 scale (z = log10(gain)). k1 and k2 are never free: they follow from eq. 40.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tstune/control/gains.h"
+
+namespace tstune {
+
+enum class ParameterScale { kLinear, kLog };
+
+struct TunedParameter {
+  std::string name;  // a gain name (GainNames())
+  double lower = 0.0, upper = 0.0;  // bounds on the gain itself, inside its admissible set
+  ParameterScale scale = ParameterScale::kLinear;
+};
+
+class ParameterSpace {
+ public:
+  ParameterSpace() = default;
+  // base: the gains that are not tuned keep these values.
+  ParameterSpace(std::vector<TunedParameter> parameters, const Gains& base);
+
+  // The default: all fourteen gains, bounds inside the admissible set with a margin.
+  static std::vector<TunedParameter> DefaultParameters();
+
+  int dimension() const { return static_cast<int>(parameters_.size()); }
+  const std::vector<TunedParameter>& parameters() const { return parameters_; }
+  const Gains& base() const { return base_; }
+
+  // Bounds of z (the optimizer's coordinates).
+  Eigen::VectorXd LowerBounds() const;
+  Eigen::VectorXd UpperBounds() const;
+  // z -> gains (z is clamped into the box first, so every point maps to admissible gains).
+  Gains ToGains(const Eigen::VectorXd& z) const;
+  // gains -> z (clamped into the box).
+  Eigen::VectorXd FromGains(const Gains& gains) const;
+  Eigen::VectorXd Clamp(const Eigen::VectorXd& z) const;
+
+ private:
+  std::vector<TunedParameter> parameters_;
+  Gains base_;
+};
+
+}  // namespace tstune

@@ -1,0 +1,116 @@
+// The tuning cost over a scenario set (a pagmo-style problem: fitness + bounds; the
+// tuner sees only this). For gains theta and each scenario s, with b the baseline gains:
+//   J_s = w_iae IAE_s/IAE_s(b) + w_spread spread_s/max(spread_s(b), floor)
+//       + w_effort effort_s/effort_s(b) + w_tv TV_s/TV_s(b) + w_fault postfault_s/postfault_s(b)
+// aggregated over s by mean or worst case. Weights are dimensionless. A run that diverges
+// costs failure_penalty * (2 - t_fail / T): finite, and larger the earlier it failed; a
+// joint that never converges makes its spread term nonconvergence_penalty. No NaN leaves.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tstune/model/arm_model.h"
+#include "tstune/control/controller.h"
+#include "tstune/sim/metrics.h"
+#include "tstune/tuning/parameter_space.h"
+#include "tstune/sim/scenario.h"
+
+namespace tstune {
+
+constexpr int kNumCostTerms = 5;
+// Term names in residual order: iae, sync_spread, torque_effort, torque_tv, post_fault_error.
+const std::array<const char*, kNumCostTerms>& CostTermNames();
+
+enum class CostAggregate { kMean, kWorst };
+const char* CostAggregateToString(CostAggregate aggregate);
+bool StringToCostAggregate(const std::string& name, CostAggregate* aggregate);
+
+struct CostOptions {
+  std::array<double, kNumCostTerms> weights{1.0, 1.0, 0.1, 0.1, 0.0};
+  CostAggregate aggregate = CostAggregate::kMean;
+  double spread_floor = 0.01;            // [s] the spread normaliser is at least this
+  double failure_penalty = 1000.0;       // cost of a scenario that diverges at t = T
+  double nonconvergence_penalty = 100.0;  // normalised spread of a joint that never converges
+};
+
+// Limits of the optional hard constraints; a value <= 0 is "not set".
+struct CostConstraints {
+  double settling_bound_max = 0.0;        // T1 + T2 <= this [s]
+  double torque_peak_max = 0.0;           // max_s max_i |tau_i| <= this [N m]
+  double torque_peak_max_relative = 0.0;  // max_s peak_s / peak_s(baseline) <= this
+  double sync_spread_max = 0.0;           // max_s spread_s <= this [s]
+  int count() const;
+};
+
+// One evaluation of the cost at a point z.
+struct CostEvaluation {
+  double cost = 0.0;                                // aggregated, finite
+  std::array<double, kNumCostTerms> terms{};        // normalised terms, mean over scenarios
+  std::vector<std::array<double, kNumCostTerms>> scenario_terms;  // weighted, per scenario
+  std::vector<double> scenario_costs;               // J_s (failures: the penalty)
+  std::vector<double> constraints;                  // g_i <= 0 is satisfied, one per set constraint
+  int failures = 0;                                 // scenarios that diverged
+  int nonconverged = 0;                             // scenarios with a joint that never converged
+  bool feasible() const;
+  double violation() const;                         // sum of max(0, g_i)
+};
+
+// What the tuner minimises (pagmo's problem: fitness and bounds, nothing of algorithms).
+class TuningProblem {
+ public:
+  virtual ~TuningProblem() = default;
+  // The box and the map from its points to gains.
+  virtual const ParameterSpace& space() const = 0;
+  // Number of inequality constraints g_i <= 0 that every evaluation reports.
+  virtual int num_constraints() const = 0;
+  // Residuals r with 0.5 |r|^2 = cost, for the least-squares refinement.
+  virtual int num_residuals() const = 0;
+  virtual void Residuals(const CostEvaluation& evaluation, double* residuals) const = 0;
+  // The cost of each point; `threads` may work at once. Never returns a NaN cost.
+  virtual std::vector<CostEvaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
+                                                    int threads) const = 0;
+  int dimension() const { return space().dimension(); }
+};
+
+class TuningCost final : public TuningProblem {
+ public:
+  // Runs the baseline gains (base.gains) on every scenario to get the normalisers.
+  TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings base,
+             std::vector<Scenario> scenarios, MetricOptions metrics, CostOptions options,
+             CostConstraints constraints, ParameterSpace space, int threads);
+
+  const ParameterSpace& space() const override { return space_; }
+  int num_constraints() const override { return constraints_.count(); }
+  const std::vector<Scenario>& scenarios() const { return scenarios_; }
+  const std::vector<Metrics>& baseline() const { return baseline_; }
+  const CostConstraints& constraints() const { return constraints_; }
+  // One residual per scenario and term for the mean, one in all for the worst case.
+  int num_residuals() const override;
+  void Residuals(const CostEvaluation& evaluation, double* residuals) const override;
+
+  // Simulations of all (point, scenario) pairs spread over `threads` threads (OpenMP).
+  std::vector<CostEvaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
+                                            int threads) const override;
+  CostEvaluation Evaluate(const Eigen::VectorXd& z, int threads) const;
+  // Metrics of gains on every scenario.
+  std::vector<Metrics> MetricsFor(const Gains& gains, int threads) const;
+
+ private:
+  Metrics Run(const Gains& gains, int scenario) const;
+  CostEvaluation Combine(const Gains& gains, const std::vector<Metrics>& metrics) const;
+
+  std::shared_ptr<const ArmModel> arm_;
+  ControllerSettings base_;
+  std::vector<Scenario> scenarios_;
+  std::vector<MetricOptions> metric_options_;
+  CostOptions options_;
+  CostConstraints constraints_;
+  ParameterSpace space_;
+  std::vector<Metrics> baseline_;
+};
+
+}  // namespace tstune

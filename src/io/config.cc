@@ -1,0 +1,196 @@
+#include "tstune/io/config.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "io/gains_json.h"
+#include "io/json_reader.h"
+#include "io/scenario_json.h"
+#include "io/scenario_set.h"
+#include "tstune/model/two_link_arm.h"
+
+namespace tstune {
+namespace {
+
+std::shared_ptr<const ArmModel> ParseArm(JsonReader r) {
+  const std::string model = r.String("model", "two_link");
+  Require(model == "two_link", r.Field("model"), model, "be one of: two_link");
+  TwoLinkParameters p = TwoLinkParameters::Paper();
+  auto pair = [&](const char* key, std::array<double, 2>* out, bool positive) {
+    if (!r.Has(key)) {
+      r.Get(key);
+      return false;
+    }
+    const Eigen::VectorXd v = r.Vector(key, Eigen::VectorXd(), 2);
+    for (int i = 0; i < 2; ++i) {
+      Require(positive ? v[i] > 0.0 : v[i] >= 0.0, r.Field(key) + "." + std::to_string(i), v[i],
+              positive ? "be > 0" : "be >= 0");
+      (*out)[i] = v[i];
+    }
+    return true;
+  };
+  pair("link_mass", &p.link_mass, true);
+  pair("link_length", &p.link_length, true);
+  if (!pair("com_distance", &p.com_distance, true)) {
+    for (int i = 0; i < 2; ++i) p.com_distance[i] = TwoLinkParameters::DefaultComDistance(p.link_length[i]);
+  }
+  if (!pair("link_inertia", &p.link_inertia, false)) {
+    for (int i = 0; i < 2; ++i) {
+      p.link_inertia[i] = TwoLinkParameters::DefaultInertia(p.link_mass[i], p.link_length[i]);
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    Require(p.com_distance[i] <= p.link_length[i], r.Field("com_distance") + "." + std::to_string(i),
+            p.com_distance[i], "not exceed the link length " + Brief(p.link_length[i]));
+  }
+  p.gravity = r.Number("gravity", p.gravity);
+  Require(p.gravity >= 0.0, r.Field("gravity"), p.gravity, "be >= 0");
+  r.Finish();
+  return std::make_shared<TwoLinkArm>(p);
+}
+
+}  // namespace
+
+Config ParseConfig(const nlohmann::json& document) {
+  JsonReader r(document, "");
+  Config c;
+  c.name = r.String("name", "paper");
+  Require(IsPlainName(c.name), "name", c.name, "be a plain name: letters, digits, '_', '-', '.'");
+  c.arm = ParseArm(r.Object("arm"));
+  const int dof = c.arm->dof();
+
+  JsonReader controller = r.Object("controller");
+  const std::string law = controller.String("law", ControlLawToString(c.controller.law));
+  Require(StringToControlLaw(law, &c.controller.law), controller.Field("law"), law,
+          "be one of: time_synchronized, elementwise");
+  c.controller.observer = controller.Boolean("observer", true);
+  c.controller.gains = ParseGains(controller.Object("gains"), Gains{});
+  controller.Finish();
+
+  Scenario defaults = DefaultScenario(dof);
+  defaults.name = c.name;
+  c.scenario = ParseScenario(r.Object("scenario"), defaults, dof);
+
+  JsonReader metrics = r.Object("metrics");
+  c.metrics.eps_rel = metrics.Number("eps_rel", c.metrics.eps_rel);
+  Require(c.metrics.eps_rel > 0.0 && c.metrics.eps_rel < 1.0, metrics.Field("eps_rel"),
+          c.metrics.eps_rel, "satisfy 0 < eps_rel < 1");
+  c.metrics.eps_abs = metrics.Number("eps_abs", c.metrics.eps_abs);
+  Require(c.metrics.eps_abs >= 0.0, metrics.Field("eps_abs"), c.metrics.eps_abs, "be >= 0 [rad]");
+  c.metrics.sliding_tolerance = metrics.Number("sliding_tolerance", c.metrics.sliding_tolerance);
+  Require(c.metrics.sliding_tolerance > 0.0, metrics.Field("sliding_tolerance"),
+          c.metrics.sliding_tolerance, "be > 0 [rad/s]");
+  metrics.Finish();
+  c.metrics = c.metrics.ForScenario(c.scenario);
+
+  if (const nlohmann::json* set = r.Get("scenario_set")) c.scenario_set = *set;
+  c.scenarios = BuildScenarioSet(c.scenario_set, c.scenario, dof);
+  if (const nlohmann::json* tuning = r.Get("tuning")) c.tuning = *tuning;
+  if (const nlohmann::json* check = r.Get("check")) c.check = *check;
+  r.Finish();
+  return c;
+}
+
+nlohmann::json ConfigToJson(const Config& c) {
+  nlohmann::json j;
+  j["name"] = c.name;
+  j["arm"] = c.arm->ToJson();
+  j["controller"] = {{"law", ControlLawToString(c.controller.law)},
+                     {"observer", c.controller.observer},
+                     {"gains", GainsToJson(c.controller.gains)}};
+  j["scenario"] = ScenarioToJson(c.scenario);
+  j["metrics"] = {{"eps_rel", c.metrics.eps_rel},
+                  {"eps_abs", c.metrics.eps_abs},
+                  {"sliding_tolerance", c.metrics.sliding_tolerance}};
+  if (!c.scenario_set.is_null()) j["scenario_set"] = c.scenario_set;
+  if (!c.tuning.is_null()) j["tuning"] = c.tuning;
+  if (!c.check.is_null()) j["check"] = c.check;
+  return j;
+}
+
+void ApplyOverride(nlohmann::json* document, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError("--set " + assignment + ": must have the form dotted.path=value");
+  }
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  nlohmann::json value;
+  try {
+    value = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error&) {
+    value = text;  // a bare word: a string
+  }
+  nlohmann::json* node = document;
+  std::stringstream parts(path);
+  std::string part, walked;
+  std::vector<std::string> keys;
+  while (std::getline(parts, part, '.')) keys.push_back(part);
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const std::string& key = keys[i];
+    if (key.empty()) throw ConfigError("--set " + assignment + ": empty name in the path");
+    walked += (walked.empty() ? "" : ".") + key;
+    const bool numeric = key.find_first_not_of("0123456789") == std::string::npos;
+    if (node->is_array()) {
+      const unsigned long index = numeric && key.size() < 10 ? std::stoul(key) : node->size();
+      if (index >= node->size()) {
+        throw ConfigError("--set " + walked + ": must index the array of " + std::to_string(node->size()) +
+                          " entries" + (node->empty() ? "" : " with 0.." + std::to_string(node->size() - 1)));
+      }
+      node = &(*node)[index];
+    } else {
+      if (node->is_null() && numeric && i > 0) {
+        // An index into something the file leaves to its default: the default is not in
+        // the document to index, and an object {"0": ...} would only confuse the parser.
+        const std::string parent = walked.substr(0, walked.rfind('.'));
+        throw ConfigError("--set " + walked + ": " + parent +
+                          " is not in the config (its default applies); set it whole, as --set '" + parent +
+                          "=[...]'");
+      }
+      if (node->is_null()) *node = nlohmann::json::object();
+      if (!node->is_object()) {
+        throw ConfigError("--set " + walked + ": " + walked.substr(0, walked.rfind('.')) +
+                          " is not an object");
+      }
+      node = &(*node)[key];
+    }
+  }
+  *node = value;
+}
+
+void ApplyGainsFile(nlohmann::json* document, const nlohmann::json& gains_file,
+                    const std::string& file_name) {
+  if (!gains_file.is_object()) throw ConfigError(file_name + ": must be a JSON object");
+  if (!document->is_object()) throw ConfigError("config: must be a JSON object");
+  nlohmann::json& controller = (*document)["controller"];
+  if (controller.is_null()) controller = nlohmann::json::object();
+  if (!controller.is_object()) throw ConfigError("controller: must be an object, got " + Brief(controller));
+  if (controller.contains("gains") && !controller["gains"].is_object()) {
+    throw ConfigError("controller.gains: must be an object, got " + Brief(controller["gains"]));
+  }
+  if (auto it = gains_file.find("controller"); it != gains_file.end()) {
+    ControlLaw law;
+    if (!it->is_string() || !StringToControlLaw(it->get<std::string>(), &law)) {
+      throw ConfigError(file_name + ": controller = " + Brief(*it) +
+                        ": must be one of: time_synchronized, elementwise");
+    }
+    controller["law"] = *it;
+  }
+  auto gains = gains_file.find("gains");
+  if (gains == gains_file.end()) throw ConfigError(file_name + ": gains: is required");
+  // Validate in the file's own terms, so the message points at the file.
+  ParseGains(JsonReader(*gains, file_name + ": gains"), Gains{});
+  for (auto it = gains->begin(); it != gains->end(); ++it) controller["gains"][it.key()] = it.value();
+}
+
+Config LoadConfig(const std::string& path, const std::string& gains_path,
+                  const std::vector<std::string>& overrides, nlohmann::json* resolved_document) {
+  nlohmann::json document = LoadJsonFile(path);
+  if (!gains_path.empty()) ApplyGainsFile(&document, LoadJsonFile(gains_path), gains_path);
+  for (const std::string& o : overrides) ApplyOverride(&document, o);
+  Config config = ParseConfig(document);
+  if (resolved_document) *resolved_document = ConfigToJson(config);
+  return config;
+}
+
+}  // namespace tstune

@@ -1,0 +1,153 @@
+#include "io/json_reader.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace tstune {
+
+std::string Brief(const nlohmann::json& value) {
+  std::string text = value.dump();
+  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  return text;
+}
+
+void Require(bool ok, const std::string& field, const nlohmann::json& value,
+             const std::string& rule) {
+  if (!ok) throw ConfigError(field + " = " + Brief(value) + ": must " + rule);
+}
+
+namespace {
+const char* TypeName(const nlohmann::json& v) { return v.type_name(); }
+}  // namespace
+
+double AsNumber(const nlohmann::json& value, const std::string& field) {
+  if (!value.is_number()) {
+    throw ConfigError(field + ": must be a number, got " + TypeName(value) + " " + Brief(value));
+  }
+  const double v = value.get<double>();
+  Require(std::isfinite(v), field, value, "be finite");
+  return v;
+}
+
+Eigen::VectorXd AsVector(const nlohmann::json& value, const std::string& field, int size) {
+  if (!value.is_array()) {
+    throw ConfigError(field + ": must be an array of numbers, got " + TypeName(value) + " " +
+                      Brief(value));
+  }
+  if (size >= 0 && static_cast<int>(value.size()) != size) {
+    throw ConfigError(field + ": must have " + std::to_string(size) +
+                      " entries (one per joint), got " + std::to_string(value.size()));
+  }
+  Eigen::VectorXd v(value.size());
+  for (size_t i = 0; i < value.size(); ++i) {
+    v[static_cast<Eigen::Index>(i)] = AsNumber(value[i], field + "." + std::to_string(i));
+  }
+  return v;
+}
+
+JsonReader::JsonReader(const nlohmann::json& value, std::string path)
+    : value_(value.is_null() ? nlohmann::json::object() : value), path_(std::move(path)) {
+  if (!value_.is_object()) {
+    throw ConfigError((path_.empty() ? std::string("config") : path_) +
+                      ": must be an object, got " + TypeName(value_) + " " + Brief(value_));
+  }
+}
+
+std::string JsonReader::Field(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool JsonReader::Has(const std::string& key) const { return value_.contains(key); }
+
+const nlohmann::json* JsonReader::Get(const std::string& key) {
+  used_.insert(key);
+  auto it = value_.find(key);
+  return it == value_.end() ? nullptr : &*it;
+}
+
+double JsonReader::Number(const std::string& key, double fallback) {
+  const nlohmann::json* v = Get(key);
+  return v ? AsNumber(*v, Field(key)) : fallback;
+}
+
+double JsonReader::RequiredNumber(const std::string& key) {
+  const nlohmann::json* v = Get(key);
+  if (!v) throw ConfigError(Field(key) + ": is required");
+  return AsNumber(*v, Field(key));
+}
+
+long JsonReader::Integer(const std::string& key, long fallback) {
+  const nlohmann::json* v = Get(key);
+  if (!v) return fallback;
+  if (!v->is_number_integer()) {
+    throw ConfigError(Field(key) + ": must be an integer, got " + TypeName(*v) + " " + Brief(*v));
+  }
+  return v->get<long>();
+}
+
+bool JsonReader::Boolean(const std::string& key, bool fallback) {
+  const nlohmann::json* v = Get(key);
+  if (!v) return fallback;
+  if (!v->is_boolean()) {
+    throw ConfigError(Field(key) + ": must be true or false, got " + TypeName(*v) + " " + Brief(*v));
+  }
+  return v->get<bool>();
+}
+
+std::string JsonReader::String(const std::string& key, const std::string& fallback) {
+  const nlohmann::json* v = Get(key);
+  if (!v) return fallback;
+  if (!v->is_string()) {
+    throw ConfigError(Field(key) + ": must be a string, got " + TypeName(*v) + " " + Brief(*v));
+  }
+  return v->get<std::string>();
+}
+
+Eigen::VectorXd JsonReader::Vector(const std::string& key, const Eigen::VectorXd& fallback,
+                                   int size) {
+  const nlohmann::json* v = Get(key);
+  return v ? AsVector(*v, Field(key), size) : fallback;
+}
+
+JsonReader JsonReader::Object(const std::string& key) {
+  const nlohmann::json* v = Get(key);
+  return JsonReader(v ? *v : nlohmann::json::object(), Field(key));
+}
+
+std::vector<JsonReader> JsonReader::ObjectArray(const std::string& key) {
+  std::vector<JsonReader> out;
+  const nlohmann::json* v = Get(key);
+  if (!v || v->is_null()) return out;
+  if (!v->is_array()) {
+    throw ConfigError(Field(key) + ": must be an array of objects, got " + TypeName(*v));
+  }
+  for (size_t i = 0; i < v->size(); ++i) out.emplace_back((*v)[i], Field(key) + "." + std::to_string(i));
+  return out;
+}
+
+void JsonReader::Finish() const {
+  for (auto it = value_.begin(); it != value_.end(); ++it) {
+    if (used_.count(it.key())) continue;
+    std::string known;
+    for (const std::string& k : used_) known += (known.empty() ? "" : ", ") + k;
+    throw ConfigError(Field(it.key()) + ": unknown key (known here: " + known + ")");
+  }
+}
+
+nlohmann::json LoadJsonFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot read file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  try {
+    return nlohmann::json::parse(buffer.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    std::string what = e.what();
+    // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line 3, ...".
+    const auto at = what.find("parse error");
+    throw ConfigError(path + ": invalid JSON, " + (at == std::string::npos ? what : what.substr(at)));
+  }
+}
+
+}  // namespace tstune

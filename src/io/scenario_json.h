@@ -1,0 +1,26 @@
+// The "scenario" object of a config <-> Scenario (strict: unknown keys are errors, every
+// rule checked with the field named). Scenario sets parse their variations with it too.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "io/json_reader.h"
+#include "tstune/sim/scenario.h"
+
+namespace tstune {
+
+// Names become directory names and plot titles: letters, digits, '_', '-', '.' only.
+bool IsPlainName(const std::string& name);
+
+// The scenario every omitted key takes its value from: the paper's for two joints, at
+// rest with no reference, disturbance or faults otherwise.
+Scenario DefaultScenario(int dof);
+
+// Reads reader's object over defaults for a dof-joint arm. Throws ConfigError.
+Scenario ParseScenario(JsonReader reader, const Scenario& defaults, int dof);
+// Every field written out; ParseScenario(ScenarioToJson(s)) == s.
+nlohmann::json ScenarioToJson(const Scenario& scenario);
+
+}  // namespace tstune

@@ -1,0 +1,173 @@
+#include "tstune/io/tuning_config.h"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+#include "io/json_reader.h"
+
+namespace tstune {
+
+bool LookUpAlgorithm(const std::string& name, int* algorithm, bool* takes_constraints) {
+  // Derivative-free (the cost has no gradient), bound-respecting, and needing no local
+  // optimizer of their own (NLopt 2.7.1 crashes in AUGLAG and MLSL without one; NEWUOA
+  // ignores bounds; AGS is not in Debian's C build).
+  static const char* const kSupported[] = {
+      "GN_CRS2_LM", "GN_ESCH",      "GN_ISRES",  "GN_DIRECT",  "GN_DIRECT_L", "GN_DIRECT_L_RAND",
+      "GN_ORIG_DIRECT", "GN_ORIG_DIRECT_L", "LN_COBYLA", "LN_BOBYQA", "LN_SBPLX", "LN_NELDERMEAD",
+      "LN_PRAXIS"};
+  if (std::find(std::begin(kSupported), std::end(kSupported), name) == std::end(kSupported)) return false;
+  const int a = nlopt_algorithm_from_string(name.c_str());
+  if (a < 0) return false;
+  *algorithm = a;
+  *takes_constraints = a == NLOPT_GN_ISRES || a == NLOPT_LN_COBYLA || a == NLOPT_GN_ORIG_DIRECT ||
+                       a == NLOPT_GN_ORIG_DIRECT_L;
+  return true;
+}
+
+namespace {
+
+std::vector<TunedParameter> ParseParameters(JsonReader* parent) {
+  if (!parent->Has("parameters")) {
+    parent->Get("parameters");
+    return ParameterSpace::DefaultParameters();
+  }
+  JsonReader r = parent->Object("parameters");
+  const std::vector<TunedParameter> defaults = ParameterSpace::DefaultParameters();
+  std::vector<TunedParameter> out;
+  for (const TunedParameter& d : defaults) {
+    const nlohmann::json* v = r.Get(d.name);
+    if (!v || (v->is_boolean() && !v->get<bool>())) continue;
+    TunedParameter p = d;
+    if (!v->is_boolean()) {
+      JsonReader pr(*v, r.Field(d.name));
+      p.lower = pr.Number("min", d.lower);
+      p.upper = pr.Number("max", d.upper);
+      const std::string scale = pr.String("scale", d.scale == ParameterScale::kLog ? "log" : "linear");
+      Require(scale == "log" || scale == "linear", pr.Field("scale"), scale, "be one of: log, linear");
+      p.scale = scale == "log" ? ParameterScale::kLog : ParameterScale::kLinear;
+      pr.Finish();
+      std::string rule;
+      // GainSatisfiesRule fills rule: evaluate it before the message is built.
+      const bool lower_ok = GainSatisfiesRule(d.name, p.lower, &rule);
+      Require(lower_ok, pr.Field("min"), p.lower, "satisfy " + rule);
+      const bool upper_ok = GainSatisfiesRule(d.name, p.upper, &rule);
+      Require(upper_ok, pr.Field("max"), p.upper, "satisfy " + rule);
+      Require(p.upper > p.lower, pr.Field("max"), p.upper, "be > min " + Brief(p.lower));
+      Require(p.scale == ParameterScale::kLinear || p.lower > 0.0, pr.Field("scale"), scale,
+              "be linear when min <= 0");
+    }
+    out.push_back(p);
+  }
+  r.Finish();
+  Require(!out.empty(), r.path(), nlohmann::json::object(), "name at least one gain to tune");
+  return out;
+}
+
+}  // namespace
+
+TuningSettings ParseTuningSettings(const nlohmann::json& document) {
+  TuningSettings t;
+  JsonReader r(document, "tuning");
+  t.parameters = ParseParameters(&r);
+
+  JsonReader w = r.Object("weights");
+  for (int k = 0; k < kNumCostTerms; ++k) {
+    const char* name = CostTermNames()[k];
+    t.cost.weights[k] = w.Number(name, t.cost.weights[k]);
+    Require(t.cost.weights[k] >= 0.0, w.Field(name), t.cost.weights[k], "be >= 0");
+  }
+  w.Finish();
+  double total = 0.0;
+  for (double x : t.cost.weights) total += x;
+  Require(total > 0.0, "tuning.weights", nlohmann::json::object(), "have at least one weight > 0");
+  const std::string aggregate = r.String("aggregate", "mean");
+  Require(StringToCostAggregate(aggregate, &t.cost.aggregate), r.Field("aggregate"), aggregate,
+          "be one of: mean, worst");
+  t.cost.spread_floor = r.Number("spread_floor", t.cost.spread_floor);
+  Require(t.cost.spread_floor > 0.0, r.Field("spread_floor"), t.cost.spread_floor, "be > 0 [s]");
+  t.cost.failure_penalty = r.Number("failure_penalty", t.cost.failure_penalty);
+  Require(t.cost.failure_penalty > 0.0, r.Field("failure_penalty"), t.cost.failure_penalty, "be > 0");
+  t.cost.nonconvergence_penalty = r.Number("nonconvergence_penalty", t.cost.nonconvergence_penalty);
+  Require(t.cost.nonconvergence_penalty > 0.0, r.Field("nonconvergence_penalty"),
+          t.cost.nonconvergence_penalty, "be > 0");
+
+  JsonReader c = r.Object("constraints");
+  auto limit = [&](const char* key, double* out) {
+    const nlohmann::json* v = c.Get(key);
+    if (!v || v->is_null()) return;
+    *out = AsNumber(*v, c.Field(key));
+    Require(*out > 0.0, c.Field(key), *out, "be > 0 (null: no constraint)");
+  };
+  limit("settling_bound_max", &t.constraints.settling_bound_max);
+  limit("torque_peak_max", &t.constraints.torque_peak_max);
+  limit("torque_peak_max_relative", &t.constraints.torque_peak_max_relative);
+  limit("sync_spread_max", &t.constraints.sync_spread_max);
+  c.Finish();
+
+  JsonReader g = r.Object("global");
+  t.algorithm = g.String("algorithm", t.algorithm);
+  int algorithm = 0;
+  bool takes_constraints = false;
+  Require(t.algorithm == "auto" || LookUpAlgorithm(t.algorithm, &algorithm, &takes_constraints),
+          g.Field("algorithm"), t.algorithm,
+          "be \"auto\" or one of GN_CRS2_LM, GN_ESCH, GN_ISRES, GN_DIRECT, GN_DIRECT_L, "
+          "GN_DIRECT_L_RAND, GN_ORIG_DIRECT, GN_ORIG_DIRECT_L, LN_COBYLA, LN_BOBYQA, LN_SBPLX, "
+          "LN_NELDERMEAD, LN_PRAXIS");
+  t.evaluations = g.Integer("evaluations", t.evaluations);
+  Require(t.evaluations >= 1, g.Field("evaluations"), t.evaluations, "be >= 1");
+  t.time_limit = g.Number("time_limit", t.time_limit);
+  Require(t.time_limit >= 0.0, g.Field("time_limit"), t.time_limit, "be >= 0 [s] (0: none)");
+  t.islands = static_cast<int>(g.Integer("islands", t.islands));
+  Require(t.islands >= 1 && t.islands <= 64, g.Field("islands"), t.islands, "satisfy 1 <= islands <= 64");
+  Require(t.evaluations >= t.islands, g.Field("evaluations"), t.evaluations,
+          "be >= tuning.global.islands " + std::to_string(t.islands));
+  g.Finish();
+
+  JsonReader l = r.Object("local");
+  t.local = l.Boolean("enabled", t.local);
+  t.local_iterations = static_cast<int>(l.Integer("iterations", t.local_iterations));
+  Require(t.local_iterations >= 1, l.Field("iterations"), t.local_iterations, "be >= 1");
+  t.fd_step = l.Number("fd_step", t.fd_step);
+  Require(t.fd_step > 0.0 && t.fd_step < 0.25, l.Field("fd_step"), t.fd_step, "satisfy 0 < fd_step < 0.25");
+  l.Finish();
+
+  const long seed = r.Integer("seed", static_cast<long>(t.seed));
+  Require(seed >= 0, r.Field("seed"), seed, "be >= 0");
+  t.seed = static_cast<std::uint64_t>(seed);
+  r.Finish();
+  return t;
+}
+
+nlohmann::json TuningSettingsToJson(const TuningSettings& t) {
+  nlohmann::json parameters = nlohmann::json::object();
+  for (const TunedParameter& p : t.parameters) {
+    parameters[p.name] = {{"min", p.lower}, {"max", p.upper},
+                          {"scale", p.scale == ParameterScale::kLog ? "log" : "linear"}};
+  }
+  nlohmann::json weights = nlohmann::json::object();
+  for (int k = 0; k < kNumCostTerms; ++k) weights[CostTermNames()[k]] = t.cost.weights[k];
+  auto limit = [](double v) { return v > 0.0 ? nlohmann::json(v) : nlohmann::json(); };
+  return {{"parameters", parameters},
+          {"weights", weights},
+          {"aggregate", CostAggregateToString(t.cost.aggregate)},
+          {"spread_floor", t.cost.spread_floor},
+          {"failure_penalty", t.cost.failure_penalty},
+          {"nonconvergence_penalty", t.cost.nonconvergence_penalty},
+          {"constraints",
+           {{"settling_bound_max", limit(t.constraints.settling_bound_max)},
+            {"torque_peak_max", limit(t.constraints.torque_peak_max)},
+            {"torque_peak_max_relative", limit(t.constraints.torque_peak_max_relative)},
+            {"sync_spread_max", limit(t.constraints.sync_spread_max)}}},
+          {"global",
+           {{"algorithm", t.algorithm},
+            {"evaluations", t.evaluations},
+            {"time_limit", t.time_limit},
+            {"islands", t.islands}}},
+          {"local", {{"enabled", t.local}, {"iterations", t.local_iterations}, {"fd_step", t.fd_step}}},
+          {"seed", t.seed}};
+}
+
+}  // namespace tstune

@@ -1,0 +1,80 @@
+#include "tstune/model/two_link_arm.h"
+
+#include <cmath>
+
+namespace tstune {
+
+TwoLinkParameters TwoLinkParameters::Paper() { return TwoLinkParameters{}; }
+
+TwoLinkArm::TwoLinkArm(const TwoLinkParameters& parameters) : p_(parameters) {}
+
+void TwoLinkArm::FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
+                              const Eigen::Ref<const Eigen::VectorXd>& qd,
+                              Eigen::Ref<Eigen::MatrixXd> mass, Eigen::Ref<Eigen::MatrixXd> c,
+                              Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
+                              Eigen::Ref<Eigen::VectorXd> gravity) const {
+  const double m1 = p_.link_mass[0], m2 = p_.link_mass[1];
+  const double l1 = p_.link_length[0];
+  const double lc1 = p_.com_distance[0], lc2 = p_.com_distance[1];
+  const double i1 = p_.link_inertia[0], i2 = p_.link_inertia[1];
+  double s1, c1, s2, c2;
+  sincos(q[0], &s1, &c1);
+  sincos(q[1], &s2, &c2);
+  const double c12 = c1 * c2 - s1 * s2;  // cos(q1 + q2) without a third call
+
+  const double m22 = m2 * lc2 * lc2 + i2;
+  const double m12 = m22 + m2 * l1 * lc2 * c2;
+  mass(0, 0) = m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2.0 * l1 * lc2 * c2) + i1 + i2;
+  mass(0, 1) = m12;
+  mass(1, 0) = m12;
+  mass(1, 1) = m22;
+
+  const double h = m2 * l1 * lc2 * s2;
+  c(0, 0) = -h * qd[1];
+  c(0, 1) = -h * (qd[0] + qd[1]);
+  c(1, 0) = h * qd[0];
+  c(1, 1) = 0.0;
+  coriolis_times_qd[0] = c(0, 0) * qd[0] + c(0, 1) * qd[1];
+  coriolis_times_qd[1] = c(1, 0) * qd[0];
+
+  const double g = p_.gravity;
+  gravity[0] = (m1 * lc1 + m2 * l1) * g * c1 + m2 * lc2 * g * c12;
+  gravity[1] = m2 * lc2 * g * c12;
+}
+
+double TwoLinkArm::PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  const double y1 = p_.com_distance[0] * std::sin(q[0]);
+  const double y2 = p_.link_length[0] * std::sin(q[0]) + p_.com_distance[1] * std::sin(q[0] + q[1]);
+  return p_.gravity * (p_.link_mass[0] * y1 + p_.link_mass[1] * y2);
+}
+
+std::unique_ptr<ArmModel> TwoLinkArm::Perturbed(const PlantPerturbation& perturbation) const {
+  TwoLinkParameters p = p_;
+  for (int i = 0; i < 2; ++i) {
+    p.link_mass[i] *= perturbation.inertia_scale;
+    p.link_inertia[i] *= perturbation.inertia_scale;
+  }
+  const double mp = perturbation.payload_mass;
+  if (mp > 0.0) {
+    // Lump the tip mass into link 2: new mass, centre of mass, and inertia about it
+    // (parallel-axis theorem for both bodies).
+    const double m2 = p.link_mass[1], lc2 = p.com_distance[1], l2 = p.link_length[1];
+    const double m = m2 + mp;
+    const double lc = (m2 * lc2 + mp * l2) / m;
+    p.link_inertia[1] += m2 * (lc2 - lc) * (lc2 - lc) + mp * (l2 - lc) * (l2 - lc);
+    p.link_mass[1] = m;
+    p.com_distance[1] = lc;
+  }
+  return std::make_unique<TwoLinkArm>(p);
+}
+
+nlohmann::json TwoLinkArm::ToJson() const {
+  return {{"model", "two_link"},
+          {"link_mass", p_.link_mass},
+          {"link_length", p_.link_length},
+          {"com_distance", p_.com_distance},
+          {"link_inertia", p_.link_inertia},
+          {"gravity", p_.gravity}};
+}
+
+}  // namespace tstune

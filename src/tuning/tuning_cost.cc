@@ -1,0 +1,183 @@
+#include "tstune/tuning/tuning_cost.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tstune/sim/simulator.h"
+
+namespace tstune {
+
+const std::array<const char*, kNumCostTerms>& CostTermNames() {
+  static const std::array<const char*, kNumCostTerms> names = {
+      "iae", "sync_spread", "torque_effort", "torque_tv", "post_fault_error"};
+  return names;
+}
+
+const char* CostAggregateToString(CostAggregate aggregate) {
+  return aggregate == CostAggregate::kMean ? "mean" : "worst";
+}
+
+bool StringToCostAggregate(const std::string& name, CostAggregate* aggregate) {
+  if (name == "mean") { *aggregate = CostAggregate::kMean; return true; }
+  if (name == "worst") { *aggregate = CostAggregate::kWorst; return true; }
+  return false;
+}
+
+int CostConstraints::count() const {
+  return (settling_bound_max > 0) + (torque_peak_max > 0) + (torque_peak_max_relative > 0) +
+         (sync_spread_max > 0);
+}
+
+bool CostEvaluation::feasible() const { return violation() == 0.0; }
+
+double CostEvaluation::violation() const {
+  double v = 0.0;
+  for (double g : constraints) v += std::max(0.0, g);
+  return v;
+}
+
+TuningCost::TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings base,
+                       std::vector<Scenario> scenarios, MetricOptions metrics, CostOptions options,
+                       CostConstraints constraints, ParameterSpace space, int threads)
+    : arm_(std::move(arm)),
+      base_(std::move(base)),
+      scenarios_(std::move(scenarios)),
+      options_(options),
+      constraints_(constraints),
+      space_(std::move(space)) {
+  for (const Scenario& s : scenarios_) metric_options_.push_back(metrics.ForScenario(s));
+  baseline_ = MetricsFor(base_.gains, threads);
+}
+
+Metrics TuningCost::Run(const Gains& gains, int scenario) const {
+  ControllerSettings settings = base_;
+  settings.gains = gains;
+  const Trajectory trajectory = Simulate(arm_, settings, scenarios_[scenario]);
+  return tstune::Evaluate(trajectory, metric_options_[scenario]);
+}
+
+std::vector<Metrics> TuningCost::MetricsFor(const Gains& gains, int threads) const {
+  const int count = static_cast<int>(scenarios_.size());
+  std::vector<Metrics> out(count);
+#pragma omp parallel for schedule(dynamic) num_threads(std::max(1, threads))
+  for (int s = 0; s < count; ++s) out[s] = Run(gains, s);
+  return out;
+}
+
+namespace {
+
+// value / reference, with a reference that is never 0. A baseline that gave no finite
+// reference (its run failed before the fault, or never converged) normalises by the floor.
+double Ratio(double value, double reference, double floor) {
+  if (!std::isfinite(reference)) reference = floor;
+  return value / std::max(reference, floor);
+}
+
+}  // namespace
+
+CostEvaluation TuningCost::Combine(const Gains& gains, const std::vector<Metrics>& metrics) const {
+  const int count = static_cast<int>(scenarios_.size());
+  CostEvaluation e;
+  e.scenario_terms.assign(count, {});
+  e.scenario_costs.assign(count, 0.0);
+  double worst_peak = 0.0, worst_peak_ratio = 0.0, worst_spread = 0.0;
+  for (int s = 0; s < count; ++s) {
+    const Metrics& m = metrics[s];
+    const Metrics& b = baseline_[s];
+    const double duration = scenarios_[s].duration;
+    std::array<double, kNumCostTerms> normalised{};
+    normalised[0] = Ratio(m.TotalIae(), b.TotalIae(), 1e-12);
+    if (std::isinf(m.sync_spread)) {
+      normalised[1] = options_.nonconvergence_penalty;
+      ++e.nonconverged;
+    } else {
+      normalised[1] = Ratio(m.sync_spread, b.sync_spread, options_.spread_floor);
+    }
+    normalised[2] = Ratio(m.torque_effort, b.torque_effort, 1e-12);
+    normalised[3] = Ratio(m.torque_tv.sum(), b.torque_tv.sum(), 1e-12);
+    normalised[4] = std::isnan(m.post_fault_max_error)
+                        ? 0.0
+                        : Ratio(m.post_fault_max_error, b.post_fault_max_error, 1e-12);
+    double cost = 0.0;
+    for (int k = 0; k < kNumCostTerms; ++k) {
+      // A term that does not count must not carry a NaN in: 0 * NaN is NaN.
+      e.scenario_terms[s][k] = options_.weights[k] == 0.0 ? 0.0 : options_.weights[k] * normalised[k];
+      cost += e.scenario_terms[s][k];
+    }
+    const bool failed = m.status != SimulationStatus::kCompleted || !std::isfinite(cost);
+    if (failed) {
+      // Graded: a run that fails late is better than one that fails at once.
+      const double fraction = std::isfinite(m.failure_time) ? std::clamp(m.failure_time / duration, 0.0, 1.0) : 0.0;
+      cost = options_.failure_penalty * (2.0 - fraction);
+      e.scenario_terms[s].fill(0.0);
+      e.scenario_terms[s][0] = cost;
+      normalised.fill(0.0);
+      ++e.failures;
+    }
+    e.scenario_costs[s] = cost;
+    for (int k = 0; k < kNumCostTerms; ++k) e.terms[k] += normalised[k] / count;
+    const double peak = failed ? 1e6 : m.torque_peak.maxCoeff();
+    worst_peak = std::max(worst_peak, peak);
+    worst_peak_ratio = std::max(worst_peak_ratio, peak / std::max(b.torque_peak.maxCoeff(), 1e-12));
+    worst_spread = std::max(worst_spread, failed || std::isinf(m.sync_spread) ? 1e6 : m.sync_spread);
+  }
+  if (options_.aggregate == CostAggregate::kMean) {
+    for (double c : e.scenario_costs) e.cost += c / count;
+  } else {
+    e.cost = *std::max_element(e.scenario_costs.begin(), e.scenario_costs.end());
+  }
+  // Constraints, normalised: g = value / limit - 1 <= 0.
+  auto add = [&](double limit, double value) {
+    if (limit > 0.0) e.constraints.push_back(std::min(value / limit - 1.0, 1e6));
+  };
+  add(constraints_.settling_bound_max, ComputeSettlingBounds(gains).total());
+  add(constraints_.torque_peak_max, worst_peak);
+  add(constraints_.torque_peak_max_relative, worst_peak_ratio);
+  add(constraints_.sync_spread_max, worst_spread);
+  return e;
+}
+
+std::vector<CostEvaluation> TuningCost::EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
+                                                      int threads) const {
+  const int count = static_cast<int>(scenarios_.size());
+  const int jobs = static_cast<int>(points.size()) * count;
+  std::vector<Gains> gains(points.size());
+  for (size_t p = 0; p < points.size(); ++p) gains[p] = space_.ToGains(points[p]);
+  std::vector<std::vector<Metrics>> metrics(points.size(), std::vector<Metrics>(count));
+  // One flat loop over (point, scenario) pairs: both cores work even for one scenario.
+#pragma omp parallel for schedule(dynamic) num_threads(std::max(1, threads))
+  for (int job = 0; job < jobs; ++job) {
+    metrics[job / count][job % count] = Run(gains[job / count], job % count);
+  }
+  std::vector<CostEvaluation> out;
+  out.reserve(points.size());
+  for (size_t p = 0; p < points.size(); ++p) out.push_back(Combine(gains[p], metrics[p]));
+  return out;
+}
+
+CostEvaluation TuningCost::Evaluate(const Eigen::VectorXd& z, int threads) const {
+  return EvaluateBatch({z}, threads).front();
+}
+
+int TuningCost::num_residuals() const {
+  return options_.aggregate == CostAggregate::kMean
+             ? static_cast<int>(scenarios_.size()) * kNumCostTerms
+             : 1;
+}
+
+void TuningCost::Residuals(const CostEvaluation& e, double* r) const {
+  if (options_.aggregate == CostAggregate::kWorst) {
+    r[0] = std::sqrt(2.0 * e.cost);
+    return;
+  }
+  const double count = static_cast<double>(scenarios_.size());
+  for (size_t s = 0; s < scenarios_.size(); ++s) {
+    for (int k = 0; k < kNumCostTerms; ++k) {
+      r[s * kNumCostTerms + k] = std::sqrt(2.0 * std::max(0.0, e.scenario_terms[s][k]) / count);
+    }
+  }
+}
+
+}  // namespace tstune
