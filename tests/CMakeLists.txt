@@ -18,25 +18,7 @@ function(tstune_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-tstune_test(sig_power_test LAYER control)
-tstune_test(waveform_test LAYER sim)
-tstune_test(small_ldlt_test LAYER sim)
-tstune_test(arm_model_test LAYER model)
-tstune_test(controller_test LAYER control)
-tstune_test(observer_test LAYER control)
-tstune_test(simulator_test)
-tstune_test(metrics_test LAYER sim)
-tstune_test(cli_test)
-
-# The arm model is checked against an independent rigid-body library.
-find_package(orocos_kdl REQUIRED)
-target_include_directories(arm_model_test PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(arm_model_test PRIVATE ${orocos_kdl_LIBRARIES})
-
-# check, compare and report, end to end (xmllint checks the JUnit file is well-formed).
-tstune_test(gate_test)
-
-# The tuner: synthetic optimum, admissible evaluations, reproducibility, resume, bad configs.
-tstune_test(tuner_test)
-# The committed tuned gains must keep beating the paper's (configs/tuned/).
-tstune_test(tuned_gains_test)
+# Tests live beside the layer they test, one file per unit; cli/ runs the binary end to end.
+foreach(folder model control sim optim tuning io cli)
+  add_subdirectory(${folder})
+endforeach()

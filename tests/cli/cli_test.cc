@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli_fixture.h"
+#include "support/cli_fixture.h"
 
 namespace tstune {
 namespace {

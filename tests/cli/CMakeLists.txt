@@ -1,0 +1,3 @@
+# check, compare, report and simulate, end to end (xmllint checks the JUnit file is well-formed).
+tstune_test(cli_test)
+tstune_test(gate_test)

@@ -1,0 +1,3 @@
+tstune_test(sig_power_test LAYER control)
+tstune_test(controller_test LAYER control)
+tstune_test(observer_test LAYER control)

@@ -1,0 +1,1 @@
+# Units of the io layer (config, tuning config, json reader, scenario sets).
