@@ -1,0 +1,7 @@
+# Another CMake project builds against an install of tstune (find_package(tstune)) and
+# links tstune::sim without Ceres, NLopt, glog or OpenMP.
+add_test(NAME Install.ConsumerBuildsAgainstAnInstallAndLinksNoOptimizer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consume_install.cmake)

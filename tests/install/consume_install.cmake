@@ -1,0 +1,26 @@
+# Installs the build into a prefix, builds tests/install/consumer against it, runs the
+# consumer, and checks that simulating links none of the optimizers' libraries.
+# -DBUILD_DIR=<tstune build> -DCONSUMER_SOURCE=<consumer dir> -DWORK_DIR=<scratch>
+file(REMOVE_RECURSE "${WORK_DIR}")
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "failed (${code}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix")
+run(${CMAKE_COMMAND} -S "${CONSUMER_SOURCE}" -B "${WORK_DIR}/build" -DCMAKE_BUILD_TYPE=Release
+    "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix")
+run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
+run("${WORK_DIR}/build/paper_run")
+message(STATUS "consumer: ${last_output}")
+# The link line and the loaded libraries both: a linker that drops unused libraries
+# would hide a wrong dependency from ldd alone.
+file(READ "${WORK_DIR}/build/CMakeFiles/paper_run.dir/link.txt" link_line)
+run(ldd "${WORK_DIR}/build/paper_run")
+foreach(text IN ITEMS "${link_line}" "${last_output}")
+  if(text MATCHES "ceres|nlopt|glog|gomp|tstune_optim|tstune_tuning")
+    message(FATAL_ERROR "a program that only simulates links an optimizer's library:\n${text}")
+  endif()
+endforeach()
