@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,8 @@ namespace {
 struct CheckArgs {
   std::string config, gains, junit;
   std::vector<std::string> overrides;
-  double max_spread = NAN, max_iae = NAN, max_post_fault_error = NAN, max_torque = NAN;
+  // Unset unless given; NaN is the internal "not given" below, so a flag must be a finite number.
+  std::optional<double> max_spread, max_iae, max_post_fault_error, max_torque;
   int threads = 0;  // 0: all cores
 };
 
@@ -80,12 +82,14 @@ int RunCheck(const CheckArgs& args) {
 
   // Flags first, then the config's "check" object.
   JsonReader from_config(config.check, "check");
-  auto pick = [&](double flag, const char* key) {
+  auto pick = [&](const std::optional<double>& flag, const char* key) {
     const double from_file = from_config.Number(key, NAN);  // read (and validated) either way
-    const bool from_flag = !std::isnan(flag);
-    const double v = from_flag ? flag : from_file;
-    if (!std::isnan(v)) {
-      Require(v > 0.0, from_flag ? std::string("--") + key : std::string("check.") + key, v, "be > 0");
+    const double v = flag ? *flag : from_file;
+    if (flag || !std::isnan(v)) {
+      std::string name = flag ? std::string("--") + key : std::string("check.") + key;
+      for (char& c : name) c = flag && c == '_' ? '-' : c;
+      Require(std::isfinite(v) && v > 0.0, name, std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(std::to_string(v)),
+              "be a finite number > 0");
     }
     return v;
   };

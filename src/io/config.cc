@@ -5,6 +5,7 @@
 
 #include "io/gains_json.h"
 #include "io/json_reader.h"
+#include "io/json_text.h"
 #include "io/scenario_json.h"
 #include "io/scenario_set.h"
 #include "tstune/model/two_link_arm.h"
@@ -115,10 +116,11 @@ void ApplyOverride(nlohmann::json* document, const std::string& assignment) {
   }
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
+  if (!IsValidUtf8(assignment)) throw ConfigError("--set: the assignment is not valid UTF-8");
   nlohmann::json value;
-  try {
-    value = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error&) {
+  if (nlohmann::json::accept(text)) {
+    value = ParseJsonText(text, "--set " + path);  // valid JSON, checked for depth and duplicate keys
+  } else {
     value = text;  // a bare word: a string
   }
   nlohmann::json* node = document;
@@ -186,6 +188,9 @@ void ApplyGainsFile(nlohmann::json* document, const nlohmann::json& gains_file,
 Config LoadConfig(const std::string& path, const std::string& gains_path,
                   const std::vector<std::string>& overrides, nlohmann::json* resolved_document) {
   nlohmann::json document = LoadJsonFile(path);
+  if (!document.is_object()) {
+    throw ConfigError(path + ": must hold a JSON object (the config), got " + std::string(document.type_name()));
+  }
   if (!gains_path.empty()) ApplyGainsFile(&document, LoadJsonFile(gains_path), gains_path);
   for (const std::string& o : overrides) ApplyOverride(&document, o);
   Config config = ParseConfig(document);

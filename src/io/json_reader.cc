@@ -1,14 +1,49 @@
 #include "io/json_reader.h"
 
+#include "io/json_text.h"
+
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace tstune {
 
+namespace {
+
+// Writes value into *out until it holds more than `limit` characters: an untrusted value
+// (megabytes of array, deep nesting) is never serialised whole for a message.
+void AppendBrief(const nlohmann::json& value, size_t limit, int depth, std::string* out) {
+  if (out->size() > limit) return;
+  if (depth > 8) {
+    *out += "...";
+    return;
+  }
+  if (value.is_array() || value.is_object()) {
+    const bool object = value.is_object();
+    *out += object ? "{" : "[";
+    bool first = true;
+    for (auto it = value.begin(); it != value.end() && out->size() <= limit; ++it) {
+      if (!first) *out += ",";
+      first = false;
+      if (object) *out += nlohmann::json(it.key()).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + ":";
+      AppendBrief(*it, limit, depth + 1, out);
+    }
+    *out += object ? "}" : "]";
+    return;
+  }
+  std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (text.size() > limit) text.resize(limit + 1);
+  *out += text;
+}
+
+}  // namespace
+
 std::string Brief(const nlohmann::json& value) {
-  std::string text = value.dump();
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  constexpr size_t kLimit = 60;
+  std::string text;
+  AppendBrief(value, kLimit, 0, &text);
+  if (text.size() > kLimit) text = text.substr(0, kLimit - 3) + "...";
   return text;
 }
 
@@ -136,18 +171,18 @@ void JsonReader::Finish() const {
 }
 
 nlohmann::json LoadJsonFile(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw ConfigError(path + ": is a directory, not a JSON file");
+  const auto size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxJsonBytes) {
+    throw ConfigError(path + ": " + std::to_string(size) + " bytes; a JSON file may have at most " +
+                      std::to_string(kMaxJsonBytes) + " bytes");
+  }
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot read file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  try {
-    return nlohmann::json::parse(buffer.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    std::string what = e.what();
-    // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line 3, ...".
-    const auto at = what.find("parse error");
-    throw ConfigError(path + ": invalid JSON, " + (at == std::string::npos ? what : what.substr(at)));
-  }
+  return ParseJsonText(buffer.str(), path);
 }
 
 }  // namespace tstune

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <random>
+#include <set>
 #include <string>
 
 #include "io/scenario_json.h"
@@ -84,7 +85,9 @@ std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const
     const Range severity = ReadRange(&g, "fault_severity_scale");
     JsonReader noise = g.Object("sensor_noise");
     const double position_std = noise.Number("position_std", 0.0);
+    Require(position_std >= 0.0, noise.Field("position_std"), position_std, "be >= 0 [rad]");
     const double velocity_std = noise.Number("velocity_std", 0.0);
+    Require(velocity_std >= 0.0, noise.Field("velocity_std"), velocity_std, "be >= 0 [rad/s]");
     noise.Finish();
     g.Finish();
 
@@ -123,6 +126,13 @@ std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const
     }
   }
   r.Finish();
+  // Names key the per-scenario rows of every output: two alike would be one row.
+  std::set<std::string> names;
+  for (const Scenario& s : out) {
+    if (!names.insert(s.name).second) {
+      throw ConfigError("scenario_set: two scenarios are named \"" + s.name + "\"; give each its own name");
+    }
+  }
   return out;
 }
 

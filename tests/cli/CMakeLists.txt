@@ -1,3 +1,4 @@
 # check, compare, report and simulate, end to end (xmllint checks the JUnit file is well-formed).
 tstune_test(cli_test)
 tstune_test(gate_test)
+tstune_test(hostile_input_test)

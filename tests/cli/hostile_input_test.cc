@@ -1,0 +1,39 @@
+// Hostile input through the binary: each is exit 2 and one line naming the thing, never a
+// crash (the deep file used to end in a stack overflow, exit 139) and never ignored.
+#include "support/cli_fixture.h"
+
+namespace tstune {
+namespace {
+
+const std::string kPaper = TSTUNE_SOURCE_DIR "/configs/paper.json";
+
+TEST_F(CliTest, DeeplyNestedConfigIsRefused) {
+  WriteFile(Path("deep.json"), std::string(100000, '[') + std::string(100000, ']'));
+  ExpectBadInput("simulate deep.json", {"deep.json: nested deeper than 64 levels"});
+  WriteFile(Path("check.json"), "{\"check\": " + std::string(20000, '[') + std::string(20000, ']') + "}");
+  ExpectBadInput("simulate check.json", {"check.json: nested deeper"});
+  WriteFile(Path("g.json"), "{\"gains\": " + std::string(100000, '[') + std::string(100000, ']') + "}");
+  ExpectBadInput("simulate " + Quote(kPaper) + " --gains g.json", {"g.json: nested deeper"});
+}
+
+TEST_F(CliTest, DuplicateKeysNumberOverflowAndDirectoriesNameTheFile) {
+  WriteFile(Path("dup.json"), R"({"scenario": {"dt": -1, "dt": 0.0001}})");
+  ExpectBadInput("simulate dup.json", {"dup.json: key \"dt\" appears twice"});
+  WriteFile(Path("big.json"), R"({"scenario": {"dt": 1e999}})");
+  ExpectBadInput("simulate big.json", {"big.json: invalid JSON", "number overflow"});
+  ExpectBadInput("simulate .", {".: is a directory"});
+  WriteFile(Path("null.json"), "null");
+  ExpectBadInput("simulate null.json", {"null.json: must hold a JSON object"});
+}
+
+TEST_F(CliTest, CheckThresholdsMustBeFinite) {
+  for (const std::string value : {"nan", "inf", "-inf"}) {
+    const Result r = Run("check " + Quote(kPaper) + " --max-iae " + value);
+    EXPECT_EQ(r.exit_code, 2) << value << ": " << r.err;
+    EXPECT_THAT(r.err, ::testing::HasSubstr("--max-iae")) << value;
+    EXPECT_THAT(r.err, ::testing::HasSubstr("must be a finite number > 0")) << value;
+  }
+}
+
+}  // namespace
+}  // namespace tstune
