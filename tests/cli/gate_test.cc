@@ -83,7 +83,7 @@ TEST_F(CliTest, CheckBadInputIsExitCodeTwo) {
   EXPECT_THAT(r.err, HasSubstr("no thresholds"));
   r = Run("check " + Quote(kPaper) + " --max-spread -1");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr("--max_spread"));
+  EXPECT_THAT(r.err, HasSubstr("--max-spread"));
   WriteFile(dir_ / "bad.json", R"({"check": {"max_sprad": 0.1}})");
   r = Run("check bad.json --max-iae 1");
   EXPECT_EQ(r.exit_code, 2);
