@@ -3,6 +3,7 @@
 //   - bad input (a config, a gains file, a flag, a history that belongs to another run):
 //     an exception below, whose message is one line naming the file or field and the rule;
 //     the command line prints it and exits with code 2;
+//   - a file that cannot be read or written: IoError, exit code 4;
 //   - numerical trouble (a diverging simulation, NaN): a status in the result and a
 //     penalty in the cost, never an exception;
 //   - a programmer's error (a broken precondition of the C++ API): an assertion.
@@ -14,6 +15,14 @@ namespace tstune {
 
 // Bad user input: the message is one line, ready for the user.
 class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A file or directory that cannot be read or written (a path that is a file where a
+// directory must be, no permission, a full disk, a symbolic link inside a run directory):
+// the user's to fix, not a bug. The message names the path and the reason (errno's text).
+class IoError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

@@ -26,6 +26,9 @@ int Guarded(const std::function<int()>& body) {
     // A file of ours (gains.json, summary.json) that parses but lacks what it should hold.
     std::cerr << "tstune: error: unexpected JSON content: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const IoError& e) {
+    std::cerr << "tstune: error: " << e.what() << "\n";
+    return kExitIo;
   } catch (const std::exception& e) {
     std::cerr << "tstune: internal error: " << e.what() << "\n";
     return kExitInternal;

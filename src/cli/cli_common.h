@@ -23,11 +23,12 @@ enum ExitCode : int {
   kExitOk = 0,
   kExitCheckFailed = 1,  // tstune check: a threshold does not hold
   kExitBadInput = 2,     // config, flags, files: one line on stderr names the field and rule
-  kExitInternal = 3,     // could not write output, or a bug
+  kExitInternal = 3,     // a bug: please report it
+  kExitIo = 4,           // a file could not be read or written: the message names it and why
 };
 
-// Runs body, turning ConfigError into kExitBadInput and any other exception into
-// kExitInternal, each with one line on stderr.
+// Runs body, turning ConfigError into kExitBadInput, IoError into kExitIo and any other
+// exception into kExitInternal, each with one line on stderr.
 int Guarded(const std::function<int()>& body);
 
 // The number of simulations to run at once: requested when > 0, else one per core.

@@ -71,6 +71,9 @@ bool HaveGnuplot() { return std::system("gnuplot --version >/dev/null 2>&1") == 
 // Runs a script in dir; the PNG it writes as NAME.tmp is renamed into place.
 bool Render(const std::string& dir, const std::string& script, const std::string& png) {
   const std::string command = "cd " + ShellQuote(dir) + " && gnuplot " + ShellQuote(script) + " 2>/dev/null";
+  // gnuplot opens NAME.tmp itself, following links: none may be there.
+  RefuseSymlink(dir + "/" + png + ".tmp");
+  RefuseSymlink(dir + "/" + png);
   if (std::system(command.c_str()) != 0) return false;
   std::error_code error;
   std::filesystem::rename(dir + "/" + png + ".tmp", dir + "/" + png, error);
@@ -89,7 +92,10 @@ std::string WriteReport(const std::string& run_dir) {
   const Config tuned = ParseConfig(tuned_doc);
 
   const std::string dir = run_dir + "/report";
+  RefuseSymlinksIn(run_dir);
+  RefuseSymlink(dir);
   CreateDirectories(dir);
+  RefuseSymlinksIn(dir);
   // Plots are of the first scenario; the tables cover all of them.
   const Scenario& scenario = config.scenarios.front();
   const Trajectory before = Simulate(config.arm, config.controller, scenario);

@@ -37,3 +37,33 @@ TEST_F(CliTest, CheckThresholdsMustBeFinite) {
 
 }  // namespace
 }  // namespace tstune
+
+namespace tstune {
+namespace {
+
+TEST_F(CliTest, UnwritableOutputsAreIoErrorsNamingThePath) {
+  WriteFile(Path("afile"), "x");
+  Result r = Run("simulate " + Quote(kPaper) + " --out afile");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_THAT(r.err, ::testing::HasSubstr("afile: cannot create directory (Not a directory)"));
+  r = Run("check " + Quote(kPaper) + " --max-iae 1 --junit missing/dir/j.xml");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_THAT(r.err, ::testing::HasSubstr("missing/dir/j.xml: cannot create a file beside it (No such file"));
+}
+
+TEST_F(CliTest, ReportRefusesSymlinksPlantedInARun) {
+  ASSERT_EQ(Run("tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") +
+                " --budget 2 --set tuning.local.enabled=false --no-report --out run")
+                .exit_code,
+            0);
+  WriteFile(Path("victim.txt"), "keep me");
+  fs::create_directories(dir_ / "run" / "report");
+  fs::create_symlink(dir_ / "victim.txt", dir_ / "run" / "report" / "errors_log.png.tmp");
+  const Result r = Run("report run");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_THAT(r.err, ::testing::HasSubstr("errors_log.png.tmp: is a symbolic link"));
+  EXPECT_EQ(ReadFile(dir_ / "victim.txt"), "keep me");
+}
+
+}  // namespace
+}  // namespace tstune
