@@ -98,7 +98,9 @@ tstune_library(sim
           src/sim/trajectory.cc src/sim/metrics.cc
   PUBLIC tstune::control tstune::model)
 tstune_library(optim
-  SOURCES src/optim/history.cc src/optim/tuner.cc
+  SOURCES src/optim/problem.cc src/optim/algorithms.cc src/optim/history.cc src/optim/evaluator.cc
+          src/optim/global_stage.cc src/optim/local_evaluations.cc src/optim/multipliers.cc
+          src/optim/local_residuals.cc src/optim/local_stage.cc src/optim/tuner.cc
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE NLopt::nlopt Ceres::ceres Threads::Threads)
 tstune_library(tuning

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <atomic>
 #include <memory>
 #include <string>
@@ -49,11 +50,27 @@ nlohmann::json StageToJson(const StageSummary& s) {
           {"wall_time", s.wall_time}};
 }
 
-nlohmann::json EvaluationToJson(const CostEvaluation& e) {
+nlohmann::json EvaluationToJson(const Evaluation& evaluation) {
+  const CostEvaluation& e = CostDetail(evaluation);
   nlohmann::json terms = nlohmann::json::object();
   for (int k = 0; k < kNumCostTerms; ++k) terms[CostTermNames()[k]] = e.terms[k];
   return {{"cost", e.cost}, {"terms", terms}, {"constraints", e.constraints},
           {"feasible", e.feasible()}, {"failures", e.failures}, {"nonconverged", e.nonconverged}};
+}
+
+// The tuner's options from the config's tuning settings (the cost's own settings went to
+// the TuningCost).
+TunerOptions ToTunerOptions(const TuningSettings& settings) {
+  TunerOptions options;
+  options.algorithm = settings.algorithm;
+  options.evaluations = settings.evaluations;
+  options.time_limit = settings.time_limit;
+  options.islands = settings.islands;
+  options.seed = settings.seed;
+  options.local = settings.local;
+  options.local_iterations = settings.local_iterations;
+  options.fd_step = settings.fd_step;
+  return options;
 }
 
 int RunTune(const TuneArgs& args) {
@@ -124,14 +141,15 @@ int RunTune(const TuneArgs& args) {
                    config.scenarios[s].name.c_str());
     }
   }
-  EvaluationLog log(dir + "/history.jsonl", replay);
+  const std::string history = dir + "/history.jsonl";
+  if (replay && !std::ifstream(history)) throw ConfigError(history + ": cannot read the history to resume from");
+  EvaluationLog log(history, replay);
   if (replay) std::printf("resuming: %zu evaluations on record\n", log.recorded());
 
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   ProgressLine progress(stderr);
-  TunerOptions options;
-  options.settings = settings;
+  TunerOptions options = ToTunerOptions(settings);
   options.threads = threads;
   options.log = &log;
   options.interrupt = &g_interrupted;

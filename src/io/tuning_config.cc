@@ -1,31 +1,13 @@
 #include "tstune/io/tuning_config.h"
 
-#include <nlopt.h>
-
 #include <algorithm>
 #include <cmath>
 #include <iterator>
 
 #include "io/json_reader.h"
+#include "tstune/optim/algorithms.h"
 
 namespace tstune {
-
-bool LookUpAlgorithm(const std::string& name, int* algorithm, bool* takes_constraints) {
-  // Derivative-free (the cost has no gradient), bound-respecting, and needing no local
-  // optimizer of their own (NLopt 2.7.1 crashes in AUGLAG and MLSL without one; NEWUOA
-  // ignores bounds; AGS is not in Debian's C build).
-  static const char* const kSupported[] = {
-      "GN_CRS2_LM", "GN_ESCH",      "GN_ISRES",  "GN_DIRECT",  "GN_DIRECT_L", "GN_DIRECT_L_RAND",
-      "GN_ORIG_DIRECT", "GN_ORIG_DIRECT_L", "LN_COBYLA", "LN_BOBYQA", "LN_SBPLX", "LN_NELDERMEAD",
-      "LN_PRAXIS"};
-  if (std::find(std::begin(kSupported), std::end(kSupported), name) == std::end(kSupported)) return false;
-  const int a = nlopt_algorithm_from_string(name.c_str());
-  if (a < 0) return false;
-  *algorithm = a;
-  *takes_constraints = a == NLOPT_GN_ISRES || a == NLOPT_LN_COBYLA || a == NLOPT_GN_ORIG_DIRECT ||
-                       a == NLOPT_GN_ORIG_DIRECT_L;
-  return true;
-}
 
 namespace {
 
@@ -109,13 +91,8 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
 
   JsonReader g = r.Object("global");
   t.algorithm = g.String("algorithm", t.algorithm);
-  int algorithm = 0;
-  bool takes_constraints = false;
-  Require(t.algorithm == "auto" || LookUpAlgorithm(t.algorithm, &algorithm, &takes_constraints),
-          g.Field("algorithm"), t.algorithm,
-          "be \"auto\" or one of GN_CRS2_LM, GN_ESCH, GN_ISRES, GN_DIRECT, GN_DIRECT_L, "
-          "GN_DIRECT_L_RAND, GN_ORIG_DIRECT, GN_ORIG_DIRECT_L, LN_COBYLA, LN_BOBYQA, LN_SBPLX, "
-          "LN_NELDERMEAD, LN_PRAXIS");
+  Require(FindGlobalAlgorithm(t.algorithm) != nullptr, g.Field("algorithm"), t.algorithm,
+          "be \"auto\" or one of " + GlobalAlgorithmNames());
   t.evaluations = g.Integer("evaluations", t.evaluations);
   Require(t.evaluations >= 1, g.Field("evaluations"), t.evaluations, "be >= 1");
   t.time_limit = g.Number("time_limit", t.time_limit);

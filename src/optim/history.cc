@@ -7,27 +7,17 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "tstune/errors.h"
 
 namespace tstune {
 
 nlohmann::json EvaluationRecordToJson(const EvaluationRecord& r) {
-  const CostEvaluation& e = r.evaluation;
-  nlohmann::json terms = nlohmann::json::object();
-  for (int k = 0; k < kNumCostTerms; ++k) terms[CostTermNames()[k]] = e.terms[k];
-  return {{"stage", r.key.stage},
-          {"island", r.key.island},
-          {"index", r.key.index},
-          {"z", std::vector<double>(r.z.data(), r.z.data() + r.z.size())},
-          {"gains", r.gains},
-          {"cost", e.cost},
-          {"terms", terms},
-          {"constraints", e.constraints},
-          {"failures", e.failures},
-          {"nonconverged", e.nonconverged},
-          {"scenario_costs", e.scenario_costs},
-          {"scenario_terms", e.scenario_terms},
-          {"elapsed", std::isfinite(r.elapsed) ? nlohmann::json(r.elapsed) : nlohmann::json()}};
+  nlohmann::json line = r.fields;
+  line["stage"] = r.key.stage;
+  line["island"] = r.key.island;
+  line["index"] = r.key.index;
+  line["z"] = std::vector<double>(r.z.data(), r.z.data() + r.z.size());
+  line["elapsed"] = std::isfinite(r.elapsed) ? nlohmann::json(r.elapsed) : nlohmann::json();
+  return line;
 }
 
 EvaluationRecord EvaluationRecordFromJson(const nlohmann::json& j) {
@@ -37,16 +27,9 @@ EvaluationRecord EvaluationRecordFromJson(const nlohmann::json& j) {
   r.key.index = j.at("index").get<long>();
   const std::vector<double> z = j.at("z").get<std::vector<double>>();
   r.z = Eigen::Map<const Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(z.size()));
-  r.gains = j.at("gains");
-  CostEvaluation& e = r.evaluation;
-  e.cost = j.at("cost").get<double>();
-  for (int k = 0; k < kNumCostTerms; ++k) e.terms[k] = j.at("terms").at(CostTermNames()[k]).get<double>();
-  e.constraints = j.at("constraints").get<std::vector<double>>();
-  e.failures = j.at("failures").get<int>();
-  e.nonconverged = j.at("nonconverged").get<int>();
-  e.scenario_costs = j.at("scenario_costs").get<std::vector<double>>();
-  e.scenario_terms = j.at("scenario_terms").get<std::vector<std::array<double, kNumCostTerms>>>();
   if (const auto it = j.find("elapsed"); it != j.end() && it->is_number()) r.elapsed = it->get<double>();
+  r.fields = j;
+  for (const char* own : {"stage", "island", "index", "z", "elapsed"}) r.fields.erase(own);
   return r;
 }
 
@@ -54,7 +37,7 @@ EvaluationLog::EvaluationLog(const std::string& path, bool resume) : path_(path)
   long valid_bytes = 0;
   if (resume) {
     std::ifstream in(path);
-    if (!in) throw ConfigError(path + ": cannot read the history to resume from");
+    if (!in) throw std::runtime_error(path + ": cannot read the history to resume from");
     std::string line;
     long offset = 0;
     while (std::getline(in, line)) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tstune/errors.h"
 #include "tstune/sim/simulator.h"
 
 namespace tstune {
@@ -139,7 +140,7 @@ CostEvaluation TuningCost::Combine(const Gains& gains, const std::vector<Metrics
   return e;
 }
 
-std::vector<CostEvaluation> TuningCost::EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
+std::vector<CostEvaluation> TuningCost::EvaluateCosts(const std::vector<Eigen::VectorXd>& points,
                                                       int threads) const {
   const int count = static_cast<int>(scenarios_.size());
   const int jobs = static_cast<int>(points.size()) * count;
@@ -158,7 +159,59 @@ std::vector<CostEvaluation> TuningCost::EvaluateBatch(const std::vector<Eigen::V
 }
 
 CostEvaluation TuningCost::Evaluate(const Eigen::VectorXd& z, int threads) const {
-  return EvaluateBatch({z}, threads).front();
+  return EvaluateCosts({z}, threads).front();
+}
+
+Evaluation TuningCost::ToEvaluation(CostEvaluation cost) const {
+  Evaluation e;
+  e.cost = cost.cost;
+  e.constraints = cost.constraints;
+  e.residuals.resize(num_residuals());
+  Residuals(cost, e.residuals.data());
+  e.detail = std::move(cost);
+  return e;
+}
+
+std::vector<Evaluation> TuningCost::EvaluateBatch(const std::vector<Eigen::VectorXd>& points, int threads) const {
+  std::vector<Evaluation> out;
+  out.reserve(points.size());
+  for (CostEvaluation& cost : EvaluateCosts(points, threads)) out.push_back(ToEvaluation(std::move(cost)));
+  return out;
+}
+
+const CostEvaluation& CostDetail(const Evaluation& evaluation) {
+  return std::any_cast<const CostEvaluation&>(evaluation.detail);
+}
+
+nlohmann::json TuningCost::Describe(const Eigen::VectorXd& z, const Evaluation& evaluation) const {
+  const CostEvaluation& e = CostDetail(evaluation);
+  nlohmann::json terms = nlohmann::json::object();
+  for (int k = 0; k < kNumCostTerms; ++k) terms[CostTermNames()[k]] = e.terms[k];
+  return {{"gains", GainsToJson(space_.ToGains(z))},
+          {"cost", e.cost},
+          {"terms", terms},
+          {"constraints", e.constraints},
+          {"failures", e.failures},
+          {"nonconverged", e.nonconverged},
+          {"scenario_costs", e.scenario_costs},
+          {"scenario_terms", e.scenario_terms}};
+}
+
+Evaluation TuningCost::Restore(const nlohmann::json& j) const {
+  CostEvaluation e;
+  e.cost = j.at("cost").get<double>();
+  for (int k = 0; k < kNumCostTerms; ++k) e.terms[k] = j.at("terms").at(CostTermNames()[k]).get<double>();
+  e.constraints = j.at("constraints").get<std::vector<double>>();
+  e.failures = j.at("failures").get<int>();
+  e.nonconverged = j.at("nonconverged").get<int>();
+  e.scenario_costs = j.at("scenario_costs").get<std::vector<double>>();
+  e.scenario_terms = j.at("scenario_terms").get<std::vector<std::array<double, kNumCostTerms>>>();
+  if (e.scenario_terms.size() != scenarios_.size()) {
+    // Residuals would read past them: the record is of another scenario set.
+    throw HistoryMismatch("it has " + std::to_string(e.scenario_terms.size()) + " scenarios; this config has " +
+                          std::to_string(scenarios_.size()));
+  }
+  return ToEvaluation(std::move(e));
 }
 
 int TuningCost::num_residuals() const {

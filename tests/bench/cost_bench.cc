@@ -4,8 +4,8 @@
 // is parallel only across points, so it is measured on a batch of 8 points at once (as the
 // islands and the finite-difference Jacobian ask for them); the 16-scenario cost is
 // measured on one point, parallel across its scenarios. Wall clock (UseRealTime).
-//   build-tuner/tests/bench/cost_bench
-//   build-tuner/tests/bench/cost_bench --benchmark_min_time=5   (steadier numbers)
+//   build/tests/bench/cost_bench
+//   build/tests/bench/cost_bench --benchmark_min_time=5   (steadier numbers)
 // "evaluations_per_second" counts cost evaluations (points), not simulations.
 #include <benchmark/benchmark.h>
 
@@ -75,7 +75,7 @@ void BM_OneScenarioBatchOf8(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   const std::vector<Eigen::VectorXd> points = ProbePoints(cost, 8);
   for (auto _ : state) {
-    std::vector<CostEvaluation> e = cost.EvaluateBatch(points, threads);
+    std::vector<Evaluation> e = cost.EvaluateBatch(points, threads);
     benchmark::DoNotOptimize(e.data());
   }
   state.counters["evaluations_per_second"] =

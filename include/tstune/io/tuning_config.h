@@ -29,7 +29,7 @@ struct TuningSettings {
   std::vector<TunedParameter> parameters = ParameterSpace::DefaultParameters();
   CostOptions cost;
   CostConstraints constraints;
-  std::string algorithm = "auto";  // an NLopt name such as "GN_CRS2_LM"; auto: CRS2, or AUGLAG(CRS2) with constraints
+  std::string algorithm = "auto";  // "auto" or a GlobalAlgorithms() name (tstune/optim/algorithms.h)
   long evaluations = 2400;         // global-stage budget over all islands
   double time_limit = 0.0;         // global-stage wall-time limit [s]; 0: none (a limit breaks reproducibility)
   int islands = 2;                 // independent seeded searches, run in parallel
@@ -42,9 +42,5 @@ struct TuningSettings {
 // Throws ConfigError naming "tuning.<field>".
 TuningSettings ParseTuningSettings(const nlohmann::json& document);
 nlohmann::json TuningSettingsToJson(const TuningSettings& settings);
-
-// The NLopt algorithm for a name (and whether it takes nonlinear constraints itself);
-// false for unknown or gradient-based names.
-bool LookUpAlgorithm(const std::string& name, int* algorithm, bool* takes_constraints);
 
 }  // namespace tstune

@@ -2,7 +2,8 @@
 // checkpoint: NLopt and Ceres keep no state we can save, but both are deterministic for a
 // seed, so a resumed run replays the same searches and answers every evaluation already on
 // record from the file (no simulation), then carries on live. A line torn by a kill is
-// ignored and evaluated again.
+// ignored and evaluated again. The history writes a record's key, z and elapsed time; the
+// problem describes the rest (Problem::Describe) and reads it back (Problem::Restore).
 #pragma once
 
 #include <limits>
@@ -14,7 +15,6 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "tstune/tuning/tuning_cost.h"
 
 namespace tstune {
 
@@ -30,20 +30,24 @@ struct EvaluationKey {
 struct EvaluationRecord {
   EvaluationKey key;
   Eigen::VectorXd z;        // the optimizer's coordinates
-  nlohmann::json gains;     // the gains they map to
-  CostEvaluation evaluation;
+  // The problem's fields of the record (Problem::Describe): a JSON object whose keys are
+  // none of stage, island, index, z, elapsed.
+  nlohmann::json fields = nlohmann::json::object();
   // Wall time [s] from the start of the stage to this record, summed over the sessions of
   // a resumed run; NaN in histories written before it was recorded. A replay reports the
   // stage's wall time from it, not the milliseconds the replay itself takes.
   double elapsed = std::numeric_limits<double>::quiet_NaN();
 };
 
+// One line of history.jsonl: the fields with the key, z and elapsed added.
 nlohmann::json EvaluationRecordToJson(const EvaluationRecord& record);
+// The inverse; throws nlohmann::json::exception when the key or z is missing.
 EvaluationRecord EvaluationRecordFromJson(const nlohmann::json& line);
 
 class EvaluationLog {
  public:
-  // Opens (creating) path for appending. With resume, loads the records already there.
+  // Opens (creating) path for appending. With resume, loads the records already there
+  // (std::runtime_error when the file cannot be read).
   EvaluationLog(const std::string& path, bool resume);
   ~EvaluationLog();
   EvaluationLog(const EvaluationLog&) = delete;

@@ -1,6 +1,6 @@
-// The gain tuner: an NLopt global stage (independent seeded islands in parallel), then a
+// The tuner: an NLopt global stage (independent seeded islands in parallel), then a
 // Ceres trust-region refinement from the global best with a parallel central-difference
-// Jacobian. Options, then Tune, then a Summary (Ceres's shape).
+// Jacobian. Options, then Tune, then a Summary (Ceres's shape). It minimises any Problem.
 #pragma once
 
 #include <atomic>
@@ -11,9 +11,8 @@
 
 #include <Eigen/Core>
 
-#include "tstune/tuning/tuning_cost.h"
 #include "tstune/optim/history.h"
-#include "tstune/io/tuning_config.h"
+#include "tstune/optim/problem.h"
 
 namespace tstune {
 
@@ -26,11 +25,21 @@ struct TunerProgress {
 };
 
 struct TunerOptions {
-  TuningSettings settings;
-  int threads = 2;                                   // simulations at once
-  EvaluationLog* log = nullptr;                      // records, and replays on resume
+  // Global stage.
+  std::string algorithm = "auto";  // a GlobalAlgorithms() name; auto: CRS2, or AUGLAG(CRS2) with constraints
+  long evaluations = 2400;         // budget over all islands (>= islands)
+  double time_limit = 0.0;         // wall-time limit [s]; 0: none (a limit breaks reproducibility)
+  int islands = 2;                 // independent seeded searches, run in parallel
+  std::uint64_t seed = 1;
+  // Local stage.
+  bool local = true;
+  int local_iterations = 15;  // Ceres trust-region iterations
+  double fd_step = 0.005;     // central-difference step, as a fraction of each box width
+  // Running.
+  int threads = 2;                                     // evaluations at once
+  EvaluationLog* log = nullptr;                        // records, and replays on resume
   std::function<void(const TunerProgress&)> progress;  // called after each evaluation (serialised)
-  const std::atomic<bool>* interrupt = nullptr;      // set to stop early (Ctrl-C)
+  const std::atomic<bool>* interrupt = nullptr;        // set to stop early (Ctrl-C)
 };
 
 struct StageSummary {
@@ -44,16 +53,15 @@ struct StageSummary {
 struct TunerSummary {
   StageSummary global, local;
   Eigen::VectorXd initial_z, best_z;
-  CostEvaluation initial, best;  // at the baseline gains and at the result
+  Evaluation initial, best;  // at the problem's start point and at the result
   bool interrupted = false;
   std::string BriefReport() const;
 };
 
-// Minimises cost over its parameter space. Every evaluated point is inside the box, so
-// every simulated gain set is admissible. Throws what the cost throws.
-void Tune(const TunerOptions& options, const TuningProblem& cost, TunerSummary* summary);
-
-// True when a is better than b: feasible before infeasible, then lower cost (or violation).
-bool IsBetter(const CostEvaluation& a, const CostEvaluation& b);
+// Minimises the problem's cost (feasible points first) over its box, starting from its
+// start point; every evaluated point is inside the box. Throws what the problem throws,
+// HistoryMismatch when options.log holds records of another search, and
+// std::invalid_argument for an algorithm name GlobalAlgorithms() does not know.
+void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* summary);
 
 }  // namespace tstune

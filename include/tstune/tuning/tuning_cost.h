@@ -1,5 +1,5 @@
-// The tuning cost over a scenario set (a pagmo-style problem: fitness + bounds; the
-// tuner sees only this). For gains theta and each scenario s, with b the baseline gains:
+// The tuning cost over a scenario set: the Problem (tstune/optim/problem.h) the tuner
+// minimises, over the box of a ParameterSpace. For gains theta and each scenario s, with b the baseline gains:
 //   J_s = w_iae IAE_s/IAE_s(b) + w_spread spread_s/max(spread_s(b), floor)
 //       + w_effort effort_s/effort_s(b) + w_tv TV_s/TV_s(b) + w_fault postfault_s/postfault_s(b)
 // aggregated over s by mean or worst case. Weights are dimensionless. A run that diverges
@@ -13,11 +13,14 @@
 
 #include <Eigen/Core>
 
-#include "tstune/model/arm_model.h"
+#include <nlohmann/json.hpp>
+
 #include "tstune/control/controller.h"
+#include "tstune/model/arm_model.h"
+#include "tstune/optim/problem.h"
 #include "tstune/sim/metrics.h"
-#include "tstune/tuning/parameter_space.h"
 #include "tstune/sim/scenario.h"
+#include "tstune/tuning/parameter_space.h"
 
 namespace tstune {
 
@@ -59,42 +62,41 @@ struct CostEvaluation {
   double violation() const;                         // sum of max(0, g_i)
 };
 
-// What the tuner minimises (pagmo's problem: fitness and bounds, nothing of algorithms).
-class TuningProblem {
- public:
-  virtual ~TuningProblem() = default;
-  // The box and the map from its points to gains.
-  virtual const ParameterSpace& space() const = 0;
-  // Number of inequality constraints g_i <= 0 that every evaluation reports.
-  virtual int num_constraints() const = 0;
-  // Residuals r with 0.5 |r|^2 = cost, for the least-squares refinement.
-  virtual int num_residuals() const = 0;
-  virtual void Residuals(const CostEvaluation& evaluation, double* residuals) const = 0;
-  // The cost of each point; `threads` may work at once. Never returns a NaN cost.
-  virtual std::vector<CostEvaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
-                                                    int threads) const = 0;
-  int dimension() const { return space().dimension(); }
-};
+// The cost evaluation an Evaluation of TuningCost carries in its detail.
+const CostEvaluation& CostDetail(const Evaluation& evaluation);
 
-class TuningCost final : public TuningProblem {
+class TuningCost final : public Problem {
  public:
   // Runs the baseline gains (base.gains) on every scenario to get the normalisers.
   TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings base,
              std::vector<Scenario> scenarios, MetricOptions metrics, CostOptions options,
              CostConstraints constraints, ParameterSpace space, int threads);
 
-  const ParameterSpace& space() const override { return space_; }
+  // The Problem: the box of the space, starting at the baseline gains (clamped into it).
+  Eigen::VectorXd LowerBounds() const override { return space_.LowerBounds(); }
+  Eigen::VectorXd UpperBounds() const override { return space_.UpperBounds(); }
+  Eigen::VectorXd StartPoint() const override { return space_.FromGains(space_.base()); }
   int num_constraints() const override { return constraints_.count(); }
+  // One residual per scenario and term for the mean, one in all for the worst case.
+  int num_residuals() const override;
+  // EvaluateCosts, each with its residuals, the CostEvaluation in its detail.
+  std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
+                                        int threads) const override;
+  // A history record's fields: gains, cost, terms, constraints, failures, nonconverged,
+  // scenario_costs, scenario_terms; and back.
+  nlohmann::json Describe(const Eigen::VectorXd& z, const Evaluation& evaluation) const override;
+  Evaluation Restore(const nlohmann::json& record) const override;
+
+  const ParameterSpace& space() const { return space_; }
   const std::vector<Scenario>& scenarios() const { return scenarios_; }
   const std::vector<Metrics>& baseline() const { return baseline_; }
   const CostConstraints& constraints() const { return constraints_; }
-  // One residual per scenario and term for the mean, one in all for the worst case.
-  int num_residuals() const override;
-  void Residuals(const CostEvaluation& evaluation, double* residuals) const override;
+  void Residuals(const CostEvaluation& evaluation, double* residuals) const;
+  // The Evaluation of a cost evaluation: its cost, constraints and residuals, and itself as detail.
+  Evaluation ToEvaluation(CostEvaluation evaluation) const;
 
   // Simulations of all (point, scenario) pairs spread over `threads` threads (OpenMP).
-  std::vector<CostEvaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
-                                            int threads) const override;
+  std::vector<CostEvaluation> EvaluateCosts(const std::vector<Eigen::VectorXd>& points, int threads) const;
   CostEvaluation Evaluate(const Eigen::VectorXd& z, int threads) const;
   // Metrics of gains on every scenario.
   std::vector<Metrics> MetricsFor(const Gains& gains, int threads) const;

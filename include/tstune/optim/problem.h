@@ -1,0 +1,57 @@
+// What the optimizers minimise, in pagmo's `problem` shape: a box, a start point, and a
+// batch fitness that returns for each point its cost, its inequality constraints
+// g_i <= 0 and its least-squares residuals (0.5 |r|^2 = cost). The optimizers know
+// nothing else of a problem; what a point means (gains, cost terms) stays with the
+// problem, which also writes and reads its part of each history.jsonl record.
+#pragma once
+
+#include <any>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+namespace tstune {
+
+// One evaluation of a problem at a point.
+struct Evaluation {
+  double cost = 0.0;               // finite
+  std::vector<double> constraints;  // g_i <= 0 is satisfied; num_constraints() of them
+  std::vector<double> residuals;    // 0.5 |r|^2 = cost; num_residuals() of them
+  // Problem-specific, opaque to the optimizers (the tuning cost keeps its CostEvaluation
+  // here: terms, per-scenario terms, failures), carried through to the caller.
+  std::any detail;
+  bool feasible() const { return violation() == 0.0; }
+  double violation() const;  // sum of max(0, g_i)
+};
+
+// True when a is better than b: feasible before infeasible, then the lower violation
+// (both infeasible) or the lower cost (both feasible). A tie is not better.
+bool IsBetter(const Evaluation& a, const Evaluation& b);
+
+class Problem {
+ public:
+  virtual ~Problem() = default;
+
+  // The box; every point the optimizers evaluate lies inside it.
+  virtual Eigen::VectorXd LowerBounds() const = 0;
+  virtual Eigen::VectorXd UpperBounds() const = 0;
+  int dimension() const { return static_cast<int>(LowerBounds().size()); }
+  // Where the search starts (island 0 of the global stage; the reference to beat). Inside the box.
+  virtual Eigen::VectorXd StartPoint() const = 0;
+  virtual int num_constraints() const = 0;
+  virtual int num_residuals() const = 0;
+
+  // The evaluation of each point; `threads` may work at once. Never returns a NaN cost.
+  virtual std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
+                                                int threads) const = 0;
+
+  // The history's hooks. Describe gives the fields of a point's history record besides
+  // the ones the history writes itself (stage, island, index, z, elapsed); Restore reads
+  // an evaluation back from such a record (throwing nlohmann::json::exception when a
+  // field is missing). The defaults write and read "cost", "constraints" and "residuals".
+  virtual nlohmann::json Describe(const Eigen::VectorXd& z, const Evaluation& evaluation) const;
+  virtual Evaluation Restore(const nlohmann::json& record) const;
+};
+
+}  // namespace tstune

@@ -1,0 +1,188 @@
+// history.jsonl: records round-trip, a torn last line is cut and evaluated again, a
+// resumed search answers from the file and ends where the uninterrupted one did, and a
+// history of another search throws HistoryMismatch. Links only the optim layer.
+#include "tstune/optim/history.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "optim/synthetic_problem.h"
+#include "support/temp_dir.h"
+#include "tstune/errors.h"
+#include "tstune/optim/tuner.h"
+
+namespace tstune {
+namespace {
+
+using test::FileText;
+using test::QuadraticProblem;
+using test::TempDir;
+using test::TextLines;
+
+const Eigen::Vector3d kTarget(2.5, 2.5, 0.8);
+
+TunerOptions SmallSearch(EvaluationLog* log) {
+  TunerOptions options = test::SyntheticOptions();
+  options.evaluations = 60;
+  options.local_iterations = 4;
+  options.log = log;
+  return options;
+}
+
+TEST(EvaluationRecord, RoundTripsThroughJson) {
+  EvaluationRecord r;
+  r.key = {"global", 1, 7};
+  r.z = Eigen::Vector3d(0.1, -2.0, 1.0 / 3.0);
+  r.fields = {{"cost", 1.25}, {"constraints", {-0.5}}, {"anything", {{"nested", true}}}};
+  r.elapsed = 0.75;
+  const nlohmann::json line = EvaluationRecordToJson(r);
+  EXPECT_EQ(line.at("stage"), "global");
+  EXPECT_EQ(line.at("island"), 1);
+  EXPECT_EQ(line.at("index"), 7);
+  EXPECT_EQ(line.at("cost"), 1.25);
+  const EvaluationRecord back = EvaluationRecordFromJson(nlohmann::json::parse(line.dump()));
+  EXPECT_EQ(back.key.stage, r.key.stage);
+  EXPECT_EQ(back.key.island, r.key.island);
+  EXPECT_EQ(back.key.index, r.key.index);
+  EXPECT_EQ(back.z, r.z);
+  EXPECT_EQ(back.fields, r.fields);
+  EXPECT_EQ(back.elapsed, r.elapsed);
+  EXPECT_EQ(EvaluationRecordToJson(back), line);
+}
+
+TEST(EvaluationRecord, WithoutElapsedIsNull) {
+  EvaluationRecord r;
+  r.z = Eigen::Vector2d(1.0, 2.0);
+  EXPECT_TRUE(EvaluationRecordToJson(r).at("elapsed").is_null());
+  EXPECT_TRUE(std::isnan(EvaluationRecordFromJson(EvaluationRecordToJson(r)).elapsed));
+}
+
+// The generic problem's own record fields, and their restoration.
+TEST(Problem, DefaultDescribeAndRestoreRoundTrip) {
+  const QuadraticProblem problem(kTarget, /*constrained=*/true);
+  const Evaluation e = problem.At(Eigen::Vector3d(1.0, 1.5, 0.6));
+  const Evaluation back = problem.Restore(nlohmann::json::parse(problem.Describe(Eigen::Vector3d::Zero(), e).dump()));
+  EXPECT_EQ(back.cost, e.cost);
+  EXPECT_EQ(back.constraints, e.constraints);
+  EXPECT_EQ(back.residuals, e.residuals);
+}
+
+// A run recorded to a file, and the same run resumed from it: every evaluation is
+// answered from the file, nothing is evaluated, and the result is the same.
+TEST(EvaluationLog, ResumeAnswersFromTheFile) {
+  TempDir dir;
+  const std::string path = dir / "history.jsonl";
+  TunerSummary first;
+  const QuadraticProblem a(kTarget, true);
+  {
+    EvaluationLog log(path, /*resume=*/false);
+    Tune(SmallSearch(&log), a, &first);
+  }
+  const long recorded = static_cast<long>(TextLines(FileText(path)).size());
+  EXPECT_EQ(recorded, static_cast<long>(a.evaluated().size()));
+  EXPECT_EQ(recorded, 1 + first.global.evaluations + first.local.evaluations);
+
+  const QuadraticProblem b(kTarget, true);
+  TunerSummary second;
+  {
+    EvaluationLog log(path, /*resume=*/true);
+    EXPECT_EQ(static_cast<long>(log.recorded()), recorded);
+    Tune(SmallSearch(&log), b, &second);
+  }
+  EXPECT_TRUE(b.evaluated().empty()) << b.evaluated().size() << " evaluated again";
+  EXPECT_EQ(second.best_z, first.best_z);
+  EXPECT_EQ(second.best.cost, first.best.cost);
+  EXPECT_EQ(second.global.replayed + second.local.replayed + 1, recorded);
+  EXPECT_EQ(static_cast<long>(TextLines(FileText(path)).size()), recorded) << "nothing appended";
+}
+
+TEST(EvaluationLog, TornLastLineIsCutAndEvaluatedAgain) {
+  TempDir dir;
+  const std::string path = dir / "history.jsonl";
+  const QuadraticProblem a(kTarget, true);
+  TunerSummary first;
+  {
+    EvaluationLog log(path, false);
+    Tune(SmallSearch(&log), a, &first);
+  }
+  // Keep the first 10 lines, and half of the 11th without its newline.
+  const std::vector<std::string> lines = TextLines(FileText(path));
+  ASSERT_GT(lines.size(), 11u);
+  {
+    std::ofstream out(path, std::ios::trunc);
+    for (int k = 0; k < 10; ++k) out << lines[k] << "\n";
+    out << lines[10].substr(0, lines[10].size() / 2);
+  }
+  const QuadraticProblem b(kTarget, true);
+  TunerSummary second;
+  {
+    EvaluationLog log(path, true);
+    EXPECT_EQ(log.recorded(), 10u);
+    Tune(SmallSearch(&log), b, &second);
+  }
+  EXPECT_EQ(b.evaluated().size(), a.evaluated().size() - 10) << "the torn record is evaluated again";
+  EXPECT_EQ(second.best_z, first.best_z);
+  const std::string text = FileText(path);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  for (const std::string& line : TextLines(text)) {
+    EXPECT_NO_THROW(EvaluationRecordFromJson(nlohmann::json::parse(line))) << line;
+  }
+  EXPECT_EQ(TextLines(text).size(), lines.size());
+}
+
+TEST(EvaluationLog, AnotherSearchThrowsHistoryMismatch) {
+  TempDir dir;
+  const std::string path = dir / "history.jsonl";
+  {
+    const QuadraticProblem a(kTarget, true);
+    EvaluationLog log(path, false);
+    TunerSummary summary;
+    Tune(SmallSearch(&log), a, &summary);
+  }
+  // Another seed: island 1 starts elsewhere.
+  {
+    const QuadraticProblem b(kTarget, true);
+    EvaluationLog log(path, true);
+    TunerOptions options = SmallSearch(&log);
+    options.seed = 4;
+    TunerSummary summary;
+    EXPECT_THROW(Tune(options, b, &summary), HistoryMismatch);
+  }
+  // The same points without the constraint: the records have one constraint value too many.
+  {
+    const QuadraticProblem c(kTarget, false);
+    EvaluationLog log(path, true);
+    TunerSummary summary;
+    EXPECT_THROW(Tune(SmallSearch(&log), c, &summary), HistoryMismatch);
+  }
+}
+
+TEST(EvaluationLog, ARecordTheProblemCannotReadThrowsHistoryMismatch) {
+  TempDir dir;
+  const std::string path = dir / "history.jsonl";
+  const QuadraticProblem problem(kTarget, true);
+  {
+    EvaluationRecord r;
+    r.key = {"initial", 0, 0};
+    r.z = problem.StartPoint();
+    r.fields = {{"cost", 1.0}};  // no constraints, no residuals
+    std::ofstream(path) << EvaluationRecordToJson(r).dump() << "\n";
+  }
+  EvaluationLog log(path, true);
+  TunerSummary summary;
+  EXPECT_THROW(Tune(SmallSearch(&log), problem, &summary), HistoryMismatch);
+}
+
+TEST(EvaluationLog, MissingFileToResumeFromThrows) {
+  TempDir dir;
+  EXPECT_THROW(EvaluationLog(dir / "none.jsonl", true), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace tstune

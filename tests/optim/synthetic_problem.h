@@ -1,0 +1,67 @@
+// A synthetic generic problem for the optimizer tests: cost = |z - c|^2 over the box
+// [0.5, 5] x [0.5, 5] x [0.52, 0.98], optionally subject to g(z) = z0 + z1 - 3 <= 0,
+// with residuals sqrt(2) (z - c); it records every point it is asked for.
+#pragma once
+
+#include <cmath>
+#include <mutex>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tstune/optim/problem.h"
+#include "tstune/optim/tuner.h"
+
+namespace tstune::test {
+
+class QuadraticProblem final : public Problem {
+ public:
+  QuadraticProblem(const Eigen::Vector3d& target, bool constrained) : target_(target), constrained_(constrained) {}
+
+  Eigen::VectorXd LowerBounds() const override { return Eigen::Vector3d(0.5, 0.5, 0.52); }
+  Eigen::VectorXd UpperBounds() const override { return Eigen::Vector3d(5.0, 5.0, 0.98); }
+  // An infeasible start (g = 2 with the constraint).
+  Eigen::VectorXd StartPoint() const override { return Eigen::Vector3d(1.0, 4.0, 0.7); }
+  int num_constraints() const override { return constrained_ ? 1 : 0; }
+  int num_residuals() const override { return 3; }
+  std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points, int /*threads*/) const override {
+    std::vector<Evaluation> out;
+    for (const Eigen::VectorXd& z : points) out.push_back(At(z));
+    std::lock_guard<std::mutex> lock(mutex_);
+    evaluated_.insert(evaluated_.end(), points.begin(), points.end());
+    return out;
+  }
+  Evaluation At(const Eigen::VectorXd& z) const {
+    Evaluation e;
+    for (int i = 0; i < 3; ++i) {
+      e.residuals.push_back(std::sqrt(2.0) * (z[i] - target_[i]));
+      e.cost += (z[i] - target_[i]) * (z[i] - target_[i]);
+    }
+    if (constrained_) e.constraints = {z[0] + z[1] - 3.0};
+    return e;
+  }
+
+  std::vector<Eigen::VectorXd> evaluated() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return evaluated_;
+  }
+
+ private:
+  Eigen::Vector3d target_;
+  bool constrained_;
+  mutable std::mutex mutex_;
+  mutable std::vector<Eigen::VectorXd> evaluated_;
+};
+
+inline TunerOptions SyntheticOptions() {
+  TunerOptions options;
+  options.evaluations = 2000;
+  options.islands = 2;
+  options.local = true;
+  options.local_iterations = 15;
+  options.seed = 3;
+  options.threads = 2;
+  return options;
+}
+
+}  // namespace tstune::test
