@@ -73,6 +73,94 @@ TunerOptions ToTunerOptions(const TuningSettings& settings) {
   return options;
 }
 
+nlohmann::json SummaryToJson(const TuningSettings& settings, int threads, const TunerSummary& summary) {
+  return {
+      {"seed", settings.seed},
+      {"threads", threads},
+      {"interrupted", summary.interrupted},
+      {"global", StageToJson(summary.global)},
+      {"local", StageToJson(summary.local)},
+      {"baseline", EvaluationToJson(summary.initial)},
+      {"result", EvaluationToJson(summary.best)},
+      {"local_improvement",
+       summary.local.termination == "not run" ? nlohmann::json()
+                                              : nlohmann::json(summary.global.best_cost - summary.best.cost)}};
+}
+
+
+// The scenarios on which the baseline gives no finite normaliser.
+void WarnAboutTheBaseline(const Config& config, const TuningCost& cost) {
+  for (size_t s = 0; s < config.scenarios.size(); ++s) {
+    const Metrics& b = cost.baseline()[s];
+    if (b.status != SimulationStatus::kCompleted || std::isinf(b.sync_spread)) {
+      std::fprintf(stderr, "tstune: warning: the baseline gains %s on scenario %s: its terms are normalised by floors\n",
+                   b.status != SimulationStatus::kCompleted ? "diverge" : "leave a joint unconverged",
+                   config.scenarios[s].name.c_str());
+    }
+  }
+}
+
+// gains.json: the tuned gains, the baseline's, costs, and metrics before and after.
+nlohmann::json GainsFileJson(const Config& config, const TuningSettings& settings, const TuningCost& cost,
+                             const TunerSummary& summary, const Gains& tuned, const std::vector<Metrics>& after) {
+  nlohmann::json scenarios = nlohmann::json::array();
+  for (size_t s = 0; s < config.scenarios.size(); ++s) {
+    scenarios.push_back({{"name", config.scenarios[s].name},
+                         {"baseline", MetricsToJson(cost.baseline()[s])},
+                         {"tuned", MetricsToJson(after[s])}});
+  }
+  nlohmann::json gains = {{"controller", ControlLawToString(config.controller.law)},
+                          {"gains", GainsToJson(tuned)},
+                          {"baseline_gains", GainsToJson(config.controller.gains)},
+                          {"config_name", config.name},
+                          {"seed", settings.seed},
+                          {"cost", {{"baseline", summary.initial.cost}, {"tuned", summary.best.cost}}},
+                          {"feasible", summary.best.feasible()},
+                          {"scenarios", scenarios}};
+  gains.update(GainFactsToJson(tuned, config.scenario.initial_observer_error.norm()));
+  gains.update(BuildStamp());
+  return gains;
+
+}
+
+// The directory of a new run (not --resume) in *dir; true when it already holds a run of
+// this very config, to be replayed.
+bool ChooseRunDirectory(const TuneArgs& args, const std::string& name, const nlohmann::json& resolved,
+                        std::string* dir) {
+  // A directory that already holds a run of this very config (a committed run, say) is
+  // replayed from its history: the same result, without simulating what is on record.
+  // Another config's run is never touched: with --out that is an error; by default the
+  // run goes to the first free tuning_runs/<name>-<k>.
+  auto holds_run = [](const std::string& d) { return std::filesystem::exists(d + "/history.jsonl"); };
+  auto same_config = [&](const std::string& d) {
+    try {
+      return LoadJsonFile(d + "/config.json") == resolved;
+    } catch (const ConfigError&) {
+      return false;
+    }
+  };
+  const std::string base = "tuning_runs/" + name;
+  *dir = args.out.empty() ? base : args.out;
+  for (int k = 2; args.out.empty() && holds_run(*dir) && !same_config(*dir); ++k) {
+    *dir = base + "-" + std::to_string(k);
+  }
+  if (holds_run(*dir)) {
+    if (!same_config(*dir)) {
+      throw ConfigError("--out " + *dir + ": already holds a tuning run of another config; continue it with --resume " +
+                        *dir + " or choose another --out");
+    }
+    std::printf("%s holds a run of this same config and seed: replaying it (choose another --out for a fresh run)\n",
+                dir->c_str());
+    return true;
+  }
+  if (*dir != (args.out.empty() ? base : args.out)) {
+    std::printf("%s holds a run of another config: this one goes to %s\n", base.c_str(), dir->c_str());
+  }
+  return false;
+}
+
+// The command's steps in order (arguments, config, run directory, cost, search, outputs);
+// the longer ones are the helpers above.
 int RunTune(const TuneArgs& args) {
   const bool resume = !args.resume.empty();
   if (resume && (!args.overrides.empty() || args.budget > 0 || args.seed >= 0 || !args.out.empty())) {
@@ -82,45 +170,15 @@ int RunTune(const TuneArgs& args) {
   if (args.budget < 0) throw ConfigError("--budget = " + std::to_string(args.budget) + ": must be >= 1");
 
   // The run's own config on resume; else the file with the flags applied as overrides.
-  std::string dir = args.resume;
   std::vector<std::string> overrides = args.overrides;
   if (args.budget > 0) overrides.push_back("tuning.global.evaluations=" + std::to_string(args.budget));
   if (args.seed >= 0) overrides.push_back("tuning.seed=" + std::to_string(args.seed));
   nlohmann::json resolved;
-  const Config config = LoadConfig(resume ? dir + "/config.json" : args.config, "", overrides, &resolved);
+  const Config config = LoadConfig(resume ? args.resume + "/config.json" : args.config, "", overrides, &resolved);
   const TuningSettings settings = ParseTuningSettings(config.tuning);
   resolved["tuning"] = TuningSettingsToJson(settings);
-  // A directory that already holds a run of this very config (a committed run, say) is
-  // replayed from its history: the same result, without simulating what is on record.
-  // Another config's run is never touched: with --out that is an error; by default the
-  // run goes to the first free tuning_runs/<name>-<k>.
-  bool replay = resume;
-  if (!resume) {
-    auto holds_run = [](const std::string& d) { return std::filesystem::exists(d + "/history.jsonl"); };
-    auto same_config = [&](const std::string& d) {
-      try {
-        return LoadJsonFile(d + "/config.json") == resolved;
-      } catch (const ConfigError&) {
-        return false;
-      }
-    };
-    const std::string base = "tuning_runs/" + config.name;
-    dir = args.out.empty() ? base : args.out;
-    for (int k = 2; args.out.empty() && holds_run(dir) && !same_config(dir); ++k) {
-      dir = base + "-" + std::to_string(k);
-    }
-    if (holds_run(dir)) {
-      if (!same_config(dir)) {
-        throw ConfigError("--out " + dir + ": already holds a tuning run of another config; continue it with --resume " +
-                          dir + " or choose another --out");
-      }
-      replay = true;
-      std::printf("%s holds a run of this same config and seed: replaying it (choose another --out for a fresh run)\n",
-                  dir.c_str());
-    } else if (dir != (args.out.empty() ? base : args.out)) {
-      std::printf("%s holds a run of another config: this one goes to %s\n", base.c_str(), dir.c_str());
-    }
-  }
+  std::string dir = args.resume;
+  const bool replay = resume || ChooseRunDirectory(args, config.name, resolved, &dir);
   const int threads = ResolveThreads(args.threads);
 
   CreateDirectories(dir);
@@ -133,14 +191,7 @@ int RunTune(const TuneArgs& args) {
   const ParameterSpace space(settings.parameters, config.controller.gains);
   const TuningCost cost(config.arm, config.controller, config.scenarios, config.metrics, settings.cost,
                         settings.constraints, space, threads);
-  for (size_t s = 0; s < config.scenarios.size(); ++s) {
-    const Metrics& b = cost.baseline()[s];
-    if (b.status != SimulationStatus::kCompleted || std::isinf(b.sync_spread)) {
-      std::fprintf(stderr, "tstune: warning: the baseline gains %s on scenario %s: its terms are normalised by floors\n",
-                   b.status != SimulationStatus::kCompleted ? "diverge" : "leave a joint unconverged",
-                   config.scenarios[s].name.c_str());
-    }
-  }
+  WarnAboutTheBaseline(config, cost);
   const std::string history = dir + "/history.jsonl";
   if (replay && !std::ifstream(history)) throw ConfigError(history + ": cannot read the history to resume from");
   EvaluationLog log(history, replay);
@@ -158,17 +209,7 @@ int RunTune(const TuneArgs& args) {
   Tune(options, cost, &summary);
   progress.Finish();
 
-  nlohmann::json summary_json = {
-      {"seed", settings.seed},
-      {"threads", threads},
-      {"interrupted", summary.interrupted},
-      {"global", StageToJson(summary.global)},
-      {"local", StageToJson(summary.local)},
-      {"baseline", EvaluationToJson(summary.initial)},
-      {"result", EvaluationToJson(summary.best)},
-      {"local_improvement",
-       summary.local.termination == "not run" ? nlohmann::json()
-                                              : nlohmann::json(summary.global.best_cost - summary.best.cost)}};
+  nlohmann::json summary_json = SummaryToJson(settings, threads, summary);
   summary_json.update(BuildStamp());
   WriteFileAtomically(dir + "/summary.json", summary_json.dump(2) + "\n");
   if (summary.interrupted) {
@@ -179,24 +220,7 @@ int RunTune(const TuneArgs& args) {
 
   const Gains tuned = space.ToGains(summary.best_z);
   const std::vector<Metrics> after = cost.MetricsFor(tuned, threads);
-  nlohmann::json scenarios = nlohmann::json::array();
-  for (size_t s = 0; s < config.scenarios.size(); ++s) {
-    scenarios.push_back({{"name", config.scenarios[s].name},
-                         {"baseline", MetricsToJson(cost.baseline()[s])},
-                         {"tuned", MetricsToJson(after[s])}});
-  }
-  nlohmann::json gains = {{"controller", ControlLawToString(config.controller.law)},
-                          {"gains", GainsToJson(tuned)},
-                          {"baseline_gains", GainsToJson(config.controller.gains)},
-                          {"config_name", config.name},
-                          {"seed", settings.seed},
-                          {"cost", {{"baseline", summary.initial.cost}, {"tuned", summary.best.cost}}},
-                          {"feasible", summary.best.feasible()},
-                          {"scenarios", scenarios}};
-  gains.update(GainFactsToJson(tuned, config.scenario.initial_observer_error.norm()));
-  gains.update(BuildStamp());
-  WriteFileAtomically(dir + "/gains.json", gains.dump(2) + "\n");
-
+  WriteFileAtomically(dir + "/gains.json", GainsFileJson(config, settings, cost, summary, tuned, after).dump(2) + "\n");
   std::printf("\n%s\n\n", summary.BriefReport().c_str());
   std::printf("%s", FormatBeforeAfter(config.scenarios, cost.baseline(), after).c_str());
   std::printf("\nwrote %s/{config.json, gains.json, summary.json, history.jsonl}\n", dir.c_str());
