@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <atomic>
 #include <memory>
 #include <string>
@@ -19,6 +20,7 @@
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
 #include "tstune/io/config.h"
+#include "tstune/io/run_directory.h"
 #include "tstune/tuning/tuning_cost.h"
 #include "tstune/optim/history.h"
 #include "tstune/optim/tuner.h"
@@ -34,8 +36,8 @@ void OnSignal(int) { g_interrupted = true; }
 struct TuneArgs {
   std::string config;
   std::vector<std::string> overrides;
-  long budget = 0;
-  long seed = -1;
+  std::string budget;  // as written: checked by WholeNumberFlag
+  std::string seed;
   int threads = 0;
   std::string out;
   std::string resume;
@@ -73,23 +75,61 @@ TunerOptions ToTunerOptions(const TuningSettings& settings) {
   return options;
 }
 
-nlohmann::json SummaryToJson(const TuningSettings& settings, int threads, const TunerSummary& summary) {
-  return {
-      {"seed", settings.seed},
-      {"threads", threads},
-      {"interrupted", summary.interrupted},
-      {"global", StageToJson(summary.global)},
-      {"local", StageToJson(summary.local)},
-      {"baseline", EvaluationToJson(summary.initial)},
-      {"result", EvaluationToJson(summary.best)},
-      {"local_improvement",
-       summary.local.termination == "not run" ? nlohmann::json()
-                                              : nlohmann::json(summary.global.best_cost - summary.best.cost)}};
+// A whole number flag, exactly as written: no sign, no fraction, no silent wrap-around.
+long WholeNumberFlag(const std::string& flag, const std::string& text, long min, long max) {
+  const bool digits = !text.empty() && text.size() <= 19 && text.find_first_not_of("0123456789") == std::string::npos;
+  const long value = digits ? std::stol(text) : -1;
+  if (!digits || value < min || value > max) {
+    throw ConfigError(flag + " = " + text + ": must be a whole number from " + std::to_string(min) + " to " +
+                      std::to_string(max));
+  }
+  return value;
 }
 
+// The run's own config on resume; else the file with the flags applied as overrides.
+struct ResolvedRun {
+  Config config;
+  TuningSettings settings;
+  nlohmann::json resolved;
+  RunDirectory dir;
+};
 
-// The scenarios on which the baseline gives no finite normaliser.
-void WarnAboutTheBaseline(const Config& config, const TuningCost& cost) {
+ResolvedRun ResolveRun(const TuneArgs& args) {
+  const bool resume = !args.resume.empty();
+  if (resume && (!args.overrides.empty() || !args.budget.empty() || !args.seed.empty() || !args.out.empty())) {
+    throw ConfigError("--resume: takes only --threads (the run's own config.json fixes the rest)");
+  }
+  if (!resume && args.config.empty()) throw ConfigError("config: is required (or --resume DIR)");
+  std::vector<std::string> overrides = args.overrides;
+  if (!args.budget.empty()) {
+    const long budget = WholeNumberFlag("--budget", args.budget, 1, kMaxEvaluations);
+    overrides.push_back("tuning.global.evaluations=" + std::to_string(budget));
+  }
+  if (!args.seed.empty()) {
+    const long seed = WholeNumberFlag("--seed", args.seed, 0, std::numeric_limits<long>::max());
+    overrides.push_back("tuning.seed=" + std::to_string(seed));
+  }
+  ResolvedRun run;
+  run.config = LoadConfig(resume ? args.resume + "/config.json" : args.config, "", overrides, &run.resolved);
+  run.settings = ParseTuningSettings(run.config.tuning);
+  run.resolved["tuning"] = TuningSettingsToJson(run.settings);
+  if (resume) {
+    run.dir.path = args.resume;
+    run.dir.replay = true;
+  } else {
+    run.dir = ChooseRunDirectory(run.config.name, run.resolved, args.out);
+    if (run.dir.replay) {
+      std::printf("%s holds a run of this same config and seed: replaying it (choose another --out for a fresh run)\n",
+                  run.dir.path.c_str());
+    } else if (!run.dir.moved_from.empty()) {
+      std::printf("%s holds a run of another config: this one goes to %s\n", run.dir.moved_from.c_str(),
+                  run.dir.path.c_str());
+    }
+  }
+  return run;
+}
+
+void WarnAboutBaseline(const Config& config, const TuningCost& cost) {
   for (size_t s = 0; s < config.scenarios.size(); ++s) {
     const Metrics& b = cost.baseline()[s];
     if (b.status != SimulationStatus::kCompleted || std::isinf(b.sync_spread)) {
@@ -100,9 +140,25 @@ void WarnAboutTheBaseline(const Config& config, const TuningCost& cost) {
   }
 }
 
-// gains.json: the tuned gains, the baseline's, costs, and metrics before and after.
-nlohmann::json GainsFileJson(const Config& config, const TuningSettings& settings, const TuningCost& cost,
-                             const TunerSummary& summary, const Gains& tuned, const std::vector<Metrics>& after) {
+nlohmann::json SummaryToJson(const TuningSettings& settings, int threads, const TunerSummary& summary) {
+  nlohmann::json json = {
+      {"seed", settings.seed},
+      {"threads", threads},
+      {"interrupted", summary.interrupted},
+      {"global", StageToJson(summary.global)},
+      {"local", StageToJson(summary.local)},
+      {"baseline", EvaluationToJson(summary.initial)},
+      {"result", EvaluationToJson(summary.best)},
+      {"local_improvement", summary.local.termination == "not run"
+                                ? nlohmann::json()
+                                : nlohmann::json(summary.global.best_cost - summary.best.cost)}};
+  json.update(BuildStamp());
+  return json;
+}
+
+nlohmann::json GainsFileToJson(const ResolvedRun& run, const TuningCost& cost, const TunerSummary& summary,
+                               const Gains& tuned, const std::vector<Metrics>& after) {
+  const Config& config = run.config;
   nlohmann::json scenarios = nlohmann::json::array();
   for (size_t s = 0; s < config.scenarios.size(); ++s) {
     scenarios.push_back({{"name", config.scenarios[s].name},
@@ -113,76 +169,35 @@ nlohmann::json GainsFileJson(const Config& config, const TuningSettings& setting
                           {"gains", GainsToJson(tuned)},
                           {"baseline_gains", GainsToJson(config.controller.gains)},
                           {"config_name", config.name},
-                          {"seed", settings.seed},
+                          {"seed", run.settings.seed},
                           {"cost", {{"baseline", summary.initial.cost}, {"tuned", summary.best.cost}}},
                           {"feasible", summary.best.feasible()},
                           {"scenarios", scenarios}};
   gains.update(GainFactsToJson(tuned, config.scenario.initial_observer_error.norm()));
   gains.update(BuildStamp());
   return gains;
-
 }
 
-// The directory of a new run (not --resume) in *dir; true when it already holds a run of
-// this very config, to be replayed.
-bool ChooseRunDirectory(const TuneArgs& args, const std::string& name, const nlohmann::json& resolved,
-                        std::string* dir) {
-  // A directory that already holds a run of this very config (a committed run, say) is
-  // replayed from its history: the same result, without simulating what is on record.
-  // Another config's run is never touched: with --out that is an error; by default the
-  // run goes to the first free tuning_runs/<name>-<k>.
-  auto holds_run = [](const std::string& d) { return std::filesystem::exists(d + "/history.jsonl"); };
-  auto same_config = [&](const std::string& d) {
-    try {
-      return LoadJsonFile(d + "/config.json") == resolved;
-    } catch (const ConfigError&) {
-      return false;
-    }
-  };
-  const std::string base = "tuning_runs/" + name;
-  *dir = args.out.empty() ? base : args.out;
-  for (int k = 2; args.out.empty() && holds_run(*dir) && !same_config(*dir); ++k) {
-    *dir = base + "-" + std::to_string(k);
-  }
-  if (holds_run(*dir)) {
-    if (!same_config(*dir)) {
-      throw ConfigError("--out " + *dir + ": already holds a tuning run of another config; continue it with --resume " +
-                        *dir + " or choose another --out");
-    }
-    std::printf("%s holds a run of this same config and seed: replaying it (choose another --out for a fresh run)\n",
-                dir->c_str());
-    return true;
-  }
-  if (*dir != (args.out.empty() ? base : args.out)) {
-    std::printf("%s holds a run of another config: this one goes to %s\n", base.c_str(), dir->c_str());
-  }
-  return false;
+// Every evaluation answered from the history, and the outputs of that run all there: a
+// replay that would rewrite them only with this session's build stamp and replay counts
+// (a committed run must replay without changing a tracked file).
+bool NothingNew(const std::string& dir, const TunerSummary& summary) {
+  const bool all_replayed = summary.global.replayed == summary.global.evaluations &&
+                            summary.local.replayed == summary.local.evaluations && !summary.interrupted;
+  return all_replayed && std::filesystem::exists(dir + "/summary.json") && std::filesystem::exists(dir + "/gains.json") &&
+         std::filesystem::exists(dir + "/report.md");
 }
 
-// The command's steps in order (arguments, config, run directory, cost, search, outputs);
-// the longer ones are the helpers above.
 int RunTune(const TuneArgs& args) {
-  const bool resume = !args.resume.empty();
-  if (resume && (!args.overrides.empty() || args.budget > 0 || args.seed >= 0 || !args.out.empty())) {
-    throw ConfigError("--resume: takes only --threads (the run's own config.json fixes the rest)");
-  }
-  if (!resume && args.config.empty()) throw ConfigError("config: is required (or --resume DIR)");
-  if (args.budget < 0) throw ConfigError("--budget = " + std::to_string(args.budget) + ": must be >= 1");
-
-  // The run's own config on resume; else the file with the flags applied as overrides.
-  std::vector<std::string> overrides = args.overrides;
-  if (args.budget > 0) overrides.push_back("tuning.global.evaluations=" + std::to_string(args.budget));
-  if (args.seed >= 0) overrides.push_back("tuning.seed=" + std::to_string(args.seed));
-  nlohmann::json resolved;
-  const Config config = LoadConfig(resume ? args.resume + "/config.json" : args.config, "", overrides, &resolved);
-  const TuningSettings settings = ParseTuningSettings(config.tuning);
-  resolved["tuning"] = TuningSettingsToJson(settings);
-  std::string dir = args.resume;
-  const bool replay = resume || ChooseRunDirectory(args, config.name, resolved, &dir);
+  const ResolvedRun run = ResolveRun(args);
+  const Config& config = run.config;
+  const TuningSettings& settings = run.settings;
+  const std::string& dir = run.dir.path;
   const int threads = ResolveThreads(args.threads);
 
   CreateDirectories(dir);
-  if (!replay) WriteFileAtomically(dir + "/config.json", resolved.dump(2) + "\n");
+  RefuseSymlinksIn(dir);
+  if (!run.dir.replay) WriteFileAtomically(dir + "/config.json", run.resolved.dump(2) + "\n");
 
   std::printf("tstune tune: %s, %zu scenario(s), %d gains, seed %llu, %d thread(s), output %s\n",
               config.name.c_str(), config.scenarios.size(), static_cast<int>(settings.parameters.size()),
@@ -191,11 +206,11 @@ int RunTune(const TuneArgs& args) {
   const ParameterSpace space(settings.parameters, config.controller.gains);
   const TuningCost cost(config.arm, config.controller, config.scenarios, config.metrics, settings.cost,
                         settings.constraints, space, threads);
-  WarnAboutTheBaseline(config, cost);
+  WarnAboutBaseline(config, cost);
   const std::string history = dir + "/history.jsonl";
-  if (replay && !std::ifstream(history)) throw ConfigError(history + ": cannot read the history to resume from");
-  EvaluationLog log(history, replay);
-  if (replay) std::printf("resuming: %zu evaluations on record\n", log.recorded());
+  if (run.dir.replay && !std::ifstream(history)) throw ConfigError(history + ": cannot read the history to resume from");
+  EvaluationLog log(history, run.dir.replay);
+  if (run.dir.replay) std::printf("resuming: %zu evaluations on record\n", log.recorded());
 
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
@@ -209,20 +224,24 @@ int RunTune(const TuneArgs& args) {
   Tune(options, cost, &summary);
   progress.Finish();
 
-  nlohmann::json summary_json = SummaryToJson(settings, threads, summary);
-  summary_json.update(BuildStamp());
-  WriteFileAtomically(dir + "/summary.json", summary_json.dump(2) + "\n");
+  const bool keep_outputs = NothingNew(dir, summary);
+  if (!keep_outputs) WriteFileAtomically(dir + "/summary.json", SummaryToJson(settings, threads, summary).dump(2) + "\n");
   if (summary.interrupted) {
     std::fprintf(stderr, "tstune: interrupted; nothing is lost: continue with tstune tune --resume %s\n",
                  dir.c_str());
     return 130;
   }
-
   const Gains tuned = space.ToGains(summary.best_z);
   const std::vector<Metrics> after = cost.MetricsFor(tuned, threads);
-  WriteFileAtomically(dir + "/gains.json", GainsFileJson(config, settings, cost, summary, tuned, after).dump(2) + "\n");
+  if (!keep_outputs) {
+    WriteFileAtomically(dir + "/gains.json", GainsFileToJson(run, cost, summary, tuned, after).dump(2) + "\n");
+  }
   std::printf("\n%s\n\n", summary.BriefReport().c_str());
   std::printf("%s", FormatBeforeAfter(config.scenarios, cost.baseline(), after).c_str());
+  if (keep_outputs) {
+    std::printf("\nevery evaluation replayed from %s: its outputs are kept as they are\n", history.c_str());
+    return kExitOk;
+  }
   std::printf("\nwrote %s/{config.json, gains.json, summary.json, history.jsonl}\n", dir.c_str());
   if (!args.no_report) {
     const std::string report = WriteReport(dir);

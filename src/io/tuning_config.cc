@@ -94,7 +94,8 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
   Require(FindGlobalAlgorithm(t.algorithm) != nullptr, g.Field("algorithm"), t.algorithm,
           "be \"auto\" or one of " + GlobalAlgorithmNames());
   t.evaluations = g.Integer("evaluations", t.evaluations);
-  Require(t.evaluations >= 1, g.Field("evaluations"), t.evaluations, "be >= 1");
+  Require(t.evaluations >= 1 && t.evaluations <= kMaxEvaluations, g.Field("evaluations"), t.evaluations,
+          "satisfy 1 <= evaluations <= " + std::to_string(kMaxEvaluations));
   t.time_limit = g.Number("time_limit", t.time_limit);
   Require(t.time_limit >= 0.0, g.Field("time_limit"), t.time_limit, "be >= 0 [s] (0: none)");
   t.islands = static_cast<int>(g.Integer("islands", t.islands));

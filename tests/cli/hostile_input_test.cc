@@ -1,5 +1,7 @@
 // Hostile input through the binary: each is exit 2 and one line naming the thing, never a
 // crash (the deep file used to end in a stack overflow, exit 139) and never ignored.
+#include <map>
+
 #include "support/cli_fixture.h"
 
 namespace tstune {
@@ -63,6 +65,36 @@ TEST_F(CliTest, ReportRefusesSymlinksPlantedInARun) {
   EXPECT_EQ(r.exit_code, 4) << r.err;
   EXPECT_THAT(r.err, ::testing::HasSubstr("errors_log.png.tmp: is a symbolic link"));
   EXPECT_EQ(ReadFile(dir_ / "victim.txt"), "keep me");
+}
+
+}  // namespace
+}  // namespace tstune
+
+namespace tstune {
+namespace {
+
+TEST_F(CliTest, BudgetAndSeedMeanExactlyWhatTheySay) {
+  const std::string tune = "tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json");
+  ExpectBadInput(tune + " --budget 0", {"--budget = 0: must be a whole number from 1 to 1000000"});
+  ExpectBadInput(tune + " --budget 99999999999999999999", {"--budget = 99999999999999999999: must be"});
+  ExpectBadInput(tune + " --budget 2.5", {"--budget = 2.5"});
+  ExpectBadInput(tune + " --seed -5", {"--seed = -5: must be a whole number from 0"});
+  ExpectBadInput(tune + " --set tuning.global.evaluations=1000001", {"tuning.global.evaluations = 1000001"});
+}
+
+// A committed run replays to the same result without rewriting a file: its outputs carry
+// the build stamp and replay counts of the session that wrote them.
+TEST_F(CliTest, ReplayingACompleteRunChangesNoFile) {
+  const fs::path run = dir_ / "run";
+  fs::copy(TSTUNE_SOURCE_DIR "/tuning_runs/paper-sampled", run, fs::copy_options::recursive);
+  std::map<std::string, std::string> before;
+  for (const auto& entry : fs::recursive_directory_iterator(run)) {
+    if (entry.is_regular_file()) before[entry.path().string()] = ReadFile(entry.path());
+  }
+  const Result r = Run("tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") + " --out run");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("outputs are kept as they are"));
+  for (const auto& [path, text] : before) EXPECT_EQ(ReadFile(path), text) << path << " was rewritten";
 }
 
 }  // namespace

@@ -25,6 +25,10 @@
 
 namespace tstune {
 
+// The largest global budget a config or --budget may ask for: a million simulations of
+// the paper's run take about a day on two cores.
+constexpr long kMaxEvaluations = 1000000;
+
 struct TuningSettings {
   std::vector<TunedParameter> parameters = ParameterSpace::DefaultParameters();
   CostOptions cost;

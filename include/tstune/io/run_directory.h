@@ -1,0 +1,24 @@
+// Where a tuning run goes, and whether it continues one on record. A directory that holds
+// a run of this very config (the same resolved config.json: a committed run, say) is
+// replayed from its history; another config's run is never touched: named with --out
+// that is an error, by default the run moves on to the first free tuning_runs/<name>-<k>.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace tstune {
+
+struct RunDirectory {
+  std::string path;
+  bool replay = false;   // a run of the same config is on record there
+  std::string moved_from;  // the default directory this run moved away from ("" if none)
+};
+
+// out: the --out flag ("" for the default tuning_runs/<name>). Throws ConfigError when out
+// holds another config's run.
+RunDirectory ChooseRunDirectory(const std::string& name, const nlohmann::json& resolved_config,
+                                const std::string& out);
+
+}  // namespace tstune
