@@ -82,43 +82,34 @@ bool Render(const std::string& dir, const std::string& script, const std::string
 
 }  // namespace
 
-std::string WriteReport(const std::string& run_dir) {
-  const nlohmann::json config_doc = LoadJsonFile(run_dir + "/config.json");
-  const nlohmann::json gains_doc = LoadJsonFile(run_dir + "/gains.json");
-  const nlohmann::json summary = LoadJsonFile(run_dir + "/summary.json");
-  const Config config = ParseConfig(config_doc);
-  nlohmann::json tuned_doc = config_doc;
-  ApplyGainsFile(&tuned_doc, gains_doc, run_dir + "/gains.json");
-  const Config tuned = ParseConfig(tuned_doc);
+namespace {
 
-  const std::string dir = run_dir + "/report";
-  RefuseSymlinksIn(run_dir);
-  RefuseSymlink(dir);
-  CreateDirectories(dir);
-  RefuseSymlinksIn(dir);
-  // Plots are of the first scenario; the tables cover all of them.
-  const Scenario& scenario = config.scenarios.front();
-  const Trajectory before = Simulate(config.arm, config.controller, scenario);
-  const Trajectory after = Simulate(tuned.arm, tuned.controller, scenario);
-  const MetricOptions metric_options = config.metrics.ForScenario(scenario);
-  const Metrics mb = Evaluate(before, metric_options), ma = Evaluate(after, metric_options);
-  const int n = before.dof();
+using Plots = std::vector<std::pair<std::string, std::string>>;  // png, gnuplot script
 
-  std::vector<std::pair<std::string, std::string>> plots;  // png, script
-  auto data = [&](const std::string& name, const std::string& content) {
-    WriteFileAtomically(dir + "/" + name, content);
-  };
-  data("error_baseline.dat", Columns(before, before.e, true, false));
-  data("error_tuned.dat", Columns(after, after.e, true, false));
-  data("error_normalised_baseline.dat", Columns(before, before.e, false, true));
-  data("error_normalised_tuned.dat", Columns(after, after.e, false, true));
-  data("torque_baseline.dat", Columns(before, before.tau, false, false));
-  data("torque_tuned.dat", Columns(after, after.tau, false, false));
-  plots.push_back({"errors_log.png", LinePlot("errors_log.png", "|e_i| (log scale), " + scenario.name, "|e_i| [rad]",
-                                              true, n, "error_baseline.dat", "error_tuned.dat")});
+// The baseline and the tuned gains on one scenario, simulated for the plots.
+struct Runs {
+  Trajectory before, after;
+  Metrics mb, ma;
+};
+
+void WriteData(const std::string& dir, const std::string& name, const std::string& content) {
+  WriteFileAtomically(dir + "/" + name, content);
+}
+
+// |e_i| on a log scale (the paper's Figure 4), e_i / max |e_i| around the arrival, torques.
+void AddTrajectoryPlots(const std::string& dir, const Scenario& scenario, const Runs& runs, Plots* plots) {
+  const int n = runs.before.dof();
+  WriteData(dir, "error_baseline.dat", Columns(runs.before, runs.before.e, true, false));
+  WriteData(dir, "error_tuned.dat", Columns(runs.after, runs.after.e, true, false));
+  WriteData(dir, "error_normalised_baseline.dat", Columns(runs.before, runs.before.e, false, true));
+  WriteData(dir, "error_normalised_tuned.dat", Columns(runs.after, runs.after.e, false, true));
+  WriteData(dir, "torque_baseline.dat", Columns(runs.before, runs.before.tau, false, false));
+  WriteData(dir, "torque_tuned.dat", Columns(runs.after, runs.after.tau, false, false));
+  plots->push_back({"errors_log.png", LinePlot("errors_log.png", "|e_i| (log scale), " + scenario.name,
+                                               "|e_i| [rad]", true, n, "error_baseline.dat", "error_tuned.dat")});
   // The arrival itself: up to 1.5 times the latest convergence time of either gain set.
   double latest = 0.0;
-  for (const Metrics* m : {&mb, &ma}) {
+  for (const Metrics* m : {&runs.mb, &runs.ma}) {
     for (Eigen::Index i = 0; i < m->convergence_time.size(); ++i) {
       if (std::isfinite(m->convergence_time[i])) latest = std::max(latest, m->convergence_time[i]);
     }
@@ -129,43 +120,53 @@ std::string WriteReport(const std::string& run_dir) {
   if (latest > 0.0) {
     normalised.insert(normalised.find("plot "), "set xrange [0:" + FormatNumber(1.5 * latest) + "]\n");
   }
-  plots.push_back({"errors_normalised.png", normalised});
-  plots.push_back({"torques.png", LinePlot("torques.png", "commanded torque", "tau_i [N m]", false, n,
-                                           "torque_baseline.dat", "torque_tuned.dat")});
+  plots->push_back({"errors_normalised.png", normalised});
+  plots->push_back({"torques.png", LinePlot("torques.png", "commanded torque", "tau_i [N m]", false, n,
+                                            "torque_baseline.dat", "torque_tuned.dat")});
+}
 
-  // Per-joint IAE bars (Figure 5).
+// Per-joint IAE bars (the paper's Figure 5).
+void AddIaeBars(const std::string& dir, const Runs& runs, Plots* plots) {
   std::ostringstream bars;
   // gnuplot data files quote strings with double quotes.
-  for (int i = 0; i < n; ++i) bars << "\"joint " << i + 1 << "\" " << mb.iae[i] << ' ' << ma.iae[i] << '\n';
-  data("iae.dat", bars.str());
-  plots.push_back({"iae_bars.png",
-                   "set terminal pngcairo size 700,450 font ',10'\nset output 'iae_bars.png.tmp'\n"
-                   "set title 'IAE per joint'\nset ylabel 'IAE [rad s]'\nset style data histograms\n"
-                   "set style histogram clustered gap 1\nset style fill solid 0.8 border -1\nset grid ytics\n"
-                   "set yrange [0:*]\nplot 'iae.dat' using 2:xtic(1) title 'baseline', '' using 3 title 'tuned'\n"});
+  for (int i = 0; i < runs.before.dof(); ++i) {
+    bars << "\"joint " << i + 1 << "\" " << runs.mb.iae[i] << ' ' << runs.ma.iae[i] << '\n';
+  }
+  WriteData(dir, "iae.dat", bars.str());
+  plots->push_back({"iae_bars.png",
+                    "set terminal pngcairo size 700,450 font ',10'\nset output 'iae_bars.png.tmp'\n"
+                    "set title 'IAE per joint'\nset ylabel 'IAE [rad s]'\nset style data histograms\n"
+                    "set style histogram clustered gap 1\nset style fill solid 0.8 border -1\nset grid ytics\n"
+                    "set yrange [0:*]\nplot 'iae.dat' using 2:xtic(1) title 'baseline', '' using 3 title 'tuned'\n"});
+}
 
-  // Best cost against evaluations, per stage, from the history.
-  std::map<std::string, std::vector<double>> costs;
-  {
-    std::ifstream in(run_dir + "/history.jsonl");
-    std::string line;
-    std::vector<std::pair<EvaluationKey, double>> records;
-    while (std::getline(in, line)) {
-      try {
-        const nlohmann::json j = nlohmann::json::parse(line);
-        records.push_back({{j.at("stage"), j.at("island"), j.at("index")}, j.at("cost").get<double>()});
-      } catch (const std::exception&) {
-      }
-    }
-    std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) {
-      // Islands interleave in time: order by index, then island.
-      return std::tie(a.first.stage, a.first.index, a.first.island) < std::tie(b.first.stage, b.first.index, b.first.island);
-    });
-    for (const auto& [key, cost] : records) {
-      std::vector<double>& c = costs[key.stage];
-      c.push_back(c.empty() ? cost : std::min(c.back(), cost));
+// The best cost so far against evaluations, per stage, from the history's lines (a torn
+// line is skipped: the report draws what is on record).
+std::map<std::string, std::vector<double>> BestCostCurves(const std::string& run_dir) {
+  std::ifstream in(run_dir + "/history.jsonl");
+  std::string line;
+  std::vector<std::pair<EvaluationKey, double>> records;
+  while (std::getline(in, line)) {
+    try {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      records.push_back({{j.at("stage"), j.at("island"), j.at("index")}, j.at("cost").get<double>()});
+    } catch (const std::exception&) {
     }
   }
+  std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) {
+    // Islands interleave in time: order by index, then island.
+    return std::tie(a.first.stage, a.first.index, a.first.island) < std::tie(b.first.stage, b.first.index, b.first.island);
+  });
+  std::map<std::string, std::vector<double>> costs;
+  for (const auto& [key, cost] : records) {
+    std::vector<double>& c = costs[key.stage];
+    c.push_back(c.empty() ? cost : std::min(c.back(), cost));
+  }
+  return costs;
+}
+
+void AddConvergencePlot(const std::string& dir, const std::string& run_dir, Plots* plots) {
+  std::map<std::string, std::vector<double>> costs = BestCostCurves(run_dir);
   std::ostringstream gp;
   gp << "set terminal pngcairo size 800,450 font ',10'\nset output 'convergence.png.tmp'\n"
      << "set title 'best cost against evaluations'\nset xlabel 'evaluation'\nset ylabel 'best cost'\n"
@@ -177,22 +178,18 @@ std::string WriteReport(const std::string& run_dir) {
     std::ostringstream d;
     for (size_t k = 0; k < costs[stage].size(); ++k) d << offset + k + 1 << ' ' << costs[stage][k] << '\n';
     offset += costs[stage].size();
-    data("cost_" + stage + ".dat", d.str());
+    WriteData(dir, "cost_" + stage + ".dat", d.str());
     gp << (first ? "" : ", ") << "'cost_" << stage << ".dat' using 1:2 with steps lw 2 title '" << stage << " stage'";
     first = false;
   }
   gp << "\n";
-  if (!first) plots.push_back({"convergence.png", gp.str()});
+  if (!first) plots->push_back({"convergence.png", gp.str()});
+}
 
-  const bool gnuplot = HaveGnuplot();
-  std::vector<std::string> rendered;
-  for (const auto& [png, script] : plots) {
-    const std::string gp_name = png.substr(0, png.size() - 4) + ".gp";
-    WriteFileAtomically(dir + "/" + gp_name, script);
-    if (gnuplot && Render(dir, gp_name, png)) rendered.push_back(png);
-  }
-
-  // report.md
+std::string ReportMarkdown(const Config& config, const Config& tuned, const nlohmann::json& summary,
+                           const Runs& runs, const std::string& dir, const Plots& plots,
+                           const std::vector<std::string>& rendered, bool gnuplot) {
+  const Scenario& scenario = config.scenarios.front();
   std::ostringstream md;
   md << "# Tuning report: " << config.name << "\n\n"
      << "tstune " << TSTUNE_VERSION << ", seed " << summary.value("seed", 0) << ", "
@@ -208,7 +205,8 @@ std::string WriteReport(const std::string& run_dir) {
      << FormatNumber(summary.at("result").at("cost").get<double>()) << ".\n\n";
   md << "## Baseline against tuned, scenario " << scenario.name << "\n\n| metric | baseline | tuned |\n|---|---|---|\n";
   for (const Headline& h : Headlines()) {
-    md << "| " << MarkdownCell(h.label) << " | " << FormatNumber(h.value(mb)) << " | " << FormatNumber(h.value(ma)) << " |\n";
+    md << "| " << MarkdownCell(h.label) << " | " << FormatNumber(h.value(runs.mb)) << " | "
+       << FormatNumber(h.value(runs.ma)) << " |\n";
   }
   md << "\n## Gains\n\n| gain | baseline | tuned |\n|---|---|---|\n";
   for (const char* name : GainNames()) {
@@ -226,8 +224,45 @@ std::string WriteReport(const std::string& run_dir) {
        << ". Render them with `cd " << dir << " && for f in *.gp; do gnuplot \"$f\"; done` "
        << "(Debian: `apt-get install gnuplot-nox`), then rename each `*.png.tmp` to `*.png`.\n";
   }
+  return md.str();
+}
+
+}  // namespace
+
+std::string WriteReport(const std::string& run_dir) {
+  const nlohmann::json config_doc = LoadJsonFile(run_dir + "/config.json");
+  const nlohmann::json gains_doc = LoadJsonFile(run_dir + "/gains.json");
+  const nlohmann::json summary = LoadJsonFile(run_dir + "/summary.json");
+  const Config config = ParseConfig(config_doc);
+  nlohmann::json tuned_doc = config_doc;
+  ApplyGainsFile(&tuned_doc, gains_doc, run_dir + "/gains.json");
+  const Config tuned = ParseConfig(tuned_doc);
+
+  const std::string dir = run_dir + "/report";
+  RefuseSymlinksIn(run_dir);
+  RefuseSymlink(dir);
+  CreateDirectories(dir);
+  RefuseSymlinksIn(dir);
+  // Plots are of the first scenario; the tables cover all of them.
+  const Scenario& scenario = config.scenarios.front();
+  Runs runs{Simulate(config.arm, config.controller, scenario), Simulate(tuned.arm, tuned.controller, scenario), {}, {}};
+  const MetricOptions metric_options = config.metrics.ForScenario(scenario);
+  runs.mb = Evaluate(runs.before, metric_options);
+  runs.ma = Evaluate(runs.after, metric_options);
+
+  Plots plots;
+  AddTrajectoryPlots(dir, scenario, runs, &plots);
+  AddIaeBars(dir, runs, &plots);
+  AddConvergencePlot(dir, run_dir, &plots);
+  const bool gnuplot = HaveGnuplot();
+  std::vector<std::string> rendered;
+  for (const auto& [png, script] : plots) {
+    const std::string gp_name = png.substr(0, png.size() - 4) + ".gp";
+    WriteFileAtomically(dir + "/" + gp_name, script);
+    if (gnuplot && Render(dir, gp_name, png)) rendered.push_back(png);
+  }
   const std::string path = run_dir + "/report.md";
-  WriteFileAtomically(path, md.str());
+  WriteFileAtomically(path, ReportMarkdown(config, tuned, summary, runs, dir, plots, rendered, gnuplot));
   return path;
 }
 
