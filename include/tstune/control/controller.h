@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "tstune/control/gains.h"
+#include "tstune/control/sig_power.h"
 
 namespace tstune {
 
@@ -63,9 +64,10 @@ void SlidingModeController::SlidingSurface(const Vec& e, const Vec& ed, Vec& sw,
     const double r2 = e.squaredNorm();
     const double radial = e.dot(ed);  // e^T e'
     if (r2 > g.xi * g.xi) {
-      const double log_r = 0.5 * std::log(r2);  // one log, two exps: cheaper than two pows
-      const double a = g.zeta1 * std::exp((g.p1 - 1.0) * log_r);
-      const double b = g.varrho1 * std::exp((g.g1 - 1.0) * log_r);
+      // zeta1 sig^p1(e) + varrho1 sig^g1(e) = (a + b) e (sig_power.h).
+      const double log_r = LogNorm(r2);
+      const double a = g.zeta1 * SigPowerScale(log_r, g.p1);
+      const double b = g.varrho1 * SigPowerScale(log_r, g.g1);
       const double rho2 = a + b;
       const double rho1 = ((g.p1 - 1.0) * a + (g.g1 - 1.0) * b) / r2;
       sw = rho2 * e;
@@ -82,8 +84,8 @@ void SlidingModeController::SlidingSurface(const Vec& e, const Vec& ed, Vec& sw,
   for (Eigen::Index i = 0; i < e.size(); ++i) {  // element-wise contrast law
     const double r = std::abs(e[i]);
     if (r > g.xi) {
-      const double a = g.zeta1 * std::pow(r, g.p1 - 1.0);
-      const double b = g.varrho1 * std::pow(r, g.g1 - 1.0);
+      const double a = g.zeta1 * ElementwisePowerScale(r, g.p1);
+      const double b = g.varrho1 * ElementwisePowerScale(r, g.g1);
       sw[i] = (a + b) * e[i];
       sw_rate[i] = (g.p1 * a + g.g1 * b) * ed[i];
     } else {
@@ -104,14 +106,17 @@ void SlidingModeController::Compute(const Vec& e, const Vec& ed, const Vec& qdd_
   if (settings_.law == ControlLaw::kTimeSynchronized) {
     const double r2 = s.squaredNorm();
     if (r2 > 0.0) {
-      const double log_r = 0.5 * std::log(r2);
-      v -= (g.zeta2 * std::exp((g.p2 - 1.0) * log_r) + g.varrho2 * std::exp((g.g2 - 1.0) * log_r)) * s;
+      // zeta2 sig^p2(s) + varrho2 sig^g2(s), as one scale times s.
+      const double log_r = LogNorm(r2);
+      v -= (g.zeta2 * SigPowerScale(log_r, g.p2) + g.varrho2 * SigPowerScale(log_r, g.g2)) * s;
     }
     return;
   }
   for (Eigen::Index i = 0; i < s.size(); ++i) {
     const double r = std::abs(s[i]);
-    if (r > 0.0) v[i] -= (g.zeta2 * std::pow(r, g.p2 - 1.0) + g.varrho2 * std::pow(r, g.g2 - 1.0)) * s[i];
+    if (r > 0.0) {
+      v[i] -= (g.zeta2 * ElementwisePowerScale(r, g.p2) + g.varrho2 * ElementwisePowerScale(r, g.g2)) * s[i];
+    }
   }
 }
 
