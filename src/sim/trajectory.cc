@@ -1,5 +1,7 @@
 #include "tstune/sim/trajectory.h"
 
+#include "sim/check.h"
+
 namespace tstune {
 
 const char* SimulationStatusToString(SimulationStatus status) {
@@ -30,6 +32,11 @@ void Trajectory::Append(double t, const Eigen::Ref<const Eigen::VectorXd>& q_t,
                         const Eigen::Ref<const Eigen::VectorXd>& d_t,
                         const Eigen::Ref<const Eigen::VectorXd>& d_hat_t,
                         const Eigen::Ref<const Eigen::VectorXd>& s_t) {
+  // Once per recorded row: two compares, against a write past the matrices' end.
+  TSTUNE_CHECK(size_ < time.size());
+  TSTUNE_CHECK(q_t.size() == q.rows() && qd_t.size() == q.rows() && q_ref_t.size() == q.rows() &&
+               tau_t.size() == q.rows() && d_t.size() == q.rows() && d_hat_t.size() == q.rows() &&
+               s_t.size() == q.rows());
   const long k = size_++;
   time[k] = t;
   q.col(k) = q_t;

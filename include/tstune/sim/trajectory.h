@@ -23,7 +23,8 @@ struct Trajectory {
 
   int dof() const { return static_cast<int>(q.rows()); }
   long size() const { return size_; }
-  // Appends one column; the caller never exceeds the capacity given at construction.
+  // Appends one column of dof() rows each. Appending past the capacity given at
+  // construction, or vectors of another size, is a programmer error: it aborts.
   void Append(double t, const Eigen::Ref<const Eigen::VectorXd>& q_t,
               const Eigen::Ref<const Eigen::VectorXd>& qd_t,
               const Eigen::Ref<const Eigen::VectorXd>& q_ref_t,
