@@ -1,4 +1,4 @@
-// The true arm that the controller drives (equations.md, "Plant"):
+// The true arm that the controller drives (docs/equations.md#plant):
 //   M_p(q) q'' + C_p(q, q') q' + G_p(q) + F(q') + tau_d(t) = Omega(t) tau + Delta(t)
 // M_p, C_p, G_p come from the plant's ArmModel, which a scenario may perturb away from the
 // controller's nominal one.

@@ -133,7 +133,7 @@ bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool recor
   const int n = n_;
   q_ = x.template segment<N>(0, n);
   qd_ = x.template segment<N>(n, n);
-  // The state carries x~ = xe_hat - xe itself: its dynamics are closed (equations.md), and
+  // The state carries x~ = xe_hat - xe itself: its dynamics are closed (docs/equations.md#simulation-modes), and
   // an x~ that starts at 0 stays exactly 0 instead of drifting by rounding. With xe' exact,
   // nothing else of the observer feeds back: d_hat = M xe' + gamma1 xe_hat = d + gamma1 x~
   // identically, so the auxiliary state xa need not be integrated in this mode.

@@ -1,5 +1,5 @@
 // The sliding surface, its switching coefficients, the fixed-time certificates and the
-// admissible gain set (equations.md, "Controller" and "Fixed-time bounds").
+// admissible gain set (docs/equations.md#controller and #settling-bounds).
 #include "tstune/control/controller.h"
 
 #include <gmock/gmock.h>
@@ -173,7 +173,7 @@ TEST(SettlingBounds, PaperGainsMatchLemma2) {
   EXPECT_NEAR(b.reaching, t1, 1e-12 * t1);
   EXPECT_NEAR(b.sliding, t2, 1e-12 * t2);
   EXPECT_NEAR(b.total(), t1 + t2, 1e-12 * (t1 + t2));
-  // equations.md: "For the paper gains T1 + T2 is about 121 s".
+  // docs/equations.md#settling-bounds: for the paper gains T1 + T2 = 94.23 + 27.02 = 121.3 s.
   EXPECT_GT(b.total(), 121.2);
   EXPECT_LT(b.total(), 121.4);
 }

@@ -1,4 +1,4 @@
-// The time-synchronized disturbance observer (equations.md, "Lumped disturbance"): with a
+// The time-synchronized disturbance observer (docs/equations.md#lumped-disturbance-and-observer): with a
 // constant disturbance it must reach d exactly at the settling time T_o, with every
 // component of the estimation error reaching zero together.
 #include "tstune/control/observer.h"

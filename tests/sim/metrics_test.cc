@@ -1,5 +1,5 @@
 // Run metrics on hand-built trajectories with known analytic errors and torques
-// (equations.md, "Metrics of one run").
+// (docs/equations.md#metrics).
 #include "tstune/sim/metrics.h"
 
 #include <gtest/gtest.h>

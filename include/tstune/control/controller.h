@@ -1,4 +1,4 @@
-// The sliding-mode control law (equations.md, "Controller", paper eqs. 38-44):
+// The sliding-mode control law (docs/equations.md#controller, paper eqs. 38-44):
 //   s = e' + s_w(e),  tau = M (qd'' - s_w' - zeta2 sig^p2(s) - varrho2 sig^g2(s)) + C q' + G - d_hat
 // This class computes the acceleration-level part v = qd'' - s_w' - ...; the simulator
 // adds the model terms and the observer's d_hat, so the law knows no dynamics.

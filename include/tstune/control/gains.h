@@ -28,7 +28,7 @@ double GainByName(const Gains& gains, const std::string& name);
 // {"zeta1": ..., ...}: every gain by name (the form of a gains file's "gains").
 nlohmann::json GainsToJson(const Gains& gains);
 
-// The admissible set of equations.md. On failure *error names the gain and the rule,
+// The admissible set of docs/equations.md#gains-and-constraints. On failure *error names the gain and the rule,
 // e.g. "p1 = 1.2: must satisfy 0.5 < p1 < 1", and the function returns false.
 bool ValidateGains(const Gains& gains, std::string* error);
 // The rule for one gain as text ("0.5 < p1 < 1") and whether value satisfies it.

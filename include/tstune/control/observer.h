@@ -1,4 +1,4 @@
-// The time-synchronized disturbance observer (equations.md, paper eqs. 16-22), torque level.
+// The time-synchronized disturbance observer (docs/equations.md#lumped-disturbance-and-observer, paper eqs. 16-22), torque level.
 //   xa'     = M^-1 (tau - C q' - G + gamma1 xe),      xe = q' - xa
 //   xe_hat' = xe' - gamma2 gamma3 x~ - gamma4 sig^beta(x~),   x~ = xe_hat - xe
 //   d_hat   = M xe' + gamma1 xe_hat

@@ -1,4 +1,4 @@
-// The two fractional powers of the method (equations.md, "Notation").
+// The two fractional powers of the method (docs/equations.md#notation).
 //
 //   sig^a(x)      = ||x||^a x / ||x||   (0 at x = 0): keeps the direction of x, so every
 //                   component of a vector driven by it reaches zero at the same moment.

@@ -1,5 +1,5 @@
 // A run's configuration: the strict JSON schema of configs/*.json <-> structs.
-// Everything omitted takes the paper's value (equations.md); unknown keys are errors.
+// Everything omitted takes the paper's value (docs/equations.md); unknown keys are errors.
 #pragma once
 
 #include <memory>

@@ -1,4 +1,4 @@
-// Actuator gain and bias faults (equations.md, "Plant"):
+// Actuator gain and bias faults (docs/equations.md#plant):
 //   tau_c = Omega(t) tau + Delta(t),  Omega = I + diag(f_i)(Omega_f - I),  Delta = diag(f_i) Delta_f
 //   f_i(t) = 0 before the onset Tf_i, 1 - exp(-a_i (t - Tf_i)) after (a_i = infinity: abrupt).
 #pragma once

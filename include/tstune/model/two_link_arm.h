@@ -1,4 +1,4 @@
-// The planar two-link arm of the paper (Table 1) in closed form (equations.md, "Plant").
+// The planar two-link arm of the paper (Table 1) in closed form (docs/equations.md#two-link-arm).
 // Angles are measured from the horizontal; gravity acts along -y.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The metrics of one run (equations.md, "Metrics of one run"). Metrics know trajectories
+// The metrics of one run (docs/equations.md#metrics). Metrics know trajectories
 // and times, nothing of controllers: the caller passes the window and the fault times.
 #pragma once
 

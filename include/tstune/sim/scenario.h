@@ -53,7 +53,7 @@ struct Scenario {
   long StepsPerSample() const;
   long TotalSteps() const;
 
-  // The paper's two-link scenario (equations.md): reference, disturbance, faults at 10 s
+  // The paper's two-link scenario (docs/equations.md#plant, #time-signals): reference, disturbance, faults at 10 s
   // and 12 s, q(0) = (1, 0), 20 s, ideal mode, project-default friction.
   static Scenario Paper();
 };

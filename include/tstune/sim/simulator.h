@@ -1,5 +1,5 @@
 // One closed-loop run: plant, sliding-mode controller and observer, integrated with
-// fixed-step RK4 in one of two modes (equations.md, "Two ways to close the loop").
+// fixed-step RK4 in one of two modes (docs/equations.md#simulation-modes).
 //
 // Numerical trouble is an outcome, not an error: a NaN, a state beyond the bound, or a
 // lost actuator ends the run with a status and the time it happened.
