@@ -1,9 +1,13 @@
 #include "tstune/optim/history.h"
 
+#include "tstune/errors.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -37,7 +41,7 @@ EvaluationLog::EvaluationLog(const std::string& path, bool resume) : path_(path)
   long valid_bytes = 0;
   if (resume) {
     std::ifstream in(path);
-    if (!in) throw std::runtime_error(path + ": cannot read the history to resume from");
+    if (!in) throw IoError(path + ": cannot read the history to resume from (" + std::strerror(errno) + ")");
     std::string line;
     long offset = 0;
     while (std::getline(in, line)) {
@@ -54,9 +58,9 @@ EvaluationLog::EvaluationLog(const std::string& path, bool resume) : path_(path)
     }
   }
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | (resume ? 0 : O_TRUNC), 0644);
-  if (fd_ < 0) throw std::runtime_error(path + ": cannot open for writing");
+  if (fd_ < 0) throw IoError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
   // Cut a torn tail so that appended lines start on a line of their own.
-  if (resume && ::ftruncate(fd_, valid_bytes) != 0) throw std::runtime_error(path + ": cannot truncate");
+  if (resume && ::ftruncate(fd_, valid_bytes) != 0) throw IoError(path + ": cannot truncate (" + std::strerror(errno) + ")");
   ::lseek(fd_, 0, SEEK_END);
 }
 
@@ -85,7 +89,7 @@ void EvaluationLog::Append(const EvaluationRecord& record) {
   size_t done = 0;
   while (done < line.size()) {
     const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
-    if (n <= 0) throw std::runtime_error(path_ + ": cannot append");
+    if (n <= 0) throw IoError(path_ + ": cannot append (" + std::strerror(errno) + ")");
     done += static_cast<size_t>(n);
   }
 }
