@@ -1,1 +1,5 @@
-# Units of the io layer (config, tuning config, json reader, scenario sets).
+# Units of the io layer, one file per unit.
+tstune_test(config_test LAYER io)
+tstune_test(tuning_config_test LAYER io)
+tstune_test(json_reader_test LAYER io)
+tstune_test(scenario_set_test LAYER io)

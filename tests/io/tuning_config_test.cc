@@ -1,0 +1,112 @@
+// The config's "tuning" object (tstune/io/tuning_config.h): defaults, the round trip, and
+// bad values named as tuning.<field>. (The algorithm-name lookup is not tested here: it
+// belongs to the optimizer, which is being rewritten.)
+#include "tstune/io/tuning_config.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tstune/errors.h"
+
+namespace tstune {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string ErrorOf(const nlohmann::json& tuning) {
+  try {
+    ParseTuningSettings(tuning);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void ExpectSameSettings(const TuningSettings& a, const TuningSettings& b) {
+  ASSERT_EQ(a.parameters.size(), b.parameters.size());
+  for (size_t i = 0; i < a.parameters.size(); ++i) {
+    EXPECT_EQ(a.parameters[i].name, b.parameters[i].name);
+    EXPECT_EQ(a.parameters[i].lower, b.parameters[i].lower) << a.parameters[i].name;
+    EXPECT_EQ(a.parameters[i].upper, b.parameters[i].upper) << a.parameters[i].name;
+    EXPECT_EQ(a.parameters[i].scale, b.parameters[i].scale) << a.parameters[i].name;
+  }
+  for (int k = 0; k < kNumCostTerms; ++k) EXPECT_EQ(a.cost.weights[k], b.cost.weights[k]) << CostTermNames()[k];
+  EXPECT_EQ(a.cost.aggregate, b.cost.aggregate);
+  EXPECT_EQ(a.constraints.settling_bound_max, b.constraints.settling_bound_max);
+  EXPECT_EQ(a.constraints.torque_peak_max, b.constraints.torque_peak_max);
+  EXPECT_EQ(a.constraints.torque_peak_max_relative, b.constraints.torque_peak_max_relative);
+  EXPECT_EQ(a.constraints.sync_spread_max, b.constraints.sync_spread_max);
+  EXPECT_EQ(a.algorithm, b.algorithm);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  EXPECT_EQ(a.time_limit, b.time_limit);
+  EXPECT_EQ(a.islands, b.islands);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.local, b.local);
+  EXPECT_EQ(a.local_iterations, b.local_iterations);
+  EXPECT_EQ(a.fd_step, b.fd_step);
+}
+
+TEST(ParseTuningSettings, AbsentOrEmptyGivesTheDefaults) {
+  const TuningSettings defaults;
+  ExpectSameSettings(ParseTuningSettings(nlohmann::json()), defaults);
+  ExpectSameSettings(ParseTuningSettings(nlohmann::json::object()), defaults);
+  EXPECT_EQ(defaults.parameters.size(), ParameterSpace::DefaultParameters().size());
+}
+
+TEST(ParseTuningSettings, ReadsWhatItIsGiven) {
+  const TuningSettings t = ParseTuningSettings({{"parameters", {{"zeta1", {{"min", 0.5}, {"max", 5.0}}}, {"p1", true}}},
+                                                {"aggregate", "worst"},
+                                                {"global", {{"evaluations", 40}, {"islands", 4}}},
+                                                {"local", {{"enabled", false}, {"iterations", 3}}},
+                                                {"seed", 9}});
+  ASSERT_EQ(t.parameters.size(), 2u);
+  EXPECT_EQ(t.parameters[0].name, "zeta1");
+  EXPECT_EQ(t.parameters[0].lower, 0.5);
+  EXPECT_EQ(t.parameters[0].upper, 5.0);
+  EXPECT_EQ(t.parameters[1].name, "p1");
+  EXPECT_EQ(t.cost.aggregate, CostAggregate::kWorst);
+  EXPECT_EQ(t.evaluations, 40);
+  EXPECT_EQ(t.islands, 4);
+  EXPECT_FALSE(t.local);
+  EXPECT_EQ(t.local_iterations, 3);
+  EXPECT_EQ(t.seed, 9u);
+}
+
+TEST(TuningSettingsToJson, RoundTrips) {
+  const TuningSettings t = ParseTuningSettings({{"weights", {{"iae", 2.0}}},
+                                                {"constraints", {{"torque_peak_max", 25.0}}},
+                                                {"local", {{"fd_step", 0.01}}}});
+  ExpectSameSettings(ParseTuningSettings(TuningSettingsToJson(t)), t);
+  ExpectSameSettings(ParseTuningSettings(TuningSettingsToJson(TuningSettings())), TuningSettings());
+}
+
+TEST(ParseTuningSettings, BadValuesNameTuningDotField) {
+  EXPECT_THAT(ErrorOf({{"seed", -1}}), HasSubstr("tuning.seed = -1: must be >= 0"));
+  EXPECT_THAT(ErrorOf({{"seed", 1.5}}), HasSubstr("tuning.seed: must be an integer"));
+  EXPECT_THAT(ErrorOf({{"aggregate", "median"}}), HasSubstr("tuning.aggregate = \"median\": must be one of: mean, worst"));
+  EXPECT_THAT(ErrorOf({{"weights", {{"iae", -1.0}}}}), HasSubstr("tuning.weights.iae = -1.0: must be >= 0"));
+  EXPECT_THAT(ErrorOf({{"global", {{"evaluations", 0}}}}), HasSubstr("tuning.global.evaluations = 0: must be >= 1"));
+  EXPECT_THAT(ErrorOf({{"global", {{"islands", 65}}}}), HasSubstr("tuning.global.islands = 65"));
+  EXPECT_THAT(ErrorOf({{"local", {{"fd_step", 0.5}}}}), HasSubstr("tuning.local.fd_step = 0.5"));
+  EXPECT_THAT(ErrorOf({{"local", {{"enabled", 1}}}}), HasSubstr("tuning.local.enabled: must be true or false"));
+  EXPECT_THAT(ErrorOf({{"constraints", {{"torque_peak_max", 0.0}}}}),
+              HasSubstr("tuning.constraints.torque_peak_max = 0.0: must be > 0"));
+  EXPECT_THAT(ErrorOf({{"parameters", {{"zeta1", {{"min", 2.0}, {"max", 1.0}}}}}}),
+              HasSubstr("tuning.parameters.zeta1.max = 1.0: must be > min 2.0"));
+  EXPECT_THAT(ErrorOf({{"parameters", {{"zeta1", {{"scale", "cubic"}}}}}}),
+              HasSubstr("tuning.parameters.zeta1.scale = \"cubic\""));
+}
+
+TEST(ParseTuningSettings, UnknownKeysNameTheField) {
+  EXPECT_THAT(ErrorOf({{"budget", 10}}), HasSubstr("tuning.budget: unknown key"));
+  EXPECT_THAT(ErrorOf({{"local", {{"iters", 3}}}}), HasSubstr("tuning.local.iters: unknown key"));
+  EXPECT_THAT(ErrorOf({{"parameters", {{"zeta9", true}}}}), HasSubstr("tuning.parameters.zeta9: unknown key"));
+  EXPECT_THAT(ErrorOf(nlohmann::json::array()), HasSubstr("tuning: must be an object"));
+}
+
+}  // namespace
+}  // namespace tstune
