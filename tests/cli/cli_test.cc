@@ -1,13 +1,11 @@
 // The tstune executable end to end: outputs of `simulate`, and bad input reported as exit
 // code 2 with one line on stderr that names the field and the rule, and no output written.
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,6 +22,25 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
 const std::string kPaper = TSTUNE_SOURCE_DIR "/configs/paper.json";
+
+// The harness (support/cli_fixture.h): an argv reaches the binary as it is, without a shell;
+// exit codes and signals are told apart.
+TEST_F(CliTest, HarnessPassesArgvWordsAsTheyAreAndReportsSignals) {
+  fs::create_directories(dir_ / "my dir");
+  WriteFile(dir_ / "my dir" / "it's $HOME.json", R"({"scenario": {"duration": 0.01}})");
+  const Result r = Run({"simulate", "my dir/it's $HOME.json", "--out", "run"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(r.signaled);
+  EXPECT_TRUE(fs::exists(dir_ / "run" / "metrics.json"));
+  const Result killed = RunTool({"/bin/sh", "-c", "kill -TERM $$"});
+  EXPECT_TRUE(killed.signaled);
+  EXPECT_EQ(killed.signal, SIGTERM);
+  EXPECT_EQ(killed.exit_code, -1);
+  EXPECT_EQ(RunTool({"/bin/sh", "-c", "echo out; echo err >&2; exit 3"}).exit_code, 3);
+  const Result echoed = RunTool({"/bin/sh", "-c", "echo out; echo err >&2"});
+  EXPECT_EQ(echoed.out, "out\n");
+  EXPECT_EQ(echoed.err, "err\n");
+}
 
 TEST_F(CliTest, SimulateWritesMetricsAndTrajectory) {
   const fs::path out = dir_ / "run";

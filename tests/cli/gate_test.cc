@@ -24,11 +24,20 @@ int Count(const std::string& text, const std::string& needle) {
   return n;
 }
 
-bool WellFormedXml(const std::string& path) {
-  return std::system(("xmllint --noout " + Quote(path) + " 2>/dev/null").c_str()) == 0;
+// Whether xmllint accepts the file (run through the fixture's harness).
+class GateTest : public CliTest {
+ protected:
+  bool WellFormedXml(const std::string& path) { return RunTool({"xmllint", "--noout", path}).exit_code == 0; }
+};
+
+TEST_F(GateTest, XmllintRejectsMalformedXml) {
+  WriteFile(dir_ / "bad.xml", "<a><b></a>");
+  WriteFile(dir_ / "good.xml", "<a><b/></a>");
+  EXPECT_FALSE(WellFormedXml(Path("bad.xml")));
+  EXPECT_TRUE(WellFormedXml(Path("good.xml"))) << "xmllint missing? " << ReadFile(dir_ / "tool_stderr.txt");
 }
 
-TEST_F(CliTest, CheckFailsTheElementwiseLawOnSpread) {
+TEST_F(GateTest, CheckFailsTheElementwiseLawOnSpread) {
   const Result r = Run("check " + Quote(kPaper) +
                        " --set controller.law=elementwise --max-spread 0.05 --junit report.xml");
   EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -42,7 +51,7 @@ TEST_F(CliTest, CheckFailsTheElementwiseLawOnSpread) {
   EXPECT_THAT(xml, HasSubstr("failures=\"1\""));
 }
 
-TEST_F(CliTest, CheckPassesThePaperLawAndWritesOneCasePerScenarioAndThreshold) {
+TEST_F(GateTest, CheckPassesThePaperLawAndWritesOneCasePerScenarioAndThreshold) {
   // Two scenarios (a list), three thresholds: six test cases, all passing.
   WriteFile(dir_ / "two.json", R"({"scenario_set": {"list": [{"name": "a"}, {"name": "b", "plant": {"payload_mass": 0.1}}]},
                                   "check": {"max_iae": 1.0}})");
@@ -58,7 +67,7 @@ TEST_F(CliTest, CheckPassesThePaperLawAndWritesOneCasePerScenarioAndThreshold) {
   EXPECT_THAT(xml, HasSubstr("name=\"iae_total &lt;= 1\""));
 }
 
-TEST_F(CliTest, CheckPassesTheCommittedTunedGainsOnTheirConfigs) {
+TEST_F(GateTest, CheckPassesTheCommittedTunedGainsOnTheirConfigs) {
   for (const std::string name : {"paper-sampled", "robust"}) {
     const Result r = Run("check " + Quote(TSTUNE_SOURCE_DIR "/configs/" + name + ".json") + " --gains " +
                          Quote(TSTUNE_SOURCE_DIR "/configs/tuned/" + name + ".json") +
@@ -71,13 +80,13 @@ TEST_F(CliTest, CheckPassesTheCommittedTunedGainsOnTheirConfigs) {
   EXPECT_EQ(Run("check " + Quote(TSTUNE_SOURCE_DIR "/configs/robust.json") + " --max-spread 0.02").exit_code, 1);
 }
 
-TEST_F(CliTest, CheckThresholdFromConfigFailsAndFlagOverridesIt) {
+TEST_F(GateTest, CheckThresholdFromConfigFailsAndFlagOverridesIt) {
   WriteFile(dir_ / "strict.json", R"({"check": {"max_iae": 0.1}})");
   EXPECT_EQ(Run("check strict.json").exit_code, 1);
   EXPECT_EQ(Run("check strict.json --max-iae 1").exit_code, 0);
 }
 
-TEST_F(CliTest, CheckBadInputIsExitCodeTwo) {
+TEST_F(GateTest, CheckBadInputIsExitCodeTwo) {
   Result r = Run("check " + Quote(kPaper));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("no thresholds"));
@@ -98,7 +107,7 @@ TEST_F(CliTest, CheckBadInputIsExitCodeTwo) {
   EXPECT_EQ(r.ErrLines(), 1);
 }
 
-TEST_F(CliTest, CompareShowsRelativeDifferencesAgainstTheFirst) {
+TEST_F(GateTest, CompareShowsRelativeDifferencesAgainstTheFirst) {
   WriteFile(dir_ / "slow.json", R"({"controller": "time_synchronized", "gains": {"zeta1": 0.5}})");
   const Result r = Run("compare " + Quote(kPaper) + " " + Quote(kPaperGains) +
                        " slow.json --markdown table.md --threads 1");
@@ -111,7 +120,7 @@ TEST_F(CliTest, CompareShowsRelativeDifferencesAgainstTheFirst) {
   EXPECT_THAT(md, HasSubstr("slow.json |"));
 }
 
-TEST_F(CliTest, ReportRendersPlotsAndTables) {
+TEST_F(GateTest, ReportRendersPlotsAndTables) {
   const Result tune = Run("tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") +
                           " --budget 6 --set scenario.duration=3 --set tuning.local.enabled=false"
                           " --threads 2 --out run --no-report");
@@ -136,7 +145,7 @@ TEST_F(CliTest, ReportRendersPlotsAndTables) {
   }
 }
 
-TEST_F(CliTest, TuneByDefaultLeavesAnotherConfigsRunAlone) {
+TEST_F(GateTest, TuneByDefaultLeavesAnotherConfigsRunAlone) {
   fs::create_directories(dir_ / "tuning_runs" / "paper-sampled");
   WriteFile(dir_ / "tuning_runs" / "paper-sampled" / "config.json", "{\"name\": \"other\"}\n");
   WriteFile(dir_ / "tuning_runs" / "paper-sampled" / "history.jsonl", "");
@@ -149,7 +158,7 @@ TEST_F(CliTest, TuneByDefaultLeavesAnotherConfigsRunAlone) {
   EXPECT_FALSE(fs::exists(dir_ / "tuning_runs" / "paper-sampled" / "gains.json"));
 }
 
-TEST_F(CliTest, ReportWithoutGnuplotSaysHowToRender) {
+TEST_F(GateTest, ReportWithoutGnuplotSaysHowToRender) {
   ASSERT_EQ(Run("tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") +
                 " --budget 4 --set scenario.duration=2 --set tuning.local.enabled=false --threads 2"
                 " --out run --no-report").exit_code, 0);
@@ -164,7 +173,7 @@ TEST_F(CliTest, ReportWithoutGnuplotSaysHowToRender) {
   EXPECT_FALSE(fs::exists(dir_ / "run" / "report" / "errors_log.png"));
 }
 
-TEST_F(CliTest, ReportOfADirectoryThatIsNoRunIsBadInput) {
+TEST_F(GateTest, ReportOfADirectoryThatIsNoRunIsBadInput) {
   const Result r = Run("report nowhere");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("nowhere/config.json: cannot read file"));

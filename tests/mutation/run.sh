@@ -1,0 +1,115 @@
+#!/usr/bin/env bash
+# A short mutation check (docs/mutation.md): each mutation below is applied to a scratch
+# copy of the source tree (build-mutation/tree, the working tree itself is never edited),
+# built into build-mutation/build and run through ctest. A mutation is "killed" when at
+# least one test fails. Exits non-zero if any mutation survives (or does not apply).
+#
+#   tests/mutation/run.sh            all mutations
+#   tests/mutation/run.sh rk4 law    only those named
+#   JOBS=2 (default) sets the build and ctest parallelism.
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/../.." && pwd)
+out=$root/build-mutation
+tree=$out/tree
+build=$out/build
+jobs=${JOBS:-2}
+export CCACHE_DIR=${CCACHE_DIR:-/work/.ccache}
+
+# name | file | sed expression | what it breaks
+mutations=(
+  "law|include/tstune/control/controller.h|s/      v -= (g.zeta2 \* SigPowerScale/      v += (g.zeta2 * SigPowerScale/|sign of the time-synchronized reaching law (v += instead of v -=)"
+  "observer|include/tstune/control/observer.h|s/x_tilde_rate = -coefficient \* x_tilde;/x_tilde_rate = coefficient * x_tilde;/|sign of the observer's error dynamics (x~' = +k x~)"
+  "band|src/sim/metrics.cc|s/std::abs(tr.e(joint, k)) <= band) --k;/std::abs(tr.e(joint, k)) >= band) --k;/|metrics: the band test reversed (inside <-> outside eps_rel * peak)"
+  "interpolation|src/sim/metrics.cc|s/const double fraction = (a - band) \/ (a - b);/const double fraction = (band - b) \/ (a - b);/|metrics: the band crossing interpolated from the wrong end"
+  "rk4|src/sim/simulator.cc|s/x_ += (h \/ 6.0) \* (k1_ + 2.0 \* k2_ + 2.0 \* k3_ + k4_);/x_ += (h \/ 6.0) * (k1_ + 3.0 * k2_ + k3_ + k4_);/|RK4 weights (1,3,1,1)/6 instead of (1,2,2,1)/6"
+)
+
+selected=("$@")
+wanted() {
+  [[ ${#selected[@]} -eq 0 ]] && return 0
+  local n
+  for n in "${selected[@]}"; do [[ $n == "$1" ]] && return 0; done
+  return 1
+}
+
+# The scratch tree: the working tree's files (tracked and new, not ignored), as they are
+# now. Only files that differ are copied, with a fresh mtime, so that make rebuilds what
+# depends on them (and ccache serves the unmutated objects again).
+sync_tree() {
+  mkdir -p "$tree"
+  local f
+  while IFS= read -r -d '' f; do
+    [[ -f $root/$f ]] || continue
+    if ! cmp -s "$root/$f" "$tree/$f"; then
+      mkdir -p "$(dirname "$tree/$f")"
+      cp "$root/$f" "$tree/$f"
+    fi
+  done < <(cd "$root" && git ls-files --cached --others --exclude-standard -z)
+}
+
+configure() {
+  cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+    -DTSTUNE_BUILD_BENCHMARKS=OFF -DTSTUNE_REVISION=mutation >"$out/configure.log" 2>&1
+}
+
+# Builds and tests; prints the names of the failing tests, one a line. Returns 1 if the build fails.
+build_and_test() {
+  local log=$1
+  if ! cmake --build "$build" -j"$jobs" >"$log.build" 2>&1; then return 1; fi
+  ctest --test-dir "$build" -j"$jobs" >"$log.ctest" 2>&1 || true
+  sed -n 's/^ *[0-9]* - \(.*\) (\(Failed\|Timeout\|Subprocess aborted\|Exception\|SEGFAULT\|Not Run\|Child aborted\).*/\1/p' "$log.ctest"
+}
+
+mkdir -p "$out"
+sync_tree
+configure
+echo "baseline: building and testing the unmutated tree"
+baseline_failures=$(build_and_test "$out/baseline") || { echo "baseline build failed: $out/baseline.build"; exit 2; }
+if [[ -n $baseline_failures ]]; then
+  echo "baseline has failing tests, mutation results would mean nothing:"
+  echo "$baseline_failures"
+  exit 2
+fi
+
+survivors=0
+summary=()
+for m in "${mutations[@]}"; do
+  IFS='|' read -r name file expression description <<<"$m"
+  wanted "$name" || continue
+  sync_tree
+  before=$(md5sum <"$tree/$file")
+  sed -i -e "$expression" "$tree/$file"
+  if [[ $(md5sum <"$tree/$file") == "$before" ]]; then
+    echo "[$name] DID NOT APPLY to $file (the code changed?): $expression"
+    summary+=("$name: did not apply")
+    survivors=$((survivors + 1))
+    continue
+  fi
+  echo "[$name] $description ($file)"
+  if ! failures=$(build_and_test "$out/$name"); then
+    echo "[$name] the mutant does not build (see $out/$name.build): counted as killed"
+    summary+=("$name: killed (does not build)")
+    continue
+  fi
+  if [[ -z $failures ]]; then
+    echo "[$name] SURVIVED: every test passes"
+    summary+=("$name: SURVIVED")
+    survivors=$((survivors + 1))
+  else
+    count=$(grep -c . <<<"$failures")
+    echo "[$name] killed by $count test(s):"
+    sed 's/^/    /' <<<"$failures"
+    summary+=("$name: killed ($count)")
+  fi
+done
+sync_tree  # leave the scratch tree unmutated
+
+echo
+echo "summary:"
+printf '  %s\n' "${summary[@]}"
+if [[ $survivors -gt 0 ]]; then
+  echo "$survivors mutation(s) survived or did not apply"
+  exit 1
+fi
+echo "every mutation was killed"
