@@ -89,7 +89,7 @@ TEST(ParseTuningSettings, BadValuesNameTuningDotField) {
   EXPECT_THAT(ErrorOf({{"seed", 1.5}}), HasSubstr("tuning.seed: must be an integer"));
   EXPECT_THAT(ErrorOf({{"aggregate", "median"}}), HasSubstr("tuning.aggregate = \"median\": must be one of: mean, worst"));
   EXPECT_THAT(ErrorOf({{"weights", {{"iae", -1.0}}}}), HasSubstr("tuning.weights.iae = -1.0: must be >= 0"));
-  EXPECT_THAT(ErrorOf({{"global", {{"evaluations", 0}}}}), HasSubstr("tuning.global.evaluations = 0: must be >= 1"));
+  EXPECT_THAT(ErrorOf({{"global", {{"evaluations", 0}}}}), HasSubstr("tuning.global.evaluations = 0: must satisfy 1 <= evaluations <= 1000000"));
   EXPECT_THAT(ErrorOf({{"global", {{"islands", 65}}}}), HasSubstr("tuning.global.islands = 65"));
   EXPECT_THAT(ErrorOf({{"local", {{"fd_step", 0.5}}}}), HasSubstr("tuning.local.fd_step = 0.5"));
   EXPECT_THAT(ErrorOf({{"local", {{"enabled", 1}}}}), HasSubstr("tuning.local.enabled: must be true or false"));
