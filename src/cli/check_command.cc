@@ -77,6 +77,8 @@ std::string JUnit(const std::string& suite, const std::vector<Case>& cases, doub
   return x.str();
 }
 
+// About 70 lines, in order: thresholds from flags or the config, the simulations, the
+// table, the JUnit file; each step is a few lines and reads the one before.
 int RunCheck(const CheckArgs& args) {
   const Config config = LoadConfig(args.config, args.gains, args.overrides, nullptr);
 

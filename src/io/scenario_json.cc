@@ -135,6 +135,8 @@ bool IsPlainName(const std::string& name) {
   return true;
 }
 
+// About 65 lines: the "scenario" schema field by field in file order (the parts with
+// structure of their own, waveforms, friction and faults, have their own functions).
 Scenario ParseScenario(JsonReader r, const Scenario& d, int dof) {
   Scenario s = d;
   s.name = r.String("name", d.name);

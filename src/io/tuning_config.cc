@@ -50,6 +50,8 @@ std::vector<TunedParameter> ParseParameters(JsonReader* parent) {
 
 }  // namespace
 
+// About 65 lines: the "tuning" schema read field by field in file order, one or two
+// lines a field; splitting it would scatter one schema over several functions.
 TuningSettings ParseTuningSettings(const nlohmann::json& document) {
   TuningSettings t;
   JsonReader r(document, "tuning");

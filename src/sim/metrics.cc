@@ -54,6 +54,8 @@ const char* ConvergenceStatusToString(ConvergenceStatus status) {
   return "unknown";
 }
 
+// About 80 lines: every metric in one pass over the recorded samples (integrals, peaks,
+// variation, post-fault maxima), then the convergence band; parts would each walk the run.
 Metrics Evaluate(const Trajectory& tr, const MetricOptions& options) {
   const int n = tr.dof();
   const long size = tr.size();

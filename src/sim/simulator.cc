@@ -128,6 +128,9 @@ void SimulationT<N>::EvaluateLaw(double t, const Vec& q, const Vec& qd) {
   controller_.Compute(e_, ed_, qdd_ref_, sw_, sw_rate_, v_, s_);
 }
 
+// About 60 lines: the whole ideal-mode stage of the hot loop (law, exact loop closure,
+// clamping, recording) in one function, so the compiler keeps the fixed-size vectors in
+// registers; calls into parts measured slower (docs/performance.md).
 template <int N>
 bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool record) {
   const int n = n_;

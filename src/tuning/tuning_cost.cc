@@ -78,6 +78,9 @@ double Ratio(double value, double reference, double floor) {
 
 }  // namespace
 
+// Longer than most (about 60 lines): one pass over the scenarios that normalises, weights
+// and aggregates the five terms and the constraints together; split, each part would walk
+// the scenarios again with the same indices.
 CostEvaluation TuningCost::Combine(const Gains& gains, const std::vector<Metrics>& metrics) const {
   const int count = static_cast<int>(scenarios_.size());
   CostEvaluation e;
