@@ -109,7 +109,7 @@ tstune_library(tuning
   PRIVATE OpenMP::OpenMP_CXX)
 tstune_library(io
   SOURCES ${TSTUNE_BUILD_INFO_SOURCE} src/io/json_reader.cc src/io/json_text.cc src/io/gains_json.cc src/io/scenario_json.cc
-          src/io/scenario_set.cc src/io/config.cc src/io/tuning_config.cc src/io/trajectory_io.cc src/io/run_directory.cc
+          src/io/scenario_set.cc src/io/config.cc src/io/tuning_config.cc src/io/trajectory_io.cc src/io/run_directory.cc src/io/run_lock.cc
           src/io/atomic_file.cc
   PUBLIC tstune::tuning tstune::sim)
 add_dependencies(tstune_io tstune_build_info)

@@ -21,6 +21,7 @@
 #include "io/json_reader.h"
 #include "tstune/io/config.h"
 #include "tstune/io/run_directory.h"
+#include "tstune/io/run_lock.h"
 #include "tstune/tuning/tuning_cost.h"
 #include "tstune/optim/history.h"
 #include "tstune/optim/tuner.h"
@@ -197,6 +198,11 @@ int RunTune(const TuneArgs& args) {
 
   CreateDirectories(dir);
   RefuseSymlinksIn(dir);
+  const RunLock lock(dir);
+  // Chosen before the lock: another tstune may have finished a run there meanwhile.
+  if (!run.dir.replay && std::filesystem::exists(dir + "/history.jsonl")) {
+    throw ConfigError(dir + ": another tstune wrote a run there meanwhile; run again to replay it or choose another --out");
+  }
   if (!run.dir.replay) WriteFileAtomically(dir + "/config.json", run.resolved.dump(2) + "\n");
 
   std::printf("tstune tune: %s, %zu scenario(s), %d gains, seed %llu, %d thread(s), output %s\n",
@@ -209,7 +215,9 @@ int RunTune(const TuneArgs& args) {
   WarnAboutBaseline(config, cost);
   const std::string history = dir + "/history.jsonl";
   if (run.dir.replay && !std::ifstream(history)) throw ConfigError(history + ": cannot read the history to resume from");
-  EvaluationLog log(history, run.dir.replay);
+  // The resolved config is what every cost on record depends on: the history's header.
+  EvaluationLog log(history, run.dir.replay, run.resolved);
+  for (const std::string& warning : log.warnings()) std::fprintf(stderr, "tstune: warning: %s\n", warning.c_str());
   if (run.dir.replay) std::printf("resuming: %zu evaluations on record\n", log.recorded());
 
   std::signal(SIGINT, OnSignal);

@@ -37,31 +37,87 @@ EvaluationRecord EvaluationRecordFromJson(const nlohmann::json& j) {
   return r;
 }
 
-EvaluationLog::EvaluationLog(const std::string& path, bool resume) : path_(path) {
-  long valid_bytes = 0;
-  if (resume) {
-    std::ifstream in(path);
-    if (!in) throw IoError(path + ": cannot read the history to resume from (" + std::strerror(errno) + ")");
-    std::string line;
-    long offset = 0;
-    while (std::getline(in, line)) {
-      const bool complete = !in.eof();  // the last line of a killed run may lack its newline
-      offset += static_cast<long>(line.size()) + 1;
-      if (!complete) break;
-      try {
-        EvaluationRecord r = EvaluationRecordFromJson(nlohmann::json::parse(line));
-        records_[r.key] = std::move(r);
+namespace {
+
+// "tuning.weights.iae: 1 here, 2 in the history" for the first difference of two values.
+std::string FirstDifference(const nlohmann::json& here, const nlohmann::json& there) {
+  const nlohmann::json patch = nlohmann::json::diff(there, here);
+  if (patch.empty()) return "";
+  const std::string pointer = patch[0].value("path", "");
+  std::string dotted = pointer.empty() ? "(the whole value)" : pointer.substr(1);
+  for (char& c : dotted) c = c == '/' ? '.' : c;
+  auto brief = [](const nlohmann::json& v) {
+    std::string s = v.dump();
+    return s.size() > 40 ? s.substr(0, 37) + "..." : s;
+  };
+  const nlohmann::json::json_pointer at(pointer);
+  const std::string mine = here.contains(at) ? brief(here.at(at)) : "absent";
+  const std::string theirs = there.contains(at) ? brief(there.at(at)) : "absent";
+  return dotted + ": " + mine + " here, " + theirs + " in the history";
+}
+
+}  // namespace
+
+long EvaluationLog::Load(const std::string& path, const nlohmann::json& identity) {
+  std::ifstream in(path);
+  if (!in) throw IoError(path + ": cannot read the history to resume from (" + std::strerror(errno) + ")");
+  std::string line;
+  long offset = 0, valid_bytes = 0, number = 0;
+  bool header_seen = false;
+  while (std::getline(in, line)) {
+    ++number;
+    const bool complete = !in.eof();  // the last line of a killed run may lack its newline
+    offset += static_cast<long>(line.size()) + 1;
+    if (!complete) break;
+    nlohmann::json parsed;
+    try {
+      parsed = nlohmann::json::parse(line);
+      if (number == 1 && parsed.is_object() && parsed.contains("header")) {
+        header_seen = true;
+        const std::string difference = FirstDifference(identity, parsed["header"].value("identity", nlohmann::json()));
+        if (!identity.is_null() && !difference.empty()) {
+          throw HistoryMismatch(path + " was written for another config (" + difference +
+                                "); resume it with its own config, or tune afresh into another directory");
+        }
         valid_bytes = offset;
-      } catch (const std::exception&) {
-        break;  // a torn line: everything after it is evaluated again
+        continue;
       }
+      EvaluationRecord r = EvaluationRecordFromJson(parsed);
+      records_[r.key] = std::move(r);
+      valid_bytes = offset;
+    } catch (const HistoryMismatch&) {
+      throw;
+    } catch (const std::exception&) {
+      // A torn or corrupt line: it and everything after it are evaluated again.
+      long rest = 0;
+      for (std::string ignored; std::getline(in, ignored);) ++rest;
+      if (rest > 0) {
+        warnings_.push_back(path + ": line " + std::to_string(number) + " is corrupt; it and the " +
+                            std::to_string(rest) + " line(s) after it are evaluated again");
+      }
+      break;
     }
   }
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | (resume ? 0 : O_TRUNC), 0644);
+  if (!identity.is_null() && !header_seen && !records_.empty()) {
+    throw HistoryMismatch(path + ": has no header naming the config it was written for (a history of an older "
+                          "tstune, or not a tstune history); tune afresh into another directory");
+  }
+  return valid_bytes;
+}
+
+EvaluationLog::EvaluationLog(const std::string& path, bool resume, const nlohmann::json& identity) : path_(path) {
+  const long valid_bytes = resume ? Load(path, identity) : 0;
+  // Append mode: every write lands at the end, whoever else has the file open.
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | (resume ? 0 : O_TRUNC), 0644);
   if (fd_ < 0) throw IoError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
   // Cut a torn tail so that appended lines start on a line of their own.
   if (resume && ::ftruncate(fd_, valid_bytes) != 0) throw IoError(path + ": cannot truncate (" + std::strerror(errno) + ")");
-  ::lseek(fd_, 0, SEEK_END);
+  if (!identity.is_null() && valid_bytes == 0) {
+    const std::string header = nlohmann::json{{"header", {{"identity", identity}}}}.dump() + "\n";
+    if (::write(fd_, header.data(), header.size()) != static_cast<ssize_t>(header.size())) {
+      throw IoError(path + ": cannot write the header (" + std::strerror(errno) + ")");
+    }
+  }
 }
 
 EvaluationLog::~EvaluationLog() {

@@ -99,3 +99,24 @@ TEST_F(CliTest, ReplayingACompleteRunChangesNoFile) {
 
 }  // namespace
 }  // namespace tstune
+
+namespace tstune {
+namespace {
+
+// A history copied from a run of other cost weights is refused, naming the difference,
+// instead of replaying the other config's optimum under this config's name.
+TEST_F(CliTest, AHistoryOfAnotherConfigIsNotReplayed) {
+  const std::string tune = "tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") +
+                           " --budget 4 --set tuning.local.enabled=false --no-report";
+  ASSERT_EQ(Run(tune + " --out one").exit_code, 0);
+  ASSERT_EQ(Run(tune + " --set tuning.weights.iae=2 --out two").exit_code, 0);
+  fs::copy_file(dir_ / "one" / "history.jsonl", dir_ / "two" / "history.jsonl", fs::copy_options::overwrite_existing);
+  const std::string gains = ReadFile(dir_ / "two" / "gains.json");
+  const Result r = Run("tune --resume two");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, ::testing::HasSubstr("was written for another config (tuning.weights.iae: 2.0 here, 1.0 in"));
+  EXPECT_EQ(ReadFile(dir_ / "two" / "gains.json"), gains);
+}
+
+}  // namespace
+}  // namespace tstune

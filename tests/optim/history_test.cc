@@ -179,6 +179,62 @@ TEST(EvaluationLog, ARecordTheProblemCannotReadThrowsHistoryMismatch) {
   EXPECT_THROW(Tune(SmallSearch(&log), problem, &summary), HistoryMismatch);
 }
 
+TEST(EvaluationLog, AHistoryOfAnotherIdentityIsRefusedNamingTheDifference) {
+  TempDir dir;
+  const std::string path = dir / "history.jsonl";
+  const nlohmann::json identity = {{"tuning", {{"weights", {{"iae", 1.0}, {"torque_tv", 0.1}}}}}};
+  {
+    const QuadraticProblem a(kTarget, true);
+    EvaluationLog log(path, false, identity);
+    TunerSummary summary;
+    Tune(SmallSearch(&log), a, &summary);
+  }
+  EXPECT_NO_THROW(EvaluationLog(path, true, identity));
+  nlohmann::json other = identity;
+  other["tuning"]["weights"]["iae"] = 2.0;
+  try {
+    EvaluationLog log(path, true, other);
+    FAIL() << "replayed a history written for another config";
+  } catch (const HistoryMismatch& e) {
+    EXPECT_NE(std::string(e.what()).find("tuning.weights.iae: 2.0 here, 1.0 in the history"), std::string::npos)
+        << e.what();
+  }
+  // A history without a header cannot say what it was written for.
+  const std::string bare = dir / "bare.jsonl";
+  {
+    const QuadraticProblem a(kTarget, true);
+    EvaluationLog log(bare, false);
+    TunerSummary summary;
+    Tune(SmallSearch(&log), a, &summary);
+  }
+  EXPECT_THROW(EvaluationLog(bare, true, identity), HistoryMismatch);
+}
+
+TEST(EvaluationLog, ACorruptMiddleLineIsReportedWithItsNumber) {
+  TempDir dir;
+  const std::string path = dir / "history.jsonl";
+  {
+    const QuadraticProblem a(kTarget, true);
+    EvaluationLog log(path, false);
+    TunerSummary summary;
+    Tune(SmallSearch(&log), a, &summary);
+  }
+  std::vector<std::string> lines = TextLines(FileText(path));
+  ASSERT_GT(lines.size(), 20u);
+  lines[9] = "{\"stage\": garbage";
+  {
+    std::ofstream out(path, std::ios::trunc);
+    for (const std::string& line : lines) out << line << "\n";
+  }
+  EvaluationLog log(path, true);
+  EXPECT_EQ(log.recorded(), 9u);
+  ASSERT_EQ(log.warnings().size(), 1u);
+  EXPECT_NE(log.warnings()[0].find("line 10 is corrupt; it and the " + std::to_string(lines.size() - 10) +
+                                   " line(s) after it are evaluated again"),
+            std::string::npos)
+      << log.warnings()[0];
+}
+
 TEST(EvaluationLog, MissingFileToResumeFromThrows) {
   TempDir dir;
   EXPECT_THROW(EvaluationLog(dir / "none.jsonl", true), std::runtime_error);

@@ -237,8 +237,9 @@ nlohmann::json KillAndResume(long min_lines) {
   const Result killed = StartAndStop(dir, out, SIGKILL, min_lines);
   EXPECT_TRUE(killed.signaled && killed.signal == SIGKILL) << Describe(killed);
   EXPECT_FALSE(fs::exists(fs::path(out) / "gains.json"));
-  const long recorded = CountNewlines(fs::path(out) / "history.jsonl");
-  EXPECT_GE(recorded, min_lines);
+  // The first line is the header (the config the records were written for).
+  const long recorded = CountNewlines(fs::path(out) / "history.jsonl") - 1;
+  EXPECT_GE(recorded + 1, min_lines);
 
   const Result resumed = RunTstune({"tune", "--resume", out, "--threads", "2", "--no-report"}, dir);
   EXPECT_EQ(resumed.exit_code, 0) << Describe(resumed);
@@ -293,7 +294,7 @@ TEST(TuneCommand, ResumesAHistoryWithATornLastLine) {
   const Result killed = StartAndStop(dir, out, SIGKILL, 8);
   ASSERT_TRUE(killed.signaled) << Describe(killed);
   const fs::path history = fs::path(out) / "history.jsonl";
-  const long complete = CountNewlines(history);
+  const long complete = CountNewlines(history) - 1;  // records: lines after the header
   {
     std::ofstream append(history, std::ios::app);
     append << R"({"stage": "global", "island": 1, "index": 99, "z": [0.1, 0.)";
@@ -306,8 +307,11 @@ TEST(TuneCommand, ResumesAHistoryWithATornLastLine) {
   const std::string text = ReadFile(history);
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
-  for (const std::string& line : Lines(text)) {
-    EXPECT_NO_THROW(EvaluationRecordFromJson(nlohmann::json::parse(line))) << line;
+  const std::vector<std::string> lines = Lines(text);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_TRUE(nlohmann::json::parse(lines.front()).contains("header"));
+  for (size_t k = 1; k < lines.size(); ++k) {
+    EXPECT_NO_THROW(EvaluationRecordFromJson(nlohmann::json::parse(lines[k]))) << lines[k];
   }
 }
 

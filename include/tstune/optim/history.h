@@ -2,7 +2,13 @@
 // checkpoint: NLopt and Ceres keep no state we can save, but both are deterministic for a
 // seed, so a resumed run replays the same searches and answers every evaluation already on
 // record from the file (no simulation), then carries on live. A line torn by a kill is
-// ignored and evaluated again. The history writes a record's key, z and elapsed time; the
+// ignored and evaluated again. A corrupt line in the middle is reported (warnings()), and
+// it and everything after it are evaluated again.
+//
+// The first line may be a header, {"header": {"identity": ...}}: what every cost on record
+// depends on (the tuning CLI writes the resolved config). A resumed log refuses a history
+// whose identity differs, naming the first difference, so that a history copied from
+// another run is never replayed as this one's. The history writes a record's key, z and elapsed time; the
 // problem describes the rest (Problem::Describe) and reads it back (Problem::Restore).
 #pragma once
 
@@ -11,6 +17,7 @@
 #include <mutex>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -47,8 +54,10 @@ EvaluationRecord EvaluationRecordFromJson(const nlohmann::json& line);
 class EvaluationLog {
  public:
   // Opens (creating) path for appending. With resume, loads the records already there
-  // (std::runtime_error when the file cannot be read).
-  EvaluationLog(const std::string& path, bool resume);
+  // (IoError when the file cannot be read). identity (null: none) is written as the header
+  // of a new history; on resume the history's header must hold the same, else
+  // HistoryMismatch names where they differ (a history without a header, too).
+  EvaluationLog(const std::string& path, bool resume, const nlohmann::json& identity = nullptr);
   ~EvaluationLog();
   EvaluationLog(const EvaluationLog&) = delete;
   EvaluationLog& operator=(const EvaluationLog&) = delete;
@@ -61,9 +70,14 @@ class EvaluationLog {
   // The largest elapsed time [s] on record for a stage (0 without one): where a resumed
   // stage's clock goes on from.
   double LargestElapsed(const std::string& stage) const;
+  // What loading found that the user should hear of: corrupt lines, with their numbers.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
+  long Load(const std::string& path, const nlohmann::json& identity);  // bytes of sound lines
+
   std::map<EvaluationKey, EvaluationRecord> records_;
+  std::vector<std::string> warnings_;
   mutable std::mutex mutex_;
   int fd_ = -1;
   std::string path_;
