@@ -1,5 +1,10 @@
 #include "cli/cli_common.h"
 
+#include <chrono>
+#include <cmath>
+
+#include "cli/progress.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -46,13 +51,23 @@ std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& config
     out[c].resize(configs[c].scenarios.size());
     for (size_t s = 0; s < configs[c].scenarios.size(); ++s) jobs.push_back({c, s});
   }
+  // Many scenarios take a while: progress on stderr, as tune shows it.
+  ProgressLine progress(stderr);
+  const auto start = std::chrono::steady_clock::now();
+  long done = 0;
 #pragma omp parallel for schedule(dynamic) num_threads(ResolveThreads(threads))
   for (size_t j = 0; j < jobs.size(); ++j) {
     const Config& config = configs[jobs[j].first];
     const Scenario& scenario = config.scenarios[jobs[j].second];
     out[jobs[j].first][jobs[j].second] =
         Evaluate(Simulate(config.arm, config.controller, scenario), config.metrics.ForScenario(scenario));
+#pragma omp critical(tstune_progress)
+    if (jobs.size() > 1) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      progress.Update({"simulate", ++done, static_cast<long>(jobs.size()), std::nan(""), elapsed});
+    }
   }
+  progress.Finish();
   return out;
 }
 

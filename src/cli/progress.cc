@@ -38,9 +38,14 @@ void ProgressLine::Update(const TunerProgress& p) {
   char line[160];
   // The local stage's budget is an estimate: Ceres decides how many steps it tries.
   const char* about = p.stage == "local" ? "~" : "";
-  std::snprintf(line, sizeof line, "[%s] %ld/%s%ld evaluations  best cost %.6g  %.1f eval/s  %s%s left",
-                p.stage.c_str(), p.evaluations, about, p.budget, p.best_cost, rate, about,
-                Duration(left).c_str());
+  if (std::isnan(p.best_cost)) {  // plain simulations (check, compare): no cost to show
+    std::snprintf(line, sizeof line, "[%s] %ld/%ld simulations  %.1f /s  %s left", p.stage.c_str(), p.evaluations,
+                  p.budget, rate, Duration(left).c_str());
+  } else {
+    std::snprintf(line, sizeof line, "[%s] %ld/%s%ld evaluations  best cost %.6g  %.1f eval/s  %s%s left",
+                  p.stage.c_str(), p.evaluations, about, p.budget, p.best_cost, rate, about,
+                  Duration(left).c_str());
+  }
   if (terminal_) {
     const auto now = std::chrono::steady_clock::now();
     if (drawn_ && now - last_draw_ < std::chrono::milliseconds(200) && p.evaluations < p.budget) return;

@@ -1,12 +1,14 @@
 #include "tstune/io/config.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "io/gains_json.h"
 #include "io/json_reader.h"
 #include "io/json_text.h"
 #include "io/scenario_json.h"
+#include "tstune/io/tuning_config.h"
 #include "io/scenario_set.h"
 #include "tstune/model/two_link_arm.h"
 
@@ -50,6 +52,60 @@ std::shared_ptr<const ArmModel> ParseArm(JsonReader r) {
   return std::make_shared<TwoLinkArm>(p);
 }
 
+RunLimits ParseLimits(JsonReader r) {
+  RunLimits limits;
+  for (auto [key, value] : {std::pair<const char*, double*>{"steps_per_run", &limits.steps_per_run},
+                            {"samples_held", &limits.samples_held},
+                            {"steps_per_evaluation", &limits.steps_per_evaluation}}) {
+    *value = r.Number(key, *value);
+    Require(*value >= 1.0 && *value <= 1e15, r.Field(key), *value, "satisfy 1 <= " + std::string(key) + " <= 1e15");
+  }
+  r.Finish();
+  return limits;
+}
+
+void ValidateCheckThresholds(const nlohmann::json& check) {
+  JsonReader r(check, "check");
+  for (const char* key : {"max_spread", "max_iae", "max_post_fault_error", "max_torque"}) {
+    const double v = r.Number(key, 1.0);
+    Require(v > 0.0, r.Field(key), v, "be > 0");
+  }
+  r.Finish();
+}
+
+std::string Count(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+// Work and memory up front: each scenario's steps and samples, and all of them together.
+void CheckLimits(const Config& c) {
+  double total = 0.0;
+  for (size_t k = 0; k < c.scenarios.size(); ++k) {
+    const Scenario& s = c.scenarios[k];
+    const std::string where = k == 0 && s.name == c.scenario.name ? "scenario" : "scenario_set: scenario " + s.name;
+    const double steps = std::round(s.duration / s.dt);
+    const double samples = std::round(s.duration * s.sample_rate);
+    if (!(steps <= c.limits.steps_per_run)) {
+      throw ConfigError(where + ".duration / " + where + ".dt = " + Brief(s.duration) + " s / " + Brief(s.dt) +
+                        " s: " + Count(steps) + " RK4 steps, more than limits.steps_per_run = " + Count(c.limits.steps_per_run) +
+                        " (raise it in the config's \"limits\" to allow it)");
+    }
+    if (!(samples <= c.limits.samples_held)) {
+      throw ConfigError(where + ".duration = " + Brief(s.duration) + ": " + Count(samples) +
+                        " recorded samples, more than limits.samples_held = " + Count(c.limits.samples_held) +
+                        " (raise it in the config's \"limits\" to allow it)");
+    }
+    total += steps;
+  }
+  if (!(total <= c.limits.steps_per_evaluation)) {
+    throw ConfigError("scenario_set: " + std::to_string(c.scenarios.size()) + " scenarios take " + Count(total) +
+                      " RK4 steps together, more than limits.steps_per_evaluation = " +
+                      Count(c.limits.steps_per_evaluation) + " (raise it in the config's \"limits\" to allow it)");
+  }
+}
+
 }  // namespace
 
 Config ParseConfig(const nlohmann::json& document) {
@@ -88,7 +144,13 @@ Config ParseConfig(const nlohmann::json& document) {
   c.scenarios = BuildScenarioSet(c.scenario_set, c.scenario, dof);
   if (const nlohmann::json* tuning = r.Get("tuning")) c.tuning = *tuning;
   if (const nlohmann::json* check = r.Get("check")) c.check = *check;
+  c.limits = ParseLimits(r.Object("limits"));
   r.Finish();
+  // Sections that every command copies into its outputs are validated here, whichever
+  // command reads them: a simulate never passes on what it did not check.
+  ParseTuningSettings(c.tuning);
+  ValidateCheckThresholds(c.check);
+  CheckLimits(c);
   return c;
 }
 
@@ -106,6 +168,9 @@ nlohmann::json ConfigToJson(const Config& c) {
   if (!c.scenario_set.is_null()) j["scenario_set"] = c.scenario_set;
   if (!c.tuning.is_null()) j["tuning"] = c.tuning;
   if (!c.check.is_null()) j["check"] = c.check;
+  j["limits"] = {{"steps_per_run", c.limits.steps_per_run},
+                 {"samples_held", c.limits.samples_held},
+                 {"steps_per_evaluation", c.limits.steps_per_evaluation}};
   return j;
 }
 

@@ -153,12 +153,11 @@ Scenario ParseScenario(JsonReader r, const Scenario& d, int dof) {
   const double steps = std::round(ts / s.dt);
   Require(steps >= 1.0 && std::abs(steps * s.dt - ts) <= 1e-9 * ts, r.Field("dt"), s.dt,
           "divide the sample period " + Brief(ts) + " s (1 / scenario.sample_rate)");
+  Require(ts <= s.duration, r.Field("sample_rate"), s.sample_rate,
+          "give at least one sample in scenario.duration " + Brief(s.duration) + " s");
   const double samples = std::round(s.duration / ts);
   Require(samples >= 1.0 && std::abs(samples * ts - s.duration) <= 1e-9 * s.duration, r.Field("duration"),
           s.duration, "be a whole number of sample periods " + Brief(ts) + " s");
-  // Memory: the trajectory keeps 9 n-vectors per sample.
-  Require(samples <= 5e6 && s.duration / s.dt <= 2e9, r.Field("duration"), s.duration,
-          "need at most 5e6 samples and 2e9 steps");
 
   JsonReader init = r.Object("initial_state");
   s.initial_q = init.Vector("q", d.initial_q, dof);

@@ -135,7 +135,7 @@ TEST_F(CliTest, NamesArePlain) {
 TEST_F(CliTest, DurationIsAWholeNumberOfSamples) {
   ExpectBadInput("simulate " + Quote(kPaper) + " --set scenario.duration=0.0015",
                  {"scenario.duration", "whole number of sample periods"});
-  ExpectBadInput("simulate " + Quote(kPaper) + " --set scenario.duration=1e7", {"scenario.duration", "5e6 samples"});
+  ExpectBadInput("simulate " + Quote(kPaper) + " --set scenario.duration=1e7", {"scenario.duration", "more than limits.steps_per_run = 2e+08"});
 }
 
 TEST_F(CliTest, StepThatDoesNotDivideTheSamplePeriod) {

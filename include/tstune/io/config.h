@@ -16,6 +16,14 @@
 
 namespace tstune {
 
+// Upper bounds on the work and memory a config may ask for, refused up front with the
+// limit's name (raise it in the config's "limits" object when you mean it).
+struct RunLimits {
+  double steps_per_run = 2e8;          // RK4 steps of one scenario (about 100 s on one core)
+  double samples_held = 2e6;           // recorded samples of one run (about 300 MB for two joints)
+  double steps_per_evaluation = 1e9;   // RK4 steps of all scenarios together: one cost evaluation, one check
+};
+
 struct Config {
   std::string name = "paper";
   std::shared_ptr<const ArmModel> arm;  // the controller's nominal model
@@ -26,6 +34,7 @@ struct Config {
   nlohmann::json scenario_set;       // the "scenario_set" object as written (null: none)
   nlohmann::json tuning;             // the "tuning" object as written, parsed by tuning_config.h
   nlohmann::json check;              // the "check" object as written (thresholds of tstune check)
+  RunLimits limits;                  // "limits"
 };
 
 // Parses and validates a whole config document. Throws ConfigError.
