@@ -5,6 +5,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 option(TSTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
+# AddressSanitizer and UBSan on everything, aborting on the first report (.ci/run runs the
+# suite this way too).
+option(TSTUNE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(TSTUNE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 option(TSTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs (when Google Benchmark is found)" ON)
 
 include(GNUInstallDirs)

@@ -1,5 +1,9 @@
 # Another CMake project builds against an install of tstune (find_package(tstune)) and
-# links tstune::sim without Ceres, NLopt, glog or OpenMP.
+# links tstune::sim without Ceres, NLopt, glog or OpenMP. (Not in sanitizer builds: the
+# consumer is an ordinary build and cannot link instrumented libraries.)
+if(TSTUNE_SANITIZE)
+  return()
+endif()
 add_test(NAME Install.ConsumerBuildsAgainstAnInstallAndLinksNoOptimizer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer

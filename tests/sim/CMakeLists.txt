@@ -4,3 +4,7 @@ tstune_test(metrics_test LAYER sim)
 tstune_test(simulator_test)
 tstune_test(rk4_order_test LAYER sim)
 tstune_test(preconditions_test LAYER sim)
+# The heap interposer cannot live beside AddressSanitizer's: left out of sanitizer builds.
+if(NOT TSTUNE_SANITIZE)
+  tstune_test(no_heap_test)
+endif()
