@@ -10,13 +10,22 @@
 namespace tstune {
 namespace internal {
 
-[[noreturn]] inline void CheckFailed(const char* file, int line, const char* condition) {
+[[noreturn, gnu::cold, gnu::noinline]] inline void CheckFailed(const char* file, int line, const char* condition) {
   std::fprintf(stderr, "%s:%d: TSTUNE_CHECK failed: %s\n", file, line, condition);
   std::fflush(stderr);
   std::abort();
 }
 
 }  // namespace internal
+
+struct Scenario;
+
+// The preconditions of a closed-loop run of scenario on a model of dof joints, with
+// fixed_size the N of SimulationT<N> (Eigen::Dynamic or dof): sizes of the initial states,
+// signals, friction, faults and torque limit; positive finite dt, duration and sample
+// rate; dt dividing the sample period. Aborts through TSTUNE_CHECK (scenario.cc).
+void CheckRunnable(const Scenario& scenario, int dof, int fixed_size);
+
 }  // namespace tstune
 
 #define TSTUNE_CHECK(condition) \

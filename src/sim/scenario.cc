@@ -2,7 +2,50 @@
 
 #include <cmath>
 
+#include "sim/check.h"
+
 namespace tstune {
+namespace {
+
+bool ValidWaveform(const Waveform& w, int n) {
+  if (w.channels() != n) return false;
+  for (const SinusoidTerm& term : w.terms()) {
+    if (term.channel < 0 || term.channel >= n) return false;
+  }
+  return true;
+}
+
+bool PositiveFinite(double x) { return std::isfinite(x) && x > 0.0; }
+
+// Whole steps per controller sample (the io layer's rule, same tolerance): the sampled
+// loop's observer steps by the sample period, the record grid by whole steps.
+bool DtDividesTheSamplePeriod(const Scenario& s) {
+  const double ts = s.sample_period();
+  return s.StepsPerSample() >= 1 && std::abs(static_cast<double>(s.StepsPerSample()) * s.dt - ts) <= 1e-9 * ts;
+}
+
+}  // namespace
+
+// The io layer validates configs with messages; a Scenario built in C++ can still break these.
+void CheckRunnable(const Scenario& scenario, int dof, int fixed_size) {
+  const int n = dof;
+  TSTUNE_CHECK(n >= 1);
+  TSTUNE_CHECK(fixed_size == Eigen::Dynamic || fixed_size == n);
+  TSTUNE_CHECK(scenario.initial_q.size() == n);
+  TSTUNE_CHECK(scenario.initial_qd.size() == n);
+  TSTUNE_CHECK(scenario.initial_observer_error.size() == n);
+  TSTUNE_CHECK(ValidWaveform(scenario.reference, n));
+  TSTUNE_CHECK(ValidWaveform(scenario.disturbance, n));
+  TSTUNE_CHECK(scenario.friction.viscous.size() == n);
+  TSTUNE_CHECK(scenario.friction.coulomb.size() == n);
+  TSTUNE_CHECK(scenario.friction.smoothing_velocity.size() == n);
+  for (const ActuatorFault& fault : scenario.faults.faults()) TSTUNE_CHECK(fault.joint >= 0 && fault.joint < n);
+  TSTUNE_CHECK(scenario.torque_limit.size() == 0 || scenario.torque_limit.size() == n);
+  TSTUNE_CHECK(PositiveFinite(scenario.dt));
+  TSTUNE_CHECK(PositiveFinite(scenario.duration));
+  TSTUNE_CHECK(PositiveFinite(scenario.sample_rate));
+  TSTUNE_CHECK(DtDividesTheSamplePeriod(scenario));
+}
 
 const char* SimulationModeToString(SimulationMode mode) {
   return mode == SimulationMode::kIdeal ? "ideal" : "sampled";

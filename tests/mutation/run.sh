@@ -58,7 +58,8 @@ build_and_test() {
   local log=$1
   if ! cmake --build "$build" -j"$jobs" >"$log.build" 2>&1; then return 1; fi
   ctest --test-dir "$build" -j"$jobs" >"$log.ctest" 2>&1 || true
-  sed -n 's/^ *[0-9]* - \(.*\) (\(Failed\|Timeout\|Subprocess aborted\|Exception\|SEGFAULT\|Not Run\|Child aborted\).*/\1/p' "$log.ctest"
+  # ctest lists them as "<TAB> 51 - Suite.Name (Failed)" (or Timeout, Subprocess aborted, ...).
+  sed -nE 's/^[[:space:]]*[0-9]+ - (.*) \(([A-Za-z ]+)\)$/\1/p' "$log.ctest"
 }
 
 mkdir -p "$out"

@@ -59,7 +59,7 @@ TEST_F(Preconditions, TheValidScenarioRuns) {
 TEST_F(Preconditions, InitialStatesOfAnotherSize) {
   Scenario s = Valid();
   s.initial_q = Eigen::VectorXd::Zero(3);
-  EXPECT_DEATH(Run(s), "simulator.cc:[0-9]+: TSTUNE_CHECK failed: scenario.initial_q.size\\(\\) == n");
+  EXPECT_DEATH(Run(s), "scenario.cc:[0-9]+: TSTUNE_CHECK failed: scenario.initial_q.size\\(\\) == n");
   s = Valid();
   s.initial_qd.resize(0);
   EXPECT_DEATH(Run(s), "scenario.initial_qd.size\\(\\) == n");
