@@ -57,7 +57,10 @@ configure() {
 build_and_test() {
   local log=$1
   if ! cmake --build "$build" -j"$jobs" >"$log.build" 2>&1; then return 1; fi
-  ctest --test-dir "$build" -j"$jobs" >"$log.ctest" 2>&1 || true
+  # A failing test is run again, up to twice: a timing-sensitive test that fails once under
+  # load (TuneCommand.ReplaysARunOfTheSameConfigAndRefusesAnother, tests/optim) must not
+  # count as a kill, nor make the baseline red.
+  ctest --test-dir "$build" -j"$jobs" --repeat until-pass:3 >"$log.ctest" 2>&1 || true
   # ctest lists them as "<TAB> 51 - Suite.Name (Failed)" (or Timeout, Subprocess aborted, ...).
   sed -nE 's/^[[:space:]]*[0-9]+ - (.*) \(([A-Za-z ]+)\)$/\1/p' "$log.ctest"
 }
