@@ -393,8 +393,19 @@ TEST(TuneCommand, ReplaysARunOfTheSameConfigAndRefusesAnother) {
   const double original_wall = nlohmann::json::parse(first_summary)["global"]["wall_time"].get<double>();
   const double replayed_wall =
       nlohmann::json::parse(ReadFile(fs::path(out) / "summary.json"))["global"]["wall_time"].get<double>();
+  // The replayed stage's clock starts from the largest elapsed time on record (not from
+  // zero), which is deterministic; the stage's final wall time of the first run is a little
+  // later than its last record, by an amount a loaded machine makes vary.
+  double largest_on_record = 0.0;
+  for (const std::string& line : Lines(history)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    if (j.value("stage", "") == "global" && j.at("elapsed").is_number()) {
+      largest_on_record = std::max(largest_on_record, j.at("elapsed").get<double>());
+    }
+  }
   ASSERT_GT(original_wall, 0.0);
-  EXPECT_GT(replayed_wall, 0.9 * original_wall);
+  ASSERT_GT(largest_on_record, 0.0);
+  EXPECT_GE(replayed_wall, largest_on_record);
   EXPECT_LT(replayed_wall, original_wall + 5.0);
 
   // Another config (another seed) into the same directory: refused, files untouched.
