@@ -2,3 +2,4 @@
 tstune_test(cli_test)
 tstune_test(gate_test)
 tstune_test(hostile_input_test)
+tstune_test(tune_command_test)

@@ -4,6 +4,3 @@ tstune_test(tuner_test LAYER optim)
 tstune_test(history_test LAYER optim)
 # The central-difference probe set.
 tstune_test(probe_set_test LAYER optim)
-# The tune command end to end (runs the binary): reproducibility, kill and resume,
-# replay, bad tuning configs; and seeded scenario sets.
-tstune_test(tune_command_test)

@@ -1,11 +1,8 @@
 // The tune command end to end: runs are reproducible for a seed whatever the thread
 // count, a killed or interrupted run resumes to the very same gains, a run of the same
 // config replays, bad tuning configs are reported as one line naming the field; and
-// scenario sets are seeded. (End-to-end tests of the binary: they belong in tests/cli/.)
-#include <fcntl.h>
+// scenario sets are seeded. 
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gmock/gmock.h>
@@ -23,23 +20,20 @@
 
 #include "io/json_reader.h"
 #include "io/scenario_json.h"
+#include "support/cli_fixture.h"
 #include "support/temp_dir.h"
 #include "tstune/control/gains.h"
 #include "tstune/io/config.h"
 #include "tstune/optim/history.h"
 
-extern char** environ;
-
 namespace tstune {
 namespace {
 
-namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using test::TempDir;
 
 const std::string kSampled = TSTUNE_SOURCE_DIR "/configs/paper-sampled.json";
 
-std::string ReadFile(const fs::path& path) { return test::FileText(path); }
 std::vector<std::string> Lines(const std::string& text) { return test::TextLines(text); }
 
 // A history's records, sorted, without their wall-clock field: what must not depend on
@@ -70,44 +64,15 @@ Gains GainsFromJson(const nlohmann::json& j) {
 // ----------------------------------------------------------------------------------------
 // The tune command end to end.
 
-struct Result {
-  int exit_code = -1;
-  bool signaled = false;
-  int signal = 0;
-  std::string out, err;
-};
-
-Result Wait(pid_t pid, const std::string& out_path, const std::string& err_path) {
-  int status = 0;
-  Result r;
-  if (waitpid(pid, &status, 0) == pid) {
-    if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) {
-      r.signaled = true;
-      r.signal = WTERMSIG(status);
-    }
-  }
-  r.out = ReadFile(out_path);
-  r.err = ReadFile(err_path);
-  return r;
+// The binary, through the one subprocess harness (support/cli_fixture.h).
+pid_t Start(const std::vector<std::string>& arguments, const std::string& out_path, const std::string& err_path) {
+  std::vector<std::string> argv = {TSTUNE_BINARY};
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
+  return StartProcess(argv, "", out_path, err_path);
 }
 
-// Starts the binary with arguments, stdout and stderr to files; returns its pid.
-pid_t Start(const std::vector<std::string>& arguments, const std::string& out_path,
-            const std::string& err_path) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> all = {TSTUNE_BINARY};
-  all.insert(all.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int error = posix_spawn(&pid, TSTUNE_BINARY, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  return error == 0 ? pid : -1;
+Result Wait(pid_t pid, const std::string& out_path, const std::string& err_path) {
+  return WaitProcess(pid, out_path, err_path);
 }
 
 Result RunTstune(const std::vector<std::string>& arguments, const TempDir& logs) {
