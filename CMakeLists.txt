@@ -81,8 +81,7 @@ function(tstune_library layer)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(tstune_${layer} ${ARG_SOURCES})
   add_library(tstune::${layer} ALIAS tstune_${layer})
-  set_target_properties(tstune_${layer} PROPERTIES EXPORT_NAME ${layer} OUTPUT_NAME tstune_${layer}
-                        POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(tstune_${layer} PROPERTIES EXPORT_NAME ${layer} OUTPUT_NAME tstune_${layer})
   target_include_directories(tstune_${layer}
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
