@@ -89,7 +89,10 @@ TEST_F(CliTest, ReplayingACompleteRunChangesNoFile) {
   fs::copy(TSTUNE_SOURCE_DIR "/tuning_runs/paper-sampled", run, fs::copy_options::recursive);
   std::map<std::string, std::string> before;
   for (const auto& entry : fs::recursive_directory_iterator(run)) {
-    if (entry.is_regular_file()) before[entry.path().string()] = ReadFile(entry.path());
+    // The lock file holds the last holder's pid; git ignores it.
+    if (entry.is_regular_file() && entry.path().filename() != ".lock") {
+      before[entry.path().string()] = ReadFile(entry.path());
+    }
   }
   const Result r = Run("tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") + " --out run");
   ASSERT_EQ(r.exit_code, 0) << r.err;
