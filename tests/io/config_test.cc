@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/config_error.h"
+
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -17,16 +19,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// The message of the ConfigError that f throws ("" if it throws none).
-template <class F>
-std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::ErrorOf;
 
 nlohmann::json Committed(const std::string& name) {
   return LoadJsonFile(TSTUNE_SOURCE_DIR "/configs/" + name + ".json");

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/config_error.h"
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -19,15 +21,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-template <class F>
-std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::ErrorOf;
 
 TEST(Require, PassesOrNamesFieldValueAndRule) {
   EXPECT_NO_THROW(Require(true, "scenario.dt", 0.0, "be > 0"));

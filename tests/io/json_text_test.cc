@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/config_error.h"
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -20,14 +22,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::ErrorOf;
 
 std::string Nested(int levels) { return std::string(levels, '[') + std::string(levels, ']'); }
 
