@@ -50,7 +50,10 @@ int RunSimulate(const SimulateArgs& args) {
     out.update(RunMetadata(resolved));
     out["wall_time"] = wall;
     CreateDirectories(args.out);
-    WriteFileAtomically(args.out + "/trajectory.csv", TrajectoryToCsv(trajectory));
+    // Streamed: a long run's CSV is never held as one string.
+    AtomicFileWriter csv(args.out + "/trajectory.csv");
+    WriteTrajectoryCsv(trajectory, [&](const std::string& piece) { csv.Write(piece); });
+    csv.Commit();
     WriteFileAtomically(args.out + "/metrics.json", out.dump(2) + "\n");
     std::cout << "\nwrote " << args.out << "/metrics.json and " << args.out << "/trajectory.csv\n";
   }

@@ -39,33 +39,59 @@ void RefuseSymlink(const std::string& path) {
   }
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& content) {
+AtomicFileWriter::AtomicFileWriter(const std::string& path) : path_(path), temporary_(path + ".tmp.XXXXXX") {
   RefuseSymlink(path);
   // mkstemp creates a new file with O_EXCL: it never opens an existing file or follows a
   // link planted under the temporary's name.
-  std::string temporary = path + ".tmp.XXXXXX";
-  const int fd = ::mkstemp(temporary.data());
-  if (fd < 0) Fail(path, "cannot create a file beside it", errno);
-  const bool written = WriteAll(fd, content) && ::fchmod(fd, 0644) == 0 && ::fsync(fd) == 0;
-  const int write_error = errno;
-  const bool closed = ::close(fd) == 0;
-  if (!(written && closed)) {
-    std::remove(temporary.c_str());
-    Fail(path, "cannot write", written ? errno : write_error);
+  fd_ = ::mkstemp(temporary_.data());
+  if (fd_ < 0) Fail(path, "cannot create a file beside it", errno);
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+    std::remove(temporary_.c_str());
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+}
+
+void AtomicFileWriter::Write(const std::string& text) {
+  if (!WriteAll(fd_, text)) {
     const int error = errno;
-    std::remove(temporary.c_str());
-    Fail(path, "cannot write", error);
+    ::close(fd_);
+    fd_ = -1;
+    std::remove(temporary_.c_str());
+    Fail(path_, "cannot write", error);
+  }
+}
+
+void AtomicFileWriter::Commit() {
+  const bool synced = ::fchmod(fd_, 0644) == 0 && ::fsync(fd_) == 0;
+  const int sync_error = errno;
+  const bool closed = ::close(fd_) == 0;
+  fd_ = -1;
+  if (!(synced && closed)) {
+    std::remove(temporary_.c_str());
+    Fail(path_, "cannot write", synced ? errno : sync_error);
+  }
+  if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
+    const int error = errno;
+    std::remove(temporary_.c_str());
+    Fail(path_, "cannot write", error);
   }
   // Make the rename itself durable: it lives in the directory. Best effort: some file
   // systems cannot sync a directory, and the file is complete either way.
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::filesystem::path parent = std::filesystem::path(path_).parent_path();
   const int directory = ::open(parent.empty() ? "." : parent.c_str(), O_RDONLY | O_DIRECTORY);
   if (directory >= 0) {
     ::fsync(directory);
     ::close(directory);
   }
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  AtomicFileWriter file(path);
+  file.Write(content);
+  file.Commit();
 }
 
 void CreateDirectories(const std::string& path) {

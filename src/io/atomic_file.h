@@ -11,6 +11,22 @@ namespace tstune {
 // Throws IoError when the file cannot be written, or when path is a symbolic link.
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
+// The same, written piece by piece (a long trajectory is never one string in memory):
+// Write as often as needed, then Commit; a writer destroyed uncommitted leaves nothing.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(const std::string& path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  void Write(const std::string& text);
+  void Commit();
+
+ private:
+  std::string path_, temporary_;
+  int fd_ = -1;
+};
+
 // Creates the directory and its parents; throws IoError on failure or when path exists
 // and is not a directory.
 void CreateDirectories(const std::string& path);

@@ -4,7 +4,7 @@
 
 namespace tstune {
 
-std::string TrajectoryToCsv(const Trajectory& tr) {
+void WriteTrajectoryCsv(const Trajectory& tr, const std::function<void(const std::string&)>& sink) {
   const int n = tr.dof();
   std::string out = "t";
   const char* names[] = {"q", "dq", "qref", "e", "tau", "d", "dhat", "s"};
@@ -13,8 +13,9 @@ std::string TrajectoryToCsv(const Trajectory& tr) {
   }
   out += '\n';
   const Eigen::MatrixXd* columns[] = {&tr.q, &tr.qd, &tr.q_ref, &tr.e, &tr.tau, &tr.d, &tr.d_hat, &tr.s};
+  constexpr size_t kChunk = 1 << 16;  // bytes handed to the sink at a time
+  out.reserve(kChunk + 4096);
   char buffer[32];
-  out.reserve(out.size() + static_cast<size_t>(tr.size()) * (1 + 8 * n) * 16);
   for (long k = 0; k < tr.size(); ++k) {
     std::snprintf(buffer, sizeof buffer, "%.6f", tr.time[k]);
     out += buffer;
@@ -25,8 +26,18 @@ std::string TrajectoryToCsv(const Trajectory& tr) {
       }
     }
     out += '\n';
+    if (out.size() >= kChunk) {
+      sink(out);
+      out.clear();
+    }
   }
-  return out;
+  if (!out.empty()) sink(out);
+}
+
+std::string TrajectoryToCsv(const Trajectory& tr) {
+  std::string csv;
+  WriteTrajectoryCsv(tr, [&](const std::string& piece) { csv += piece; });
+  return csv;
 }
 
 }  // namespace tstune
