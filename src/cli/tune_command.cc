@@ -189,6 +189,30 @@ bool NothingNew(const std::string& dir, const TunerSummary& summary) {
          std::filesystem::exists(dir + "/report.md");
 }
 
+// Creates and locks the run directory for this process (the lock lasts as long as the
+// returned object), and writes the resolved config of a fresh run.
+std::unique_ptr<RunLock> TakeRunDirectory(const ResolvedRun& run) {
+  const std::string& dir = run.dir.path;
+  CreateDirectories(dir);
+  RefuseSymlinksIn(dir);
+  auto lock = std::make_unique<RunLock>(dir);
+  // Chosen before the lock: another tstune may have finished a run there meanwhile.
+  if (!run.dir.replay && std::filesystem::exists(dir + "/history.jsonl")) {
+    throw ConfigError(dir + ": another tstune wrote a run there meanwhile; run again to replay it or choose another --out");
+  }
+  if (!run.dir.replay) WriteFileAtomically(dir + "/config.json", run.resolved.dump(2) + "\n");
+  return lock;
+}
+
+// The history, checked against the resolved config: what every cost on record depends on.
+std::unique_ptr<EvaluationLog> OpenHistory(const ResolvedRun& run, const std::string& history) {
+  if (run.dir.replay && !std::ifstream(history)) throw ConfigError(history + ": cannot read the history to resume from");
+  auto log = std::make_unique<EvaluationLog>(history, run.dir.replay, run.resolved);
+  for (const std::string& warning : log->warnings()) std::fprintf(stderr, "tstune: warning: %s\n", warning.c_str());
+  if (run.dir.replay) std::printf("resuming: %zu evaluations on record\n", log->recorded());
+  return log;
+}
+
 int RunTune(const TuneArgs& args) {
   const ResolvedRun run = ResolveRun(args);
   const Config& config = run.config;
@@ -196,14 +220,7 @@ int RunTune(const TuneArgs& args) {
   const std::string& dir = run.dir.path;
   const int threads = ResolveThreads(args.threads);
 
-  CreateDirectories(dir);
-  RefuseSymlinksIn(dir);
-  const RunLock lock(dir);
-  // Chosen before the lock: another tstune may have finished a run there meanwhile.
-  if (!run.dir.replay && std::filesystem::exists(dir + "/history.jsonl")) {
-    throw ConfigError(dir + ": another tstune wrote a run there meanwhile; run again to replay it or choose another --out");
-  }
-  if (!run.dir.replay) WriteFileAtomically(dir + "/config.json", run.resolved.dump(2) + "\n");
+  const std::unique_ptr<RunLock> lock = TakeRunDirectory(run);
 
   std::printf("tstune tune: %s, %zu scenario(s), %d gains, seed %llu, %d thread(s), output %s\n",
               config.name.c_str(), config.scenarios.size(), static_cast<int>(settings.parameters.size()),
@@ -214,18 +231,14 @@ int RunTune(const TuneArgs& args) {
                         settings.constraints, space, threads);
   WarnAboutBaseline(config, cost);
   const std::string history = dir + "/history.jsonl";
-  if (run.dir.replay && !std::ifstream(history)) throw ConfigError(history + ": cannot read the history to resume from");
-  // The resolved config is what every cost on record depends on: the history's header.
-  EvaluationLog log(history, run.dir.replay, run.resolved);
-  for (const std::string& warning : log.warnings()) std::fprintf(stderr, "tstune: warning: %s\n", warning.c_str());
-  if (run.dir.replay) std::printf("resuming: %zu evaluations on record\n", log.recorded());
+  const std::unique_ptr<EvaluationLog> log = OpenHistory(run, history);
 
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   ProgressLine progress(stderr);
   TunerOptions options = ToTunerOptions(settings);
   options.threads = threads;
-  options.log = &log;
+  options.log = log.get();
   options.interrupt = &g_interrupted;
   options.progress = [&](const TunerProgress& p) { progress.Update(p); };
   TunerSummary summary;
