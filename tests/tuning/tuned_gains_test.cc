@@ -42,7 +42,9 @@ TEST(TunedGains, BeatThePaperGainsOnTheirConfigs) {
     const Config tuned = LoadConfig(config_path, file.string(), {}, nullptr);
     const double max_spread =
         paper.check.is_object() ? paper.check.value("max_spread", kDefaultMaxSpread) : kDefaultMaxSpread;
-    ASSERT_EQ(paper.scenarios.size(), tuned.scenarios.size());
+    // The gains file records the scenarios it was tuned on: a config whose set has changed
+    // since holds stale tuned gains (re-tune it).
+    ASSERT_EQ(gains.at("scenarios").size(), tuned.scenarios.size());
     for (size_t s = 0; s < tuned.scenarios.size(); ++s) {
       SCOPED_TRACE(tuned.scenarios[s].name);
       const MetricOptions options = tuned.metrics.ForScenario(tuned.scenarios[s]);
