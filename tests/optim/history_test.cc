@@ -34,6 +34,14 @@ TunerOptions SmallSearch(EvaluationLog* log) {
   return options;
 }
 
+// A small search on the constrained quadratic, recorded into a fresh history at path.
+void RecordSmallSearch(const std::string& path, const nlohmann::json& identity = nullptr) {
+  const QuadraticProblem problem(kTarget, true);
+  EvaluationLog log(path, /*resume=*/false, identity);
+  TunerSummary summary;
+  Tune(SmallSearch(&log), problem, &summary);
+}
+
 TEST(EvaluationRecord, RoundTripsThroughJson) {
   EvaluationRecord r;
   r.key = {"global", 1, 7};
@@ -139,12 +147,7 @@ TEST(EvaluationLog, TornLastLineIsCutAndEvaluatedAgain) {
 TEST(EvaluationLog, AnotherSearchThrowsHistoryMismatch) {
   TempDir dir;
   const std::string path = dir / "history.jsonl";
-  {
-    const QuadraticProblem a(kTarget, true);
-    EvaluationLog log(path, false);
-    TunerSummary summary;
-    Tune(SmallSearch(&log), a, &summary);
-  }
+  RecordSmallSearch(path);
   // Another seed: island 1 starts elsewhere.
   {
     const QuadraticProblem b(kTarget, true);
@@ -183,12 +186,7 @@ TEST(EvaluationLog, AHistoryOfAnotherIdentityIsRefusedNamingTheDifference) {
   TempDir dir;
   const std::string path = dir / "history.jsonl";
   const nlohmann::json identity = {{"tuning", {{"weights", {{"iae", 1.0}, {"torque_tv", 0.1}}}}}};
-  {
-    const QuadraticProblem a(kTarget, true);
-    EvaluationLog log(path, false, identity);
-    TunerSummary summary;
-    Tune(SmallSearch(&log), a, &summary);
-  }
+  RecordSmallSearch(path, identity);
   EXPECT_NO_THROW(EvaluationLog(path, true, identity));
   nlohmann::json other = identity;
   other["tuning"]["weights"]["iae"] = 2.0;
@@ -201,24 +199,14 @@ TEST(EvaluationLog, AHistoryOfAnotherIdentityIsRefusedNamingTheDifference) {
   }
   // A history without a header cannot say what it was written for.
   const std::string bare = dir / "bare.jsonl";
-  {
-    const QuadraticProblem a(kTarget, true);
-    EvaluationLog log(bare, false);
-    TunerSummary summary;
-    Tune(SmallSearch(&log), a, &summary);
-  }
+  RecordSmallSearch(bare);
   EXPECT_THROW(EvaluationLog(bare, true, identity), HistoryMismatch);
 }
 
 TEST(EvaluationLog, ACorruptMiddleLineIsReportedWithItsNumber) {
   TempDir dir;
   const std::string path = dir / "history.jsonl";
-  {
-    const QuadraticProblem a(kTarget, true);
-    EvaluationLog log(path, false);
-    TunerSummary summary;
-    Tune(SmallSearch(&log), a, &summary);
-  }
+  RecordSmallSearch(path);
   std::vector<std::string> lines = TextLines(FileText(path));
   ASSERT_GT(lines.size(), 20u);
   lines[9] = "{\"stage\": garbage";
