@@ -10,7 +10,7 @@ TwoLinkArm::TwoLinkArm(const TwoLinkParameters& parameters) : p_(parameters) {}
 
 void TwoLinkArm::FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
                               const Eigen::Ref<const Eigen::VectorXd>& qd,
-                              Eigen::Ref<Eigen::MatrixXd> mass, Eigen::Ref<Eigen::MatrixXd> c,
+                              Eigen::Ref<Eigen::MatrixXd> mass,
                               Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
                               Eigen::Ref<Eigen::VectorXd> gravity) const {
   const double m1 = p_.link_mass[0], m2 = p_.link_mass[1];
@@ -29,17 +29,24 @@ void TwoLinkArm::FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
   mass(1, 0) = m12;
   mass(1, 1) = m22;
 
+  // C q' with the entries of FillCoriolisMatrix's C, in the same order of operations.
   const double h = m2 * l1 * lc2 * s2;
-  c(0, 0) = -h * qd[1];
-  c(0, 1) = -h * (qd[0] + qd[1]);
-  c(1, 0) = h * qd[0];
-  c(1, 1) = 0.0;
-  coriolis_times_qd[0] = c(0, 0) * qd[0] + c(0, 1) * qd[1];
-  coriolis_times_qd[1] = c(1, 0) * qd[0];
+  coriolis_times_qd[0] = (-h * qd[1]) * qd[0] + (-h * (qd[0] + qd[1])) * qd[1];
+  coriolis_times_qd[1] = (h * qd[0]) * qd[0];
 
   const double g = p_.gravity;
   gravity[0] = (m1 * lc1 + m2 * l1) * g * c1 + m2 * lc2 * g * c12;
   gravity[1] = m2 * lc2 * g * c12;
+}
+
+void TwoLinkArm::FillCoriolisMatrix(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                    const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                    Eigen::Ref<Eigen::MatrixXd> c) const {
+  const double h = p_.link_mass[1] * p_.link_length[0] * p_.com_distance[1] * std::sin(q[1]);
+  c(0, 0) = -h * qd[1];
+  c(0, 1) = -h * (qd[0] + qd[1]);
+  c(1, 0) = h * qd[0];
+  c(1, 1) = 0.0;
 }
 
 double TwoLinkArm::PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const {
@@ -75,6 +82,17 @@ nlohmann::json TwoLinkArm::ToJson() const {
           {"com_distance", p_.com_distance},
           {"link_inertia", p_.link_inertia},
           {"gravity", p_.gravity}};
+}
+
+std::vector<JointInfo> TwoLinkArm::Joints() const {
+  std::vector<JointInfo> joints(2);
+  for (int i = 0; i < 2; ++i) {
+    joints[i].name = "joint" + std::to_string(i + 1);
+    joints[i].type = "continuous";
+    joints[i].body = "link" + std::to_string(i + 1);
+    joints[i].body_mass = p_.link_mass[i];
+  }
+  return joints;
 }
 
 }  // namespace tstune

@@ -82,7 +82,9 @@ void ExpectMatchesKdl(const ArmModel& model, const KDL::Chain& chain, double gra
         << "q = " << q.transpose() << ", qd = " << qd.transpose();
     EXPECT_LT((terms.gravity - kdl.gravity).cwiseAbs().maxCoeff(), 1e-10) << "q = " << q.transpose();
     // The matrix C and the product C q' must describe the same vector.
-    EXPECT_LT((terms.coriolis * qd - terms.coriolis_times_qd).cwiseAbs().maxCoeff(), 1e-12);
+    Eigen::MatrixXd coriolis(2, 2);
+    model.FillCoriolisMatrix(q, qd, coriolis);
+    EXPECT_LT((coriolis * qd - terms.coriolis_times_qd).cwiseAbs().maxCoeff(), 1e-12);
   }
 }
 

@@ -39,11 +39,14 @@ TEST(TwoLinkArm, MassIsSymmetricPositiveDefiniteAndMdotMinus2CIsSkew) {
     const Eigen::Vector2d q = RandomVector(&rng, M_PI);
     const Eigen::Vector2d qd = RandomVector(&rng, 3.0);
     arm.ComputeDynamics(q, qd, &terms);
+    Eigen::Matrix2d coriolis;
+    arm.FillCoriolisMatrix(q, qd, coriolis);
+    EXPECT_LT((coriolis * qd - terms.coriolis_times_qd).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_EQ(terms.mass(0, 1), terms.mass(1, 0));
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(terms.mass);
     EXPECT_GT(eigen.eigenvalues().minCoeff(), 1e-4) << "q = " << q.transpose();
     // The Christoffel form of C: N = M' - 2C is skew, x^T N x = 0 (passivity).
-    const Eigen::Matrix2d n = MassRate(arm, q, qd) - 2.0 * terms.coriolis;
+    const Eigen::Matrix2d n = MassRate(arm, q, qd) - 2.0 * coriolis;
     EXPECT_LT((n + n.transpose()).cwiseAbs().maxCoeff(), 1e-7) << "q = " << q.transpose();
     EXPECT_GT(n.cwiseAbs().maxCoeff(), 1e-3) << "a trivially zero N would test nothing";
   }

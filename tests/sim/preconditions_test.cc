@@ -23,13 +23,17 @@ class ThreeUnitMasses final : public ArmModel {
  public:
   int dof() const override { return 3; }
   void FillDynamics(const Eigen::Ref<const Eigen::VectorXd>&, const Eigen::Ref<const Eigen::VectorXd>&,
-                    Eigen::Ref<Eigen::MatrixXd> mass, Eigen::Ref<Eigen::MatrixXd> coriolis,
-                    Eigen::Ref<Eigen::VectorXd> coriolis_times_qd, Eigen::Ref<Eigen::VectorXd> gravity) const override {
+                    Eigen::Ref<Eigen::MatrixXd> mass, Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
+                    Eigen::Ref<Eigen::VectorXd> gravity) const override {
     mass.setIdentity();
-    coriolis.setZero();
     coriolis_times_qd.setZero();
     gravity.setZero();
   }
+  void FillCoriolisMatrix(const Eigen::Ref<const Eigen::VectorXd>&, const Eigen::Ref<const Eigen::VectorXd>&,
+                          Eigen::Ref<Eigen::MatrixXd> coriolis) const override {
+    coriolis.setZero();
+  }
+  std::vector<JointInfo> Joints() const override { return std::vector<JointInfo>(3); }
   double PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>&) const override { return 0.0; }
   std::unique_ptr<ArmModel> Perturbed(const PlantPerturbation&) const override {
     return std::make_unique<ThreeUnitMasses>();

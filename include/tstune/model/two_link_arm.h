@@ -32,12 +32,16 @@ class TwoLinkArm final : public ArmModel {
   int dof() const override { return 2; }
   void FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
                     const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::MatrixXd> mass,
-                    Eigen::Ref<Eigen::MatrixXd> coriolis,
                     Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
                     Eigen::Ref<Eigen::VectorXd> gravity) const override;
+  void FillCoriolisMatrix(const Eigen::Ref<const Eigen::VectorXd>& q,
+                          const Eigen::Ref<const Eigen::VectorXd>& qd,
+                          Eigen::Ref<Eigen::MatrixXd> coriolis) const override;
   double PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const override;
   std::unique_ptr<ArmModel> Perturbed(const PlantPerturbation& perturbation) const override;
   nlohmann::json ToJson() const override;
+  // joint1, joint2: revolute about z, no limits; bodies link1, link2.
+  std::vector<JointInfo> Joints() const override;
 
   const TwoLinkParameters& parameters() const { return p_; }
 
