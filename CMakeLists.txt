@@ -116,7 +116,7 @@ tstune_library(tuning
 tstune_library(io
   SOURCES ${TSTUNE_BUILD_INFO_SOURCE} src/io/json_reader.cc src/io/json_text.cc src/io/gains_json.cc src/io/scenario_json.cc
           src/io/scenario_set.cc src/io/config.cc src/io/tuning_config.cc src/io/trajectory_io.cc src/io/run_directory.cc src/io/run_lock.cc
-          src/io/atomic_file.cc
+          src/io/atomic_file.cc src/io/arm_json.cc src/io/file_digest.cc
   PUBLIC tstune::tuning tstune::sim)
 add_dependencies(tstune_io tstune_build_info)
 
@@ -129,6 +129,7 @@ add_executable(tstune
   src/cli/report.cc
   src/cli/check_command.cc
   src/cli/compare_command.cc
+  src/cli/model_command.cc
 )
 target_link_libraries(tstune PRIVATE tstune::io CLI11::CLI11 OpenMP::OpenMP_CXX)
 target_include_directories(tstune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,11 +1,7 @@
 #include "cli/cli_common.h"
 
-#include <chrono>
-#include <cmath>
-
-#include "cli/progress.h"
-
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -15,8 +11,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "tstune/build_info.h"
+#include "cli/progress.h"
 #include "io/json_reader.h"
+#include "tstune/build_info.h"
+#include "tstune/io/trajectory_io.h"
 #include "tstune/sim/simulator.h"
 
 namespace tstune::cli {
@@ -134,14 +132,15 @@ void Line(std::ostringstream& out, const std::string& label, const std::string& 
 
 }  // namespace
 
-std::string FormatMetricsTable(const Metrics& m, const Gains& gains) {
+std::string FormatMetricsTable(const Metrics& m, const Gains& gains, const std::vector<std::string>& joints) {
   std::ostringstream out;
-  const Eigen::Index n = m.iae.size();
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "  %-30s", "per joint");
   out << buffer;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    std::snprintf(buffer, sizeof buffer, " %12s", ("joint " + std::to_string(i + 1)).c_str());
+  for (const std::string& name : joints) {
+    // A long URDF name keeps its column 12 wide: its tail tells joints apart best.
+    const std::string label = JointLabel(name);
+    std::snprintf(buffer, sizeof buffer, " %12s", label.substr(label.size() > 12 ? label.size() - 12 : 0).c_str());
     out << buffer;
   }
   out << "\n";

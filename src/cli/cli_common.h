@@ -53,7 +53,7 @@ nlohmann::json RunMetadata(const nlohmann::json& resolved_config);
 nlohmann::json GainFactsToJson(const Gains& gains, double initial_observer_error);
 
 // A readable table of one run's metrics, one column per joint.
-std::string FormatMetricsTable(const Metrics& metrics, const Gains& gains);
+std::string FormatMetricsTable(const Metrics& metrics, const Gains& gains, const std::vector<std::string>& joints);
 
 // Baseline against tuned metrics: per scenario for a few, mean and worst over many.
 std::string FormatBeforeAfter(const std::vector<Scenario>& scenarios,

@@ -15,5 +15,6 @@ std::function<int()> AddTuneCommand(CLI::App* app);
 std::function<int()> AddCheckCommand(CLI::App* app);
 std::function<int()> AddCompareCommand(CLI::App* app);
 std::function<int()> AddReportCommand(CLI::App* app);
+std::function<int()> AddModelCommand(CLI::App* app);
 
 }  // namespace tstune::cli

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<std::function<int()>> commands = {
       AddSimulateCommand(&app), AddTuneCommand(&app), AddCheckCommand(&app),
-      AddCompareCommand(&app), AddReportCommand(&app)};
+      AddCompareCommand(&app), AddReportCommand(&app), AddModelCommand(&app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -15,6 +15,7 @@
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
 #include "tstune/io/config.h"
+#include "tstune/io/trajectory_io.h"
 #include "tstune/optim/history.h"
 #include "tstune/sim/simulator.h"
 
@@ -43,17 +44,32 @@ std::string Columns(const Trajectory& tr, const Eigen::MatrixXd& data, bool abso
   return out.str();
 }
 
+// text inside a gnuplot single-quoted string: a ' is written twice.
+std::string GnuplotQuoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// One colour per joint, baseline dashed and tuned solid, the legend by joint name (taken
+// literally: a URDF's underscores are not subscripts).
 std::string LinePlot(const std::string& png, const std::string& title, const std::string& ylabel,
-                     bool log_scale, int dof, const std::string& baseline, const std::string& tuned) {
+                     bool log_scale, const std::vector<std::string>& joints, const std::string& baseline,
+                     const std::string& tuned) {
   std::ostringstream gp;
-  gp << "set terminal pngcairo size 900,520 font ',10'\nset output '" << png << ".tmp'\n"
+  const bool many = joints.size() > 3;  // six joints: a taller plot and a two-column legend
+  gp << "set terminal pngcairo size " << (many ? "1100,640" : "900,520") << " font ',10'\nset output '" << png
+     << ".tmp'\n"
      << "set title '" << title << "'\nset xlabel 't [s]'\nset ylabel '" << ylabel << "'\nset grid\n"
-     << "set key outside right\n";
+     << "set key outside right" << (many ? " maxrows " + std::to_string(joints.size()) : "") << "\n";
   if (log_scale) gp << "set logscale y\nset format y '10^{%L}'\n";
   gp << "plot ";
-  for (int i = 0; i < dof; ++i) {
-    gp << (i ? ", " : "") << "'" << baseline << "' using 1:" << i + 2 << " with lines dt 2 lw 1.5 title 'baseline joint "
-       << i + 1 << "', '" << tuned << "' using 1:" << i + 2 << " with lines lw 1.5 title 'tuned joint " << i + 1 << "'";
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const std::string label = JointLabel(joints[i]);
+    gp << (i ? ", " : "") << "'" << baseline << "' using 1:" << i + 2 << " with lines lc " << i + 1
+       << " dt 2 lw 1.5 title " << GnuplotQuoted("baseline " + label) << " noenhanced, '" << tuned
+       << "' using 1:" << i + 2 << " with lines lc " << i + 1 << " lw 1.5 title " << GnuplotQuoted("tuned " + label)
+       << " noenhanced";
   }
   gp << "\n";
   return gp.str();
@@ -90,6 +106,7 @@ using Plots = std::vector<std::pair<std::string, std::string>>;  // png, gnuplot
 struct Runs {
   Trajectory before, after;
   Metrics mb, ma;
+  std::vector<std::string> joints;  // names, root to tip
 };
 
 void WriteData(const std::string& dir, const std::string& name, const std::string& content) {
@@ -98,7 +115,7 @@ void WriteData(const std::string& dir, const std::string& name, const std::strin
 
 // |e_i| on a log scale (the paper's Figure 4), e_i / max |e_i| around the arrival, torques.
 void AddTrajectoryPlots(const std::string& dir, const Scenario& scenario, const Runs& runs, Plots* plots) {
-  const int n = runs.before.dof();
+  const std::vector<std::string>& n = runs.joints;
   WriteData(dir, "error_baseline.dat", Columns(runs.before, runs.before.e, true, false));
   WriteData(dir, "error_tuned.dat", Columns(runs.after, runs.after.e, true, false));
   WriteData(dir, "error_normalised_baseline.dat", Columns(runs.before, runs.before.e, false, true));
@@ -130,12 +147,15 @@ void AddIaeBars(const std::string& dir, const Runs& runs, Plots* plots) {
   std::ostringstream bars;
   // gnuplot data files quote strings with double quotes.
   for (int i = 0; i < runs.before.dof(); ++i) {
-    bars << "\"joint " << i + 1 << "\" " << runs.mb.iae[i] << ' ' << runs.ma.iae[i] << '\n';
+    std::string label = JointLabel(runs.joints[i]);
+    std::replace(label.begin(), label.end(), '"', '\'');
+    bars << '"' << label << "\" " << runs.mb.iae[i] << ' ' << runs.ma.iae[i] << '\n';
   }
   WriteData(dir, "iae.dat", bars.str());
   plots->push_back({"iae_bars.png",
                     "set terminal pngcairo size 700,450 font ',10'\nset output 'iae_bars.png.tmp'\n"
                     "set title 'IAE per joint'\nset ylabel 'IAE [rad s]'\nset style data histograms\n"
+                    "set xtics noenhanced rotate by -30\n"
                     "set style histogram clustered gap 1\nset style fill solid 0.8 border -1\nset grid ytics\n"
                     "set yrange [0:*]\nplot 'iae.dat' using 2:xtic(1) title 'baseline', '' using 3 title 'tuned'\n"});
 }
@@ -233,10 +253,10 @@ std::string WriteReport(const std::string& run_dir) {
   const nlohmann::json config_doc = LoadJsonFile(run_dir + "/config.json");
   const nlohmann::json gains_doc = LoadJsonFile(run_dir + "/gains.json");
   const nlohmann::json summary = LoadJsonFile(run_dir + "/summary.json");
-  const Config config = ParseConfig(config_doc);
+  const Config config = ParseConfig(config_doc, run_dir);
   nlohmann::json tuned_doc = config_doc;
   ApplyGainsFile(&tuned_doc, gains_doc, run_dir + "/gains.json");
-  const Config tuned = ParseConfig(tuned_doc);
+  const Config tuned = ParseConfig(tuned_doc, run_dir);
 
   const std::string dir = run_dir + "/report";
   RefuseSymlinksIn(run_dir);
@@ -245,7 +265,8 @@ std::string WriteReport(const std::string& run_dir) {
   RefuseSymlinksIn(dir);
   // Plots are of the first scenario; the tables cover all of them.
   const Scenario& scenario = config.scenarios.front();
-  Runs runs{Simulate(config.arm, config.controller, scenario), Simulate(tuned.arm, tuned.controller, scenario), {}, {}};
+  Runs runs{Simulate(config.arm, config.controller, scenario), Simulate(tuned.arm, tuned.controller, scenario), {}, {},
+            JointNames(*config.arm)};
   const MetricOptions metric_options = config.metrics.ForScenario(scenario);
   runs.mb = Evaluate(runs.before, metric_options);
   runs.ma = Evaluate(runs.after, metric_options);

@@ -42,7 +42,7 @@ int RunSimulate(const SimulateArgs& args) {
     std::cout << "  (the config's scenario_set has " << config.scenarios.size()
               << " scenarios: simulate runs the base scenario; check and compare run them all)\n\n";
   }
-  std::cout << FormatMetricsTable(metrics, config.controller.gains);
+  std::cout << FormatMetricsTable(metrics, config.controller.gains, JointNames(*config.arm));
 
   if (!args.out.empty()) {
     nlohmann::json out = MetricsToJson(metrics);
@@ -52,7 +52,7 @@ int RunSimulate(const SimulateArgs& args) {
     CreateDirectories(args.out);
     // Streamed: a long run's CSV is never held as one string.
     AtomicFileWriter csv(args.out + "/trajectory.csv");
-    WriteTrajectoryCsv(trajectory, [&](const std::string& piece) { csv.Write(piece); });
+    WriteTrajectoryCsv(trajectory, JointNames(*config.arm), [&](const std::string& piece) { csv.Write(piece); });
     csv.Commit();
     WriteFileAtomically(args.out + "/metrics.json", out.dump(2) + "\n");
     std::cout << "\nwrote " << args.out << "/metrics.json and " << args.out << "/trajectory.csv\n";

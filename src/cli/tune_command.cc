@@ -17,6 +17,7 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "cli/report.h"
+#include "io/arm_json.h"
 #include "io/atomic_file.h"
 #include "io/json_reader.h"
 #include "tstune/io/config.h"
@@ -93,7 +94,16 @@ struct ResolvedRun {
   TuningSettings settings;
   nlohmann::json resolved;
   RunDirectory dir;
+  std::string urdf_source;  // a URDF arm's file, copied into a fresh run ("" otherwise)
 };
+
+// A run directory holds its arm's URDF beside config.json, so that the run can be resumed,
+// replayed and reported from anywhere: the resolved config names the copy.
+void KeepUrdfWithRun(ResolvedRun* run) {
+  run->urdf_source = UrdfPathOf(run->resolved["arm"], run->config.base_dir);
+  if (run->urdf_source.empty()) return;
+  run->resolved["arm"]["urdf"] = std::filesystem::path(run->urdf_source).filename().string();
+}
 
 ResolvedRun ResolveRun(const TuneArgs& args) {
   const bool resume = !args.resume.empty();
@@ -114,6 +124,7 @@ ResolvedRun ResolveRun(const TuneArgs& args) {
   run.config = LoadConfig(resume ? args.resume + "/config.json" : args.config, "", overrides, &run.resolved);
   run.settings = ParseTuningSettings(run.config.tuning);
   run.resolved["tuning"] = TuningSettingsToJson(run.settings);
+  KeepUrdfWithRun(&run);
   if (resume) {
     run.dir.path = args.resume;
     run.dir.replay = true;
@@ -200,7 +211,15 @@ std::unique_ptr<RunLock> TakeRunDirectory(const ResolvedRun& run) {
   if (!run.dir.replay && std::filesystem::exists(dir + "/history.jsonl")) {
     throw ConfigError(dir + ": another tstune wrote a run there meanwhile; run again to replay it or choose another --out");
   }
-  if (!run.dir.replay) WriteFileAtomically(dir + "/config.json", run.resolved.dump(2) + "\n");
+  if (!run.dir.replay) {
+    if (!run.urdf_source.empty()) {
+      const std::string copy = dir + "/" + run.resolved["arm"]["urdf"].get<std::string>();
+      if (std::filesystem::absolute(copy).lexically_normal() != std::filesystem::absolute(run.urdf_source).lexically_normal()) {
+        WriteFileAtomically(copy, ReadUrdfFile(run.urdf_source));
+      }
+    }
+    WriteFileAtomically(dir + "/config.json", run.resolved.dump(2) + "\n");
+  }
   return lock;
 }
 

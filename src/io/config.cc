@@ -2,55 +2,19 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
+#include "io/arm_json.h"
 #include "io/gains_json.h"
 #include "io/json_reader.h"
 #include "io/json_text.h"
 #include "io/scenario_json.h"
 #include "tstune/io/tuning_config.h"
 #include "io/scenario_set.h"
-#include "tstune/model/two_link_arm.h"
 
 namespace tstune {
 namespace {
-
-std::shared_ptr<const ArmModel> ParseArm(JsonReader r) {
-  const std::string model = r.String("model", "two_link");
-  Require(model == "two_link", r.Field("model"), model, "be one of: two_link");
-  TwoLinkParameters p = TwoLinkParameters::Paper();
-  auto pair = [&](const char* key, std::array<double, 2>* out, bool positive) {
-    if (!r.Has(key)) {
-      r.Get(key);
-      return false;
-    }
-    const Eigen::VectorXd v = r.Vector(key, Eigen::VectorXd(), 2);
-    for (int i = 0; i < 2; ++i) {
-      Require(positive ? v[i] > 0.0 : v[i] >= 0.0, r.Field(key) + "." + std::to_string(i), v[i],
-              positive ? "be > 0" : "be >= 0");
-      (*out)[i] = v[i];
-    }
-    return true;
-  };
-  pair("link_mass", &p.link_mass, true);
-  pair("link_length", &p.link_length, true);
-  if (!pair("com_distance", &p.com_distance, true)) {
-    for (int i = 0; i < 2; ++i) p.com_distance[i] = TwoLinkParameters::DefaultComDistance(p.link_length[i]);
-  }
-  if (!pair("link_inertia", &p.link_inertia, false)) {
-    for (int i = 0; i < 2; ++i) {
-      p.link_inertia[i] = TwoLinkParameters::DefaultInertia(p.link_mass[i], p.link_length[i]);
-    }
-  }
-  for (int i = 0; i < 2; ++i) {
-    Require(p.com_distance[i] <= p.link_length[i], r.Field("com_distance") + "." + std::to_string(i),
-            p.com_distance[i], "not exceed the link length " + Brief(p.link_length[i]));
-  }
-  p.gravity = r.Number("gravity", p.gravity);
-  Require(p.gravity >= 0.0, r.Field("gravity"), p.gravity, "be >= 0");
-  r.Finish();
-  return std::make_shared<TwoLinkArm>(p);
-}
 
 RunLimits ParseLimits(JsonReader r) {
   RunLimits limits;
@@ -108,13 +72,15 @@ void CheckLimits(const Config& c) {
 
 }  // namespace
 
-Config ParseConfig(const nlohmann::json& document) {
+Config ParseConfig(const nlohmann::json& document, const std::string& base_dir) {
   JsonReader r(document, "");
   Config c;
+  c.base_dir = base_dir;
   c.name = r.String("name", "paper");
   Require(IsPlainName(c.name), "name", c.name, "be a plain name: letters, digits, '_', '-', '.'");
-  c.arm = ParseArm(r.Object("arm"));
+  c.arm = ParseArm(r.Object("arm"), base_dir);
   const int dof = c.arm->dof();
+  const ArmShape shape = ShapeOf(*c.arm);
 
   JsonReader controller = r.Object("controller");
   const std::string law = controller.String("law", ControlLawToString(c.controller.law));
@@ -126,7 +92,7 @@ Config ParseConfig(const nlohmann::json& document) {
 
   Scenario defaults = DefaultScenario(dof);
   defaults.name = c.name;
-  c.scenario = ParseScenario(r.Object("scenario"), defaults, dof);
+  c.scenario = ParseScenario(r.Object("scenario"), defaults, shape);
 
   JsonReader metrics = r.Object("metrics");
   c.metrics.eps_rel = metrics.Number("eps_rel", c.metrics.eps_rel);
@@ -141,7 +107,7 @@ Config ParseConfig(const nlohmann::json& document) {
   c.metrics = c.metrics.ForScenario(c.scenario);
 
   if (const nlohmann::json* set = r.Get("scenario_set")) c.scenario_set = *set;
-  c.scenarios = BuildScenarioSet(c.scenario_set, c.scenario, dof);
+  c.scenarios = BuildScenarioSet(c.scenario_set, c.scenario, shape);
   if (const nlohmann::json* tuning = r.Get("tuning")) c.tuning = *tuning;
   if (const nlohmann::json* check = r.Get("check")) c.check = *check;
   c.limits = ParseLimits(r.Object("limits"));
@@ -258,7 +224,7 @@ Config LoadConfig(const std::string& path, const std::string& gains_path,
   }
   if (!gains_path.empty()) ApplyGainsFile(&document, LoadJsonFile(gains_path), gains_path);
   for (const std::string& o : overrides) ApplyOverride(&document, o);
-  Config config = ParseConfig(document);
+  Config config = ParseConfig(document, std::filesystem::path(path).parent_path().string());
   if (resolved_document) *resolved_document = ConfigToJson(config);
   return config;
 }

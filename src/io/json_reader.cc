@@ -65,14 +65,16 @@ double AsNumber(const nlohmann::json& value, const std::string& field) {
   return v;
 }
 
-Eigen::VectorXd AsVector(const nlohmann::json& value, const std::string& field, int size) {
+Eigen::VectorXd AsVector(const nlohmann::json& value, const std::string& field, int size,
+                         const std::string& arm) {
   if (!value.is_array()) {
     throw ConfigError(field + ": must be an array of numbers, got " + TypeName(value) + " " +
                       Brief(value));
   }
   if (size >= 0 && static_cast<int>(value.size()) != size) {
     throw ConfigError(field + ": must have " + std::to_string(size) +
-                      " entries (one per joint), got " + std::to_string(value.size()));
+                      " entries (one per joint" + (arm.empty() ? std::string() : " of " + arm) + "), got " +
+                      std::to_string(value.size()));
   }
   Eigen::VectorXd v(value.size());
   for (size_t i = 0; i < value.size(); ++i) {
@@ -142,12 +144,14 @@ std::string JsonReader::String(const std::string& key, const std::string& fallba
 Eigen::VectorXd JsonReader::Vector(const std::string& key, const Eigen::VectorXd& fallback,
                                    int size) {
   const nlohmann::json* v = Get(key);
-  return v ? AsVector(*v, Field(key), size) : fallback;
+  return v ? AsVector(*v, Field(key), size, arm_) : fallback;
 }
 
 JsonReader JsonReader::Object(const std::string& key) {
   const nlohmann::json* v = Get(key);
-  return JsonReader(v ? *v : nlohmann::json::object(), Field(key));
+  JsonReader child(v ? *v : nlohmann::json::object(), Field(key));
+  child.arm_ = arm_;
+  return child;
 }
 
 std::vector<JsonReader> JsonReader::ObjectArray(const std::string& key) {
@@ -157,7 +161,10 @@ std::vector<JsonReader> JsonReader::ObjectArray(const std::string& key) {
   if (!v->is_array()) {
     throw ConfigError(Field(key) + ": must be an array of objects, got " + TypeName(*v));
   }
-  for (size_t i = 0; i < v->size(); ++i) out.emplace_back((*v)[i], Field(key) + "." + std::to_string(i));
+  for (size_t i = 0; i < v->size(); ++i) {
+    out.emplace_back((*v)[i], Field(key) + "." + std::to_string(i));
+    out.back().arm_ = arm_;
+  }
   return out;
 }
 

@@ -38,6 +38,10 @@ class JsonReader {
   std::string String(const std::string& key, const std::string& fallback);
   // A numeric array of exactly `size` entries (size < 0: any length).
   Eigen::VectorXd Vector(const std::string& key, const Eigen::VectorXd& fallback, int size);
+  // Names the arm in the messages of per-joint arrays ("one per joint of <arm>"), for
+  // this reader and the children it hands out.
+  void SetArm(std::string arm) { arm_ = std::move(arm); }
+  const std::string& arm() const { return arm_; }
   // A child object (absent: an empty one).
   JsonReader Object(const std::string& key);
   // The elements of an array of objects (absent: none).
@@ -49,6 +53,7 @@ class JsonReader {
  private:
   nlohmann::json value_;
   std::string path_;
+  std::string arm_;
   mutable std::set<std::string> used_;
 };
 
@@ -57,6 +62,8 @@ nlohmann::json LoadJsonFile(const std::string& path);
 
 // Turns a numeric JSON value into a double at a field, or throws naming it.
 double AsNumber(const nlohmann::json& value, const std::string& field);
-Eigen::VectorXd AsVector(const nlohmann::json& value, const std::string& field, int size);
+// size < 0: any length; arm names the arm whose joints a wrong size is counted against.
+Eigen::VectorXd AsVector(const nlohmann::json& value, const std::string& field, int size,
+                         const std::string& arm = "");
 
 }  // namespace tstune

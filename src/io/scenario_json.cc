@@ -137,7 +137,22 @@ bool IsPlainName(const std::string& name) {
 
 // About 65 lines: the "scenario" schema field by field in file order (the parts with
 // structure of their own, waveforms, friction and faults, have their own functions).
-Scenario ParseScenario(JsonReader r, const Scenario& d, int dof) {
+ArmShape ShapeOf(const ArmModel& arm) {
+  ArmShape shape;
+  shape.dof = arm.dof();
+  const nlohmann::json j = arm.ToJson();
+  const std::string model = j.value("model", "");
+  shape.name = "the " + std::to_string(shape.dof) + "-joint arm " +
+               (model == "urdf" ? j.value("urdf", "") : "'" + model + "'");
+  shape.effort_limit.resize(shape.dof);
+  const std::vector<JointInfo> joints = arm.Joints();
+  for (int i = 0; i < shape.dof; ++i) shape.effort_limit[i] = joints[i].effort_limit;
+  return shape;
+}
+
+Scenario ParseScenario(JsonReader r, const Scenario& d, const ArmShape& arm) {
+  const int dof = arm.dof;
+  r.SetArm(arm.name);
   Scenario s = d;
   s.name = r.String("name", d.name);
   Require(IsPlainName(s.name), r.Field("name"), s.name, "be a plain name: letters, digits, '_', '-', '.'");
@@ -173,6 +188,7 @@ Scenario ParseScenario(JsonReader r, const Scenario& d, int dof) {
   JsonReader plant = r.Object("plant");
   s.plant.payload_mass = plant.Number("payload_mass", d.plant.payload_mass);
   Require(s.plant.payload_mass >= 0.0, plant.Field("payload_mass"), s.plant.payload_mass, "be >= 0 [kg]");
+  s.plant.payload_offset = plant.Vector("payload_offset", d.plant.payload_offset, 3);
   s.plant.inertia_scale = plant.Number("inertia_scale", d.plant.inertia_scale);
   Require(s.plant.inertia_scale > 0.0, plant.Field("inertia_scale"), s.plant.inertia_scale, "be > 0");
   plant.Finish();
@@ -187,9 +203,13 @@ Scenario ParseScenario(JsonReader r, const Scenario& d, int dof) {
   Require(!s.noise.enabled() || s.mode == SimulationMode::kSampled, noise.Field("position_std"),
           s.noise.position_std, "be 0 unless scenario.mode = sampled (noise is a measurement effect)");
 
-  if (const nlohmann::json* limit = r.Get("torque_limit"); limit && !limit->is_null()) {
+  if (const nlohmann::json* limit = r.Get("torque_limit"); limit && limit->is_string()) {
+    Require(*limit == "urdf" && arm.effort_limit.allFinite(), r.Field("torque_limit"), *limit,
+            "be a number, an array, null, or \"urdf\" for an arm whose every joint has an effort limit");
+    s.torque_limit = arm.effort_limit;
+  } else if (limit && !limit->is_null()) {
     s.torque_limit = limit->is_number() ? Eigen::VectorXd::Constant(dof, AsNumber(*limit, r.Field("torque_limit")))
-                                        : AsVector(*limit, r.Field("torque_limit"), dof);
+                                        : AsVector(*limit, r.Field("torque_limit"), dof, arm.name);
     for (int i = 0; i < dof; ++i) {
       Require(s.torque_limit[i] > 0.0, r.Field("torque_limit") + "." + std::to_string(i),
               s.torque_limit[i], "be > 0 [N m] (null: no limit)");
@@ -220,6 +240,8 @@ nlohmann::json ScenarioToJson(const Scenario& s) {
                    {"smoothing_velocity", ToJsonArray(s.friction.smoothing_velocity)}};
   j["faults"] = FaultsToJson(s.faults);
   j["plant"] = {{"payload_mass", s.plant.payload_mass}, {"inertia_scale", s.plant.inertia_scale}};
+  // Written only when set: resolved configs of runs made before it existed stay the same.
+  if (!s.plant.payload_offset.isZero(0.0)) j["plant"]["payload_offset"] = ToJsonArray(s.plant.payload_offset);
   j["sensor_noise"] = {{"seed", s.noise.seed},
                        {"position_std", s.noise.position_std},
                        {"velocity_std", s.noise.velocity_std}};

@@ -18,8 +18,16 @@ bool IsPlainName(const std::string& name);
 // rest with no reference, disturbance or faults otherwise.
 Scenario DefaultScenario(int dof);
 
-// Reads reader's object over defaults for a dof-joint arm. Throws ConfigError.
-Scenario ParseScenario(JsonReader reader, const Scenario& defaults, int dof);
+// What a scenario needs to know of the arm it runs on.
+struct ArmShape {
+  int dof = 2;
+  std::string name;              // for messages: "the 6-joint arm urdf/ur5.urdf"
+  Eigen::VectorXd effort_limit;  // (dof) [N m], +inf where the model gives none ("torque_limit": "urdf")
+};
+ArmShape ShapeOf(const ArmModel& arm);
+
+// Reads reader's object over defaults for the arm. Throws ConfigError.
+Scenario ParseScenario(JsonReader reader, const Scenario& defaults, const ArmShape& arm);
 // Every field written out; ParseScenario(ScenarioToJson(s)) == s.
 nlohmann::json ScenarioToJson(const Scenario& scenario);
 

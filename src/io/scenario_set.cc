@@ -31,22 +31,24 @@ Range ReadRange(JsonReader* parent, const std::string& key) {
   return range;
 }
 
-Scenario ParseVariation(const nlohmann::json& patch, const Scenario& base, int dof,
+Scenario ParseVariation(const nlohmann::json& patch, const Scenario& base, const ArmShape& arm,
                         const std::string& path, const std::string& default_name) {
   nlohmann::json document = ScenarioToJson(base);
   document["name"] = default_name;
   document.merge_patch(patch);
   // Errors name the variation's own field: re-run the checks on the patch's keys first.
   JsonReader(patch, path);  // must be an object
-  return ParseScenario(JsonReader(document, path), base, dof);
+  return ParseScenario(JsonReader(document, path), base, arm);
 }
 
 }  // namespace
 
 std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const Scenario& base,
-                                       int dof) {
+                                       const ArmShape& arm) {
   if (set_document.is_null()) return {base};
+  const int dof = arm.dof;
   JsonReader r(set_document, "scenario_set");
+  r.SetArm(arm.name);
   std::vector<Scenario> out;
   if (r.Has("list") == r.Has("generate")) {
     throw ConfigError("scenario_set: must have exactly one of \"list\" or \"generate\"");
@@ -56,7 +58,7 @@ std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const
       throw ConfigError("scenario_set.list: must be a non-empty array of scenario objects");
     }
     for (size_t i = 0; i < list->size(); ++i) {
-      out.push_back(ParseVariation((*list)[i], base, dof, "scenario_set.list." + std::to_string(i),
+      out.push_back(ParseVariation((*list)[i], base, arm, "scenario_set.list." + std::to_string(i),
                                    base.name + "-" + std::to_string(i)));
     }
   }
@@ -122,7 +124,7 @@ std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const
                                  {"position_std", position_std},
                                  {"velocity_std", velocity_std}};
       }
-      out.push_back(ParseVariation(patch, base, dof, "scenario_set.generate", name));
+      out.push_back(ParseVariation(patch, base, arm, "scenario_set.generate", name));
     }
   }
   r.Finish();

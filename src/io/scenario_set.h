@@ -18,12 +18,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/scenario_json.h"
 #include "tstune/sim/scenario.h"
 
 namespace tstune {
 
 // Throws ConfigError naming the field. set_document may be null (the base alone).
 std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document,
-                                       const Scenario& base, int dof);
+                                       const Scenario& base, const ArmShape& arm);
 
 }  // namespace tstune

@@ -2,14 +2,29 @@
 
 #include <cstdio>
 
+#include "sim/check.h"
+
 namespace tstune {
 
-void WriteTrajectoryCsv(const Trajectory& tr, const std::function<void(const std::string&)>& sink) {
+std::vector<std::string> JointNames(const ArmModel& arm) {
+  std::vector<std::string> names;
+  for (const JointInfo& joint : arm.Joints()) names.push_back(joint.name);
+  return names;
+}
+
+std::string JointLabel(const std::string& name) {
+  const bool numbered = !name.empty() && name.find_first_not_of("0123456789") == std::string::npos;
+  return numbered ? "joint " + name : name;
+}
+
+void WriteTrajectoryCsv(const Trajectory& tr, const std::vector<std::string>& joint_names,
+                        const std::function<void(const std::string&)>& sink) {
   const int n = tr.dof();
+  TSTUNE_CHECK(static_cast<int>(joint_names.size()) == n);
   std::string out = "t";
   const char* names[] = {"q", "dq", "qref", "e", "tau", "d", "dhat", "s"};
   for (const char* name : names) {
-    for (int i = 0; i < n; ++i) out += std::string(",") + name + "_" + std::to_string(i + 1);
+    for (int i = 0; i < n; ++i) out += std::string(",") + name + "_" + joint_names[i];
   }
   out += '\n';
   const Eigen::MatrixXd* columns[] = {&tr.q, &tr.qd, &tr.q_ref, &tr.e, &tr.tau, &tr.d, &tr.d_hat, &tr.s};
@@ -34,9 +49,9 @@ void WriteTrajectoryCsv(const Trajectory& tr, const std::function<void(const std
   if (!out.empty()) sink(out);
 }
 
-std::string TrajectoryToCsv(const Trajectory& tr) {
+std::string TrajectoryToCsv(const Trajectory& tr, const std::vector<std::string>& joint_names) {
   std::string csv;
-  WriteTrajectoryCsv(tr, [&](const std::string& piece) { csv += piece; });
+  WriteTrajectoryCsv(tr, joint_names, [&](const std::string& piece) { csv += piece; });
   return csv;
 }
 

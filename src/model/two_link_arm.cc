@@ -87,7 +87,7 @@ nlohmann::json TwoLinkArm::ToJson() const {
 std::vector<JointInfo> TwoLinkArm::Joints() const {
   std::vector<JointInfo> joints(2);
   for (int i = 0; i < 2; ++i) {
-    joints[i].name = "joint" + std::to_string(i + 1);
+    joints[i].name = std::to_string(i + 1);
     joints[i].type = "continuous";
     joints[i].body = "link" + std::to_string(i + 1);
     joints[i].body_mass = p_.link_mass[i];

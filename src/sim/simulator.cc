@@ -311,7 +311,12 @@ bool SimulationT<N>::Advance(long max_steps) {
   return !finished_;
 }
 
+// Fixed-size engines for the joint counts that matter (the paper's arm, planar 3-link
+// arms, 6- and 7-joint manipulators); every other count runs on the dynamic one.
 template class SimulationT<2>;
+template class SimulationT<3>;
+template class SimulationT<6>;
+template class SimulationT<7>;
 template class SimulationT<Eigen::Dynamic>;
 
 namespace {
@@ -327,8 +332,13 @@ Trajectory RunToEnd(std::shared_ptr<const ArmModel> nominal, const ControllerSet
 Trajectory Simulate(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
                     const Scenario& scenario) {
   TSTUNE_CHECK(nominal != nullptr);
-  if (nominal->dof() == 2) return RunToEnd<2>(std::move(nominal), controller, scenario);
-  return RunToEnd<Eigen::Dynamic>(std::move(nominal), controller, scenario);
+  switch (nominal->dof()) {
+    case 2: return RunToEnd<2>(std::move(nominal), controller, scenario);
+    case 3: return RunToEnd<3>(std::move(nominal), controller, scenario);
+    case 6: return RunToEnd<6>(std::move(nominal), controller, scenario);
+    case 7: return RunToEnd<7>(std::move(nominal), controller, scenario);
+    default: return RunToEnd<Eigen::Dynamic>(std::move(nominal), controller, scenario);
+  }
 }
 
 }  // namespace tstune

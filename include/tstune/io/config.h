@@ -26,6 +26,7 @@ struct RunLimits {
 
 struct Config {
   std::string name = "paper";
+  std::string base_dir;                 // where relative paths in it are read from (the file's directory)
   std::shared_ptr<const ArmModel> arm;  // the controller's nominal model
   ControllerSettings controller;
   Scenario scenario;                 // the base scenario ("scenario")
@@ -37,8 +38,9 @@ struct Config {
   RunLimits limits;                  // "limits"
 };
 
-// Parses and validates a whole config document. Throws ConfigError.
-Config ParseConfig(const nlohmann::json& document);
+// Parses and validates a whole config document; relative file names in it (arm.urdf) are
+// read from base_dir ("": the working directory). Throws ConfigError.
+Config ParseConfig(const nlohmann::json& document, const std::string& base_dir = "");
 // The fully resolved config, every default written out; ParseConfig(ConfigToJson(c)) == c.
 nlohmann::json ConfigToJson(const Config& config);
 

@@ -39,7 +39,7 @@ struct PlantPerturbation {
 
 // What a model says about one joint and the body it moves (tstune model, tables, plots).
 struct JointInfo {
-  std::string name;                                 // "shoulder_pan_joint"; two-link: "joint1"
+  std::string name;                                 // "shoulder_pan_joint"; two-link: "1"
   std::string type = "revolute";                    // revolute, continuous or prismatic
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // in the joint frame
   double lower = -std::numeric_limits<double>::infinity();  // [rad] or [m]

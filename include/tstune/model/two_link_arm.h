@@ -40,7 +40,7 @@ class TwoLinkArm final : public ArmModel {
   double PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const override;
   std::unique_ptr<ArmModel> Perturbed(const PlantPerturbation& perturbation) const override;
   nlohmann::json ToJson() const override;
-  // joint1, joint2: revolute about z, no limits; bodies link1, link2.
+  // Joints "1" and "2" (the paper's numbering): about z, no limits; bodies link1, link2.
   std::vector<JointInfo> Joints() const override;
 
   const TwoLinkParameters& parameters() const { return p_; }
