@@ -1,0 +1,151 @@
+// A URDF arm in a config: the path, the digest, the per-joint sizes counted against the
+// arm, the URDF's effort limits, and the paper's arm read from configs/urdf/two_link.urdf
+// giving the closed form's metrics.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/json_reader.h"
+#include "support/config_error.h"
+#include "support/temp_dir.h"
+#include "tstune/io/config.h"
+#include "tstune/sim/metrics.h"
+#include "tstune/sim/simulator.h"
+
+namespace tstune {
+namespace {
+
+const std::string kConfigs = TSTUNE_SOURCE_DIR "/configs";
+
+nlohmann::json UrdfArm(const std::string& file, const std::string& root, const std::string& tip,
+                       const std::vector<double>& gravity) {
+  return {{"model", "urdf"}, {"urdf", file}, {"root", root}, {"tip", tip}, {"gravity", gravity}};
+}
+
+// configs/paper.json (or another) with its arm read from configs/urdf/two_link.urdf.
+nlohmann::json WithTwoLinkUrdf(nlohmann::json document) {
+  document["arm"] = UrdfArm("urdf/two_link.urdf", "base_link", "tip", {0.0, -9.81, 0.0});
+  return document;
+}
+
+void ExpectSameMetrics(const Metrics& a, const Metrics& b, double tolerance) {
+  ASSERT_EQ(a.status, b.status);
+  EXPECT_LT((a.iae - b.iae).cwiseAbs().maxCoeff(), tolerance);
+  EXPECT_LT((a.torque_peak - b.torque_peak).cwiseAbs().maxCoeff(), tolerance * 1e3);
+  EXPECT_LT((a.torque_tv - b.torque_tv).cwiseAbs().maxCoeff(), tolerance * 1e3);
+  EXPECT_LT((a.convergence_time - b.convergence_time).cwiseAbs().maxCoeff(), tolerance);
+  EXPECT_NEAR(a.sync_spread, b.sync_spread, tolerance);
+  EXPECT_NEAR(a.torque_effort, b.torque_effort, tolerance * std::max(1.0, a.torque_effort));
+  EXPECT_NEAR(a.post_fault_max_error, b.post_fault_max_error, tolerance);
+}
+
+class UrdfConfig : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(UrdfConfig, TwoLinkUrdfGivesTheClosedFormsMetrics) {
+  const nlohmann::json document = LoadJsonFile(kConfigs + "/" + GetParam() + ".json");
+  const Config closed = ParseConfig(document, kConfigs);
+  const Config urdf = ParseConfig(WithTwoLinkUrdf(document), kConfigs);
+  ASSERT_EQ(urdf.arm->ToJson().value("model", ""), "urdf");
+  const Metrics a = Evaluate(Simulate(closed.arm, closed.controller, closed.scenario), closed.metrics);
+  const Metrics b = Evaluate(Simulate(urdf.arm, urdf.controller, urdf.scenario), urdf.metrics);
+  ASSERT_EQ(a.status, SimulationStatus::kCompleted);
+  ExpectSameMetrics(a, b, 1e-9);
+  EXPECT_GT(a.TotalIae(), 0.01) << "a run that never moved would compare nothing";
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperConfigs, UrdfConfig, ::testing::Values("paper", "paper-sampled"));
+
+TEST(UrdfConfigPath, IsReadRelativeToTheConfigFile) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.path().string() + "/robots");
+  std::filesystem::copy_file(kConfigs + "/urdf/two_link.urdf", dir.path().string() + "/robots/arm.urdf");
+  nlohmann::json document = LoadJsonFile(kConfigs + "/paper.json");
+  document["arm"] = UrdfArm("robots/arm.urdf", "base_link", "tip", {0.0, -9.81, 0.0});
+  std::ofstream(dir.path().string() + "/config.json") << document.dump(2);
+  nlohmann::json resolved;
+  const Config c = LoadConfig(dir.path().string() + "/config.json", "", {}, &resolved);
+  EXPECT_EQ(c.arm->dof(), 2);
+  EXPECT_EQ(resolved["arm"]["urdf"], "robots/arm.urdf") << "the path stays as written";
+  EXPECT_EQ(resolved["arm"]["urdf_digest"].get<std::string>().size(), 16u);
+  // The same document parsed from elsewhere does not find the file, and says which.
+  const std::string error = test::ErrorOf([&] { ParseConfig(document, kConfigs); });
+  EXPECT_NE(error.find("robots/arm.urdf"), std::string::npos) << error;
+  // The resolved config reads back to the same arm.
+  EXPECT_EQ(ParseConfig(resolved, dir.path().string()).arm->ToJson(), c.arm->ToJson());
+}
+
+TEST(UrdfConfigPath, AChangedFileIsRefusedByItsDigest) {
+  nlohmann::json document = WithTwoLinkUrdf(LoadJsonFile(kConfigs + "/paper.json"));
+  document["arm"]["urdf_digest"] = "0123456789abcdef";
+  const std::string error = test::ErrorOf([&] { ParseConfig(document, kConfigs); });
+  EXPECT_NE(error.find("arm.urdf_digest"), std::string::npos) << error;
+  EXPECT_NE(error.find("changed"), std::string::npos) << error;
+}
+
+TEST(UrdfConfigFields, AreRequiredAndNamed) {
+  nlohmann::json document = WithTwoLinkUrdf(LoadJsonFile(kConfigs + "/paper.json"));
+  for (const char* key : {"urdf", "root", "tip"}) {
+    nlohmann::json d = document;
+    d["arm"].erase(key);
+    EXPECT_NE(test::ErrorOf([&] { ParseConfig(d, kConfigs); }).find(std::string("arm.") + key), std::string::npos)
+        << key;
+  }
+  document["arm"]["model"] = "mujoco";
+  EXPECT_NE(test::ErrorOf([&] { ParseConfig(document, kConfigs); }).find("two_link, urdf"), std::string::npos);
+}
+
+TEST(UrdfConfigFields, ABadUrdfIsAConfigErrorNamingTheFile) {
+  test::TempDir dir;
+  std::ofstream(dir.path().string() + "/broken.urdf") << "<robot name='x'><link name='a'>";
+  nlohmann::json document = LoadJsonFile(kConfigs + "/paper.json");
+  document["arm"] = UrdfArm("broken.urdf", "a", "b", {0.0, 0.0, -9.81});
+  const std::string error = test::ErrorOf([&] { ParseConfig(document, dir.path().string()); });
+  EXPECT_NE(error.find("broken.urdf"), std::string::npos) << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos) << "one line: " << error;
+}
+
+// A UR5 config with whatever scenario a test gives it.
+nlohmann::json Ur5(const nlohmann::json& scenario) {
+  return {{"name", "ur5-test"},
+          {"arm", UrdfArm("urdf/ur5.urdf", "base_link", "tool0", {0.0, 0.0, -9.81})},
+          {"scenario", scenario}};
+}
+
+TEST(UrdfScenario, PerJointSizesAreCountedAgainstTheArm) {
+  const nlohmann::json scenario = {{"duration", 1.0}, {"initial_state", {{"q", {1.0, 0.0}}}}};
+  const std::string error = test::ErrorOf([&] { ParseConfig(Ur5(scenario), kConfigs); });
+  EXPECT_NE(error.find("scenario.initial_state.q"), std::string::npos) << error;
+  EXPECT_NE(error.find("6 entries"), std::string::npos) << error;
+  EXPECT_NE(error.find("got 2"), std::string::npos) << error;
+  EXPECT_NE(error.find("urdf/ur5.urdf"), std::string::npos) << "names the arm: " << error;
+  // In a scenario set too.
+  nlohmann::json document = Ur5({{"duration", 1.0}});
+  document["scenario_set"] = {{"list", {{{"friction", {{"viscous", {0.1, 0.1, 0.1}}}}}}}};
+  const std::string in_set = test::ErrorOf([&] { ParseConfig(document, kConfigs); });
+  EXPECT_NE(in_set.find("friction.viscous"), std::string::npos) << in_set;
+  EXPECT_NE(in_set.find("got 3"), std::string::npos) << in_set;
+}
+
+TEST(UrdfScenario, TorqueLimitUrdfTakesTheEffortLimits) {
+  const Config c = ParseConfig(Ur5({{"duration", 1.0}, {"torque_limit", "urdf"}}), kConfigs);
+  ASSERT_EQ(c.scenario.torque_limit.size(), 6);
+  EXPECT_EQ(c.scenario.torque_limit[0], 150.0);
+  EXPECT_EQ(c.scenario.torque_limit[5], 28.0);
+  // The two-link URDF gives no effort limits: "urdf" has nothing to take.
+  nlohmann::json two = WithTwoLinkUrdf(LoadJsonFile(kConfigs + "/paper.json"));
+  two["scenario"]["torque_limit"] = "urdf";
+  EXPECT_NE(test::ErrorOf([&] { ParseConfig(two, kConfigs); }).find("scenario.torque_limit"), std::string::npos);
+}
+
+TEST(UrdfScenario, PayloadOffsetIsReadAndWrittenOnlyWhenSet) {
+  const Config plain = ParseConfig(Ur5({{"duration", 1.0}}), kConfigs);
+  EXPECT_FALSE(ConfigToJson(plain)["scenario"]["plant"].contains("payload_offset"));
+  const Config c = ParseConfig(
+      Ur5({{"duration", 1.0}, {"plant", {{"payload_mass", 2.0}, {"payload_offset", {0.0, 0.0, 0.05}}}}}), kConfigs);
+  EXPECT_EQ(c.scenario.plant.payload_offset.z(), 0.05);
+  EXPECT_EQ(ConfigToJson(c)["scenario"]["plant"]["payload_offset"][2], 0.05);
+}
+
+}  // namespace
+}  // namespace tstune
