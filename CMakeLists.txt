@@ -24,6 +24,8 @@ find_package(Ceres 2.1 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
+# URDF files (the serial-chain model); urdfdom brings console_bridge and urdfdom_headers.
+find_package(urdfdom REQUIRED)
 
 # The git revision, rewritten at every build (a configure-time value would go stale after a
 # commit), and only when it changes, so that nothing rebuilds needlessly. Without git, or
@@ -70,7 +72,7 @@ add_custom_target(tstune_build_info
 
 # One library per layer, each linking only what it needs, so that a wrong include fails
 # to link (docs/architecture.md):
-#   model    arm models, friction, actuator faults                       Eigen, JSON
+#   model    arm models, serial chains from URDF, friction, faults       Eigen, JSON, urdfdom
 #   control  gains, the sliding-mode law, the observer                   model
 #   sim      scenarios, time signals, the simulator, trajectories, metrics control
 #   optim    the generic problem, the tuner, the history                 NLopt, Ceres, JSON
@@ -92,7 +94,9 @@ endfunction()
 
 tstune_library(model
   SOURCES src/model/arm_model.cc src/model/two_link_arm.cc src/model/friction.cc src/model/actuator_faults.cc
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+          src/model/serial_chain.cc src/model/urdf_chain.cc src/model/chain_arm.cc
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE urdfdom::urdfdom_model)
 # Lets tests forbid heap allocation inside the step loop (a bool check in Eigen's malloc
 # path only); every layer that uses Eigen sees it, so all agree on Eigen's code.
 target_compile_definitions(tstune_model PUBLIC EIGEN_RUNTIME_NO_MALLOC)
@@ -154,6 +158,8 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/tstuneConfig.cmake.in [=[
 include(CMakeFindDependencyMacro)
 find_dependency(Eigen3 3.3 NO_MODULE)
 find_dependency(nlohmann_json 3.10)
+# Private dependency of the static model library (URDF parsing), needed on its link line.
+find_dependency(urdfdom)
 # Private dependencies of the static optim and tuning libraries, needed on their link line.
 find_dependency(NLopt 2.7 CONFIG)
 find_dependency(Ceres 2.1)

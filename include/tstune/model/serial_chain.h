@@ -26,15 +26,22 @@ struct ChainJoint {
   double effort_limit = std::numeric_limits<double>::infinity();    // [N m] or [N]
 };
 
-// The rigid body that joint i moves: its child link, with every link attached to it by
-// fixed joints merged in. Expressed in joint i's frame.
+// The rigid body that joint i moves: its child link, with every link that hangs off it and
+// is not on the chain merged in (parallel-axis theorem). Links attached by fixed joints
+// merge exactly; links attached through moving joints that are not on the chain (a
+// gripper's fingers) are treated as rigidly attached at their q = 0 pose. Expressed in
+// joint i's frame.
 struct ChainBody {
   std::string name;                                  // the child link's name
-  std::vector<std::string> merged;                   // links merged into it (fixed joints)
+  std::vector<std::string> merged;                   // the other links merged into it
   double mass = 0.0;                                 // [kg], >= 0
   Eigen::Vector3d com = Eigen::Vector3d::Zero();     // centre of mass [m]
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero(); // about the centre of mass [kg m^2]
 };
+
+// The most joints a chain may have: the dynamics keep their per-joint workspace on the
+// stack (no allocation per call, safe to share between threads), sized by this bound.
+inline constexpr int kMaxChainJoints = 16;
 
 struct SerialChain {
   std::string root, tip;                  // link names
