@@ -8,3 +8,16 @@ add_executable(cost_bench cost_bench.cc)
 target_link_libraries(cost_bench PRIVATE tstune::io benchmark::benchmark)
 target_include_directories(cost_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(cost_bench PRIVATE TSTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Nanoseconds per dynamics call (M, C q', G): ChainArm, KDL and the closed-form two-link
+# arm: build/tests/bench/dynamics_bench (needs orocos KDL for the reference).
+find_package(orocos_kdl QUIET)
+if(orocos_kdl_FOUND)
+  add_executable(dynamics_bench dynamics_bench.cc)
+  target_link_libraries(dynamics_bench PRIVATE tstune::model benchmark::benchmark ${orocos_kdl_LIBRARIES}
+                                               urdfdom::urdfdom_model)
+  target_include_directories(dynamics_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests ${orocos_kdl_INCLUDE_DIRS})
+  target_compile_definitions(dynamics_bench PRIVATE TSTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "orocos KDL not found: dynamics_bench is not built (liborocos-kdl-dev)")
+endif()
