@@ -113,12 +113,13 @@ std::string FormatNumber(double value, int precision) {
 
 namespace {
 
-void Row(std::ostringstream& out, const std::string& label, const Eigen::VectorXd& values) {
+// One row of a per-joint table, each column `width` wide.
+void Row(std::ostringstream& out, const std::string& label, const Eigen::VectorXd& values, int width) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "  %-30s", label.c_str());
   out << buffer;
   for (Eigen::Index i = 0; i < values.size(); ++i) {
-    std::snprintf(buffer, sizeof buffer, " %12s", FormatNumber(values[i]).c_str());
+    std::snprintf(buffer, sizeof buffer, " %*s", width, FormatNumber(values[i]).c_str());
     out << buffer;
   }
   out << "\n";
@@ -134,24 +135,24 @@ void Line(std::ostringstream& out, const std::string& label, const std::string& 
 
 std::string FormatMetricsTable(const Metrics& m, const Gains& gains, const std::vector<std::string>& joints) {
   std::ostringstream out;
+  // Columns as wide as the longest joint name (a URDF's), at least 12.
+  int width = 12;
+  for (const std::string& name : joints) width = std::max(width, static_cast<int>(JointLabel(name).size()));
+  width = std::min(width, 40);
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "  %-30s", "per joint");
   out << buffer;
-  for (const std::string& name : joints) {
-    // A long URDF name keeps its column 12 wide: its tail tells joints apart best.
-    const std::string label = JointLabel(name);
-    std::snprintf(buffer, sizeof buffer, " %12s", label.substr(label.size() > 12 ? label.size() - 12 : 0).c_str());
-    out << buffer;
-  }
+  for (const std::string& name : joints) out << ' ' << std::string(width - std::min<int>(width, JointLabel(name).size()), ' ')
+                                             << JointLabel(name).substr(0, width);
   out << "\n";
-  Row(out, "IAE [rad s]", m.iae);
-  Row(out, "ISE [rad^2 s]", m.ise);
-  Row(out, "ITAE [rad s^2]", m.itae);
-  Row(out, "convergence time [s]", m.convergence_time);
-  Row(out, "peak |tau| [N m]", m.torque_peak);
-  Row(out, "torque variation [N m]", m.torque_tv);
+  Row(out, "IAE [rad s]", m.iae, width);
+  Row(out, "ISE [rad^2 s]", m.ise, width);
+  Row(out, "ITAE [rad s^2]", m.itae, width);
+  Row(out, "convergence time [s]", m.convergence_time, width);
+  Row(out, "peak |tau| [N m]", m.torque_peak, width);
+  Row(out, "torque variation [N m]", m.torque_tv, width);
   for (const PostFaultError& p : m.post_fault) {
-    Row(out, "max |e| after " + FormatNumber(p.time) + " s [rad]", p.max_error);
+    Row(out, "max |e| after " + FormatNumber(p.time) + " s [rad]", p.max_error, width);
   }
   out << "\n";
   Line(out, "status", std::string(SimulationStatusToString(m.status)) +

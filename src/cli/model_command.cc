@@ -61,7 +61,7 @@ nlohmann::json VectorJson(const Eigen::VectorXd& v) { return std::vector<double>
 
 std::string Cell(double v, int width) {
   char buffer[48];
-  if (std::isfinite(v)) std::snprintf(buffer, sizeof buffer, "%*.*g", width, 5, v);
+  if (std::isfinite(v)) std::snprintf(buffer, sizeof buffer, "%*.*g", width, 5, v + 0.0);  // + 0.0: no "-0"
   else std::snprintf(buffer, sizeof buffer, "%*s", width, "-");
   return buffer;
 }

@@ -1,5 +1,7 @@
 #include "io/scenario_json.h"
 
+#include <limits>
+
 #include <cctype>
 #include <cmath>
 #include <string>
@@ -137,6 +139,13 @@ bool IsPlainName(const std::string& name) {
 
 // About 65 lines: the "scenario" schema field by field in file order (the parts with
 // structure of their own, waveforms, friction and faults, have their own functions).
+ArmShape ArmShape::OfJoints(int dof) {
+  ArmShape shape;
+  shape.dof = dof;
+  shape.effort_limit = Eigen::VectorXd::Constant(dof, std::numeric_limits<double>::infinity());
+  return shape;
+}
+
 ArmShape ShapeOf(const ArmModel& arm) {
   ArmShape shape;
   shape.dof = arm.dof();

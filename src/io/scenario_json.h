@@ -23,6 +23,8 @@ struct ArmShape {
   int dof = 2;
   std::string name;              // for messages: "the 6-joint arm urdf/ur5.urdf"
   Eigen::VectorXd effort_limit;  // (dof) [N m], +inf where the model gives none ("torque_limit": "urdf")
+  // dof joints, no name, no effort limits (tests, and callers without a model).
+  static ArmShape OfJoints(int dof);
 };
 ArmShape ShapeOf(const ArmModel& arm);
 

@@ -107,10 +107,10 @@ TEST_F(JsonFile, AConfigThatIsNotAnObjectIsRefused) {
 TEST(ScenarioSetInput, NegativeGeneratedNoiseAndDuplicateNamesAreErrors) {
   const Scenario base = Scenario::Paper();
   const auto noise = nlohmann::json::parse(R"({"generate": {"count": 2, "sensor_noise": {"position_std": -1}}})");
-  EXPECT_THAT(ErrorOf([&] { BuildScenarioSet(noise, base, 2); }),
+  EXPECT_THAT(ErrorOf([&] { BuildScenarioSet(noise, base, ArmShape::OfJoints(2)); }),
               HasSubstr("scenario_set.generate.sensor_noise.position_std = -1.0: must be >= 0"));
   const auto twins = nlohmann::json::parse(R"({"list": [{"name": "a"}, {"name": "a"}]})");
-  EXPECT_THAT(ErrorOf([&] { BuildScenarioSet(twins, base, 2); }), HasSubstr("two scenarios are named \"a\""));
+  EXPECT_THAT(ErrorOf([&] { BuildScenarioSet(twins, base, ArmShape::OfJoints(2)); }), HasSubstr("two scenarios are named \"a\""));
 }
 
 }  // namespace

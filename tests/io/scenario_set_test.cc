@@ -21,7 +21,7 @@ using ::testing::HasSubstr;
 
 std::string ErrorOf(const nlohmann::json& set) {
   try {
-    BuildScenarioSet(set, Scenario::Paper(), 2);
+    BuildScenarioSet(set, Scenario::Paper(), ArmShape::OfJoints(2));
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -29,7 +29,7 @@ std::string ErrorOf(const nlohmann::json& set) {
 }
 
 std::vector<Scenario> Build(const nlohmann::json& set, const Scenario& base = Scenario::Paper()) {
-  return BuildScenarioSet(set, base, 2);
+  return BuildScenarioSet(set, base, ArmShape::OfJoints(2));
 }
 
 Scenario SampledPaper() {
