@@ -57,11 +57,11 @@ std::string LinePlot(const std::string& png, const std::string& title, const std
                      bool log_scale, const std::vector<std::string>& joints, const std::string& baseline,
                      const std::string& tuned) {
   std::ostringstream gp;
-  const bool many = joints.size() > 3;  // six joints: a taller plot and a two-column legend
+  const bool many = joints.size() > 3;  // six joints: a taller plot, the legend below it
   gp << "set terminal pngcairo size " << (many ? "1100,640" : "900,520") << " font ',10'\nset output '" << png
      << ".tmp'\n"
      << "set title '" << title << "'\nset xlabel 't [s]'\nset ylabel '" << ylabel << "'\nset grid\n"
-     << "set key outside right" << (many ? " maxrows " + std::to_string(joints.size()) : "") << "\n";
+     << (many ? "set key below horizontal maxcols 4 samplen 3\n" : "set key outside right\n");
   if (log_scale) gp << "set logscale y\nset format y '10^{%L}'\n";
   gp << "plot ";
   for (size_t i = 0; i < joints.size(); ++i) {
