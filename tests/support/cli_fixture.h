@@ -126,6 +126,12 @@ class CliTest : public ::testing::Test {
     argv.insert(argv.end(), arguments.begin(), arguments.end());
     return RunProcess(argv, dir_, dir_ / "stdout.txt", dir_ / "stderr.txt");
   }
+  // Runs tstune with an argv in another working directory (outputs still in the test's).
+  Result RunIn(const fs::path& cwd, const std::vector<std::string>& arguments) {
+    std::vector<std::string> argv = {TSTUNE_BINARY};
+    argv.insert(argv.end(), arguments.begin(), arguments.end());
+    return RunProcess(argv, cwd, dir_ / "stdout.txt", dir_ / "stderr.txt");
+  }
   // Runs another program (looked up in PATH) in the test's directory; its output goes to
   // tool_stdout.txt and tool_stderr.txt, not over tstune's.
   Result RunTool(const std::vector<std::string>& argv) {
