@@ -147,5 +147,27 @@ TEST(UrdfScenario, PayloadOffsetIsReadAndWrittenOnlyWhenSet) {
   EXPECT_EQ(ConfigToJson(c)["scenario"]["plant"]["payload_offset"][2], 0.05);
 }
 
+// configs/ur5.json's dt is converged: halving it changes IAE by less than 0.1 % and the
+// error after the faults by less than 1 %.
+TEST(Ur5Config, HalvingItsTimeStepChangesIaeByLessThanATenthOfAPercent) {
+  const nlohmann::json document = LoadJsonFile(kConfigs + "/ur5.json");
+  const Config c = ParseConfig(document, kConfigs);
+  nlohmann::json halved_document = document;
+  halved_document["scenario"]["dt"] = c.scenario.dt / 2.0;
+  const Config halved = ParseConfig(halved_document, kConfigs);
+  const Metrics a = Evaluate(Simulate(c.arm, c.controller, c.scenario), c.metrics);
+  const Metrics b = Evaluate(Simulate(halved.arm, halved.controller, halved.scenario), halved.metrics);
+  ASSERT_EQ(a.status, SimulationStatus::kCompleted);
+  ASSERT_EQ(b.status, SimulationStatus::kCompleted);
+  EXPECT_LT(std::abs(a.TotalIae() - b.TotalIae()) / b.TotalIae(), 1e-3);
+  EXPECT_LT(std::abs(a.post_fault_max_error - b.post_fault_max_error) / b.post_fault_max_error, 1e-2);
+  // Doubling it instead moves the post-fault error by more: the test can tell.
+  nlohmann::json doubled_document = document;
+  doubled_document["scenario"]["dt"] = c.scenario.dt * 2.0;
+  const Config doubled = ParseConfig(doubled_document, kConfigs);
+  const Metrics d = Evaluate(Simulate(doubled.arm, doubled.controller, doubled.scenario), doubled.metrics);
+  EXPECT_GT(std::abs(d.post_fault_max_error - a.post_fault_max_error) / a.post_fault_max_error, 1e-2);
+}
+
 }  // namespace
 }  // namespace tstune
