@@ -1,5 +1,6 @@
 // Simulator speed: nanoseconds per RK4 step and the real-time factor of the paper's 20 s
-// run at dt = 1e-4 on one core (target: >= 150x real time, i.e. the run in < 0.13 s).
+// run at dt = 1e-4 on one core (target: >= 150x real time, i.e. the run in < 0.13 s), and
+// of the bundled URDF arms' scenarios (target for configs/ur5.json: >= 20x real time).
 //   build/tests/bench/simulator_bench --benchmark_min_time=2
 #include <benchmark/benchmark.h>
 
@@ -46,6 +47,36 @@ void BM_PaperRunDynamicSize(benchmark::State& state) {
                                                      benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PaperRunDynamicSize)->Unit(benchmark::kMillisecond);
+
+// A bundled config's base scenario, as `tstune simulate` runs it.
+void BM_ConfigRun(benchmark::State& state, const std::string& name) {
+  const Config config = LoadConfig(TSTUNE_SOURCE_DIR "/configs/" + name + ".json", "", {}, nullptr);
+  for (auto _ : state) {
+    Trajectory trajectory = Simulate(config.arm, config.controller, config.scenario);
+    benchmark::DoNotOptimize(trajectory.e.data());
+  }
+  state.counters["x_real_time"] = benchmark::Counter(config.scenario.duration * state.iterations(),
+                                                     benchmark::Counter::kIsRate);
+  state.counters["s_per_step"] = benchmark::Counter(static_cast<double>(config.scenario.TotalSteps()) * state.iterations(),
+                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_ConfigRun, planar3, std::string("planar3"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ConfigRun, ur5, std::string("ur5"))->Unit(benchmark::kMillisecond);
+
+// The paper's arm through configs/urdf/two_link.urdf (the serial-chain code) against the
+// closed form above (BM_PaperRun/sampled).
+void BM_PaperRunThroughUrdf(benchmark::State& state) {
+  const Config config = LoadConfig(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json", "",
+                                   {R"(arm={"model": "urdf", "urdf": "urdf/two_link.urdf", "root": "base_link", "tip": "tip", "gravity": [0, -9.81, 0]})"},
+                                   nullptr);
+  for (auto _ : state) {
+    Trajectory trajectory = Simulate(config.arm, config.controller, config.scenario);
+    benchmark::DoNotOptimize(trajectory.e.data());
+  }
+  state.counters["x_real_time"] = benchmark::Counter(config.scenario.duration * state.iterations(),
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PaperRunThroughUrdf)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace tstune

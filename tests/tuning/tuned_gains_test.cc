@@ -1,7 +1,8 @@
 // Regression gate for the committed tuned gains: every configs/tuned/<name>.json is checked
 // on its own config (configs/<config_name>.json), scenario by scenario: the runs complete,
-// the synchronization spread stays below the threshold, and the summed IAE is below the
-// paper gains' on the same scenario.
+// the synchronization spread stays below the threshold, the summed IAE is below the
+// paper gains' on the same scenario, no commanded torque reaches the scenario's limit, and
+// the bundled arms' tuned gains keep the improvements their issue promised.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,6 +21,17 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kDefaultMaxSpread = 0.02;  // [s], when the config's "check" has none
+
+// What a committed run must keep over the config's baseline gains, per config name:
+// fractions by which IAE and the post-fault error fall (0: only "below the baseline").
+struct Promise {
+  double iae_reduction = 0.0;
+  double post_fault_reduction = 0.0;
+};
+Promise PromiseFor(const std::string& config_name) {
+  if (config_name == "ur5") return {0.5, 0.8};  // issue 9: at least 50 % IAE and 80 % post-fault error
+  return {};
+}
 
 std::vector<fs::path> TunedGainFiles() {
   std::vector<fs::path> files;
@@ -53,6 +65,12 @@ TEST(TunedGains, BeatThePaperGainsOnTheirConfigs) {
       ASSERT_EQ(after.status, SimulationStatus::kCompleted);
       EXPECT_LT(after.sync_spread, max_spread);
       EXPECT_LT(after.TotalIae(), before.TotalIae());
+      const Promise promise = PromiseFor(gains.at("config_name").get<std::string>());
+      EXPECT_LE(after.TotalIae(), (1.0 - promise.iae_reduction) * before.TotalIae());
+      EXPECT_LE(after.post_fault_max_error, (1.0 - promise.post_fault_reduction) * before.post_fault_max_error);
+      // The plant clamps at the limit: a peak below it means the limit was never reached.
+      const Eigen::VectorXd& limit = tuned.scenarios[s].torque_limit;
+      for (Eigen::Index i = 0; i < limit.size(); ++i) EXPECT_LT(after.torque_peak[i], limit[i]) << "joint " << i + 1;
     }
   }
 }
