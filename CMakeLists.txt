@@ -26,6 +26,9 @@ find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
 # URDF files (the serial-chain model); urdfdom brings console_bridge and urdfdom_headers.
 find_package(urdfdom REQUIRED)
+# tinyxml, urdfdom's own XML parser: tstune checks a URDF's numbers with it first.
+find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 
 # The git revision, rewritten at every build (a configure-time value would go stale after a
 # commit), and only when it changes, so that nothing rebuilds needlessly. Without git, or
@@ -94,9 +97,10 @@ endfunction()
 
 tstune_library(model
   SOURCES src/model/arm_model.cc src/model/two_link_arm.cc src/model/friction.cc src/model/actuator_faults.cc
-          src/model/serial_chain.cc src/model/urdf_chain.cc src/model/chain_arm.cc
+          src/model/serial_chain.cc src/model/urdf_chain.cc src/model/urdf_numbers.cc src/model/chain_arm.cc
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE urdfdom::urdfdom_model)
+  PRIVATE urdfdom::urdfdom_model ${TINYXML_LIBRARY})
+target_include_directories(tstune_model SYSTEM PRIVATE ${TINYXML_INCLUDE_DIR})
 # Lets tests forbid heap allocation inside the step loop (a bool check in Eigen's malloc
 # path only); every layer that uses Eigen sees it, so all agree on Eigen's code.
 target_compile_definitions(tstune_model PUBLIC EIGEN_RUNTIME_NO_MALLOC)

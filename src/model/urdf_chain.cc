@@ -12,7 +12,8 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "tstune/errors.h"
+#include "model/urdf_errors.h"
+#include "model/urdf_numbers.h"
 
 namespace tstune {
 namespace {
@@ -44,22 +45,6 @@ std::string Number(double x) {
   out << x;
   return out.str();
 }
-
-// Errors of one file: "PATH: <kind> 'NAME': <rule>".
-class UrdfErrors {
- public:
-  explicit UrdfErrors(const std::string& path) : path_(path) {}
-  [[noreturn]] void File(const std::string& rule) const { throw ConfigError(path_ + ": " + rule); }
-  [[noreturn]] void Link(const std::string& name, const std::string& rule) const {
-    File("link '" + name + "': " + rule);
-  }
-  [[noreturn]] void Joint(const std::string& name, const std::string& rule) const {
-    File("joint '" + name + "': " + rule);
-  }
-
- private:
-  std::string path_;
-};
 
 std::string ReadText(const std::string& path, const UrdfErrors& errors) {
   std::error_code error;
@@ -221,7 +206,9 @@ ChainJoint MakeJoint(const urdf::Joint& joint, const Eigen::Isometry3d& origin, 
 
 SerialChain LoadUrdfChain(const std::string& path, const std::string& root, const std::string& tip) {
   const UrdfErrors errors(path);
-  const urdf::ModelInterfaceSharedPtr model = Parse(ReadText(path, errors), errors);
+  const std::string text = ReadText(path, errors);
+  CheckUrdfNumbers(text, errors);
+  const urdf::ModelInterfaceSharedPtr model = Parse(text, errors);
   const std::vector<urdf::JointSharedPtr> path_joints = PathJoints(*model, root, tip, errors);
 
   SerialChain chain;

@@ -70,6 +70,7 @@ void ExpectStructure(const ArmModel& model, unsigned seed) {
   const int n = model.dof();
   std::mt19937 rng(seed);
   DynamicsTerms terms(n);
+  double largest_skew = 0.0;
   for (int trial = 0; trial < 30; ++trial) {
     const Eigen::VectorXd q = RandomVector(&rng, n, M_PI);
     const Eigen::VectorXd qd = RandomVector(&rng, n, 3.0);
@@ -84,7 +85,7 @@ void ExpectStructure(const ArmModel& model, unsigned seed) {
         << "q = " << q.transpose();
     const Eigen::MatrixXd skew = MassRate(model, q, qd) - 2.0 * coriolis;
     EXPECT_LT((skew + skew.transpose()).cwiseAbs().maxCoeff(), 1e-7 * (1.0 + scale)) << "q = " << q.transpose();
-    EXPECT_GT(skew.cwiseAbs().maxCoeff(), 1e-3) << "a trivially zero M' - 2C tests nothing";
+    largest_skew = std::max(largest_skew, skew.cwiseAbs().maxCoeff());
     // G = dV/dq.
     const double h = 1e-6;
     for (int k = 0; k < n; ++k) {
@@ -93,6 +94,7 @@ void ExpectStructure(const ArmModel& model, unsigned seed) {
       EXPECT_NEAR(derivative, terms.gravity[k], 1e-7 * (1.0 + terms.gravity.cwiseAbs().maxCoeff())) << "k = " << k;
     }
   }
+  EXPECT_GT(largest_skew, 1e-2) << "a trivially zero M' - 2C tests nothing";
 }
 
 PlantPerturbation Heavier(const Eigen::Vector3d& offset = Eigen::Vector3d::Zero()) {

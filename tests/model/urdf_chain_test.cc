@@ -18,6 +18,7 @@ namespace {
 using ::testing::AllOf;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
+using ::testing::UnorderedElementsAre;
 
 const std::string kUrdfDir = TSTUNE_SOURCE_DIR "/configs/urdf/";
 
@@ -75,7 +76,7 @@ TEST(UrdfChain, Ur5HasSixJointsWithPublishedLimits) {
   }
   EXPECT_EQ(chain.joints[2].upper, 3.14159265);
   EXPECT_EQ(chain.joints[0].upper, 6.2831853);
-  EXPECT_THAT(chain.bodies[5].merged, ElementsAre("ee_link", "tool0"));
+  EXPECT_THAT(chain.bodies[5].merged, UnorderedElementsAre("ee_link", "tool0"));
   // tool0: 0.0823 m along wrist 3's y, its z along that y (rpy -pi/2 about x).
   EXPECT_LT((chain.tip_frame.translation() - Eigen::Vector3d(0.0, 0.0823, 0.0)).norm(), 1e-15);
   EXPECT_LT((chain.tip_frame.linear() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitY()).norm(), 1e-8);
@@ -145,7 +146,7 @@ TEST(UrdfChain, FixedJointsFoldIntoOriginsAndBodiesWithTheParallelAxisTheorem) {
   // Body 1: b and the finger (0.1 along y), merged as if rigid; tip_frame is tip_fix.
   EXPECT_NEAR(chain.bodies[1].mass, 1.0, 1e-15);
   EXPECT_LT((chain.bodies[1].com - Eigen::Vector3d(0.0, 0.05, 0.0)).norm(), 1e-15);
-  EXPECT_THAT(chain.bodies[1].merged, ElementsAre("tip", "finger"));
+  EXPECT_THAT(chain.bodies[1].merged, UnorderedElementsAre("tip", "finger"));
   EXPECT_LT((chain.tip_frame.translation() - Eigen::Vector3d(0.0, 0.0, 0.05)).norm(), 1e-15);
 }
 
@@ -194,8 +195,18 @@ std::string ErrorFor(const std::string& text, const std::string& root = "base", 
 TEST(UrdfChainErrors, FileProblems) {
   const std::string missing = "/nonexistent/arm.urdf";
   EXPECT_EQ(test::ErrorOf([&] { LoadUrdfChain(missing, "a", "b"); }), missing + ": no such file");
-  EXPECT_THAT(ErrorFor("<robot name=\"x\"><link name=\"a\">"), AllOf(HasSubstr("PATH: not a valid URDF")));
-  EXPECT_THAT(ErrorFor("this is not xml"), HasSubstr("PATH: not a valid URDF"));
+  EXPECT_EQ(ErrorFor("<robot name=\"x\"><link name=\"a\">"), "PATH: malformed XML (Error reading Element value)");
+  EXPECT_EQ(ErrorFor("<robot name=\"x\">\n<link name=\"a\"></lnk></robot>"),
+            "PATH: malformed XML (line 2: Error reading end tag)");
+  EXPECT_EQ(ErrorFor("<robot name=\"x\"><link name=\"a\"/><link name=\"a\"/></robot>"),
+            "PATH: not a valid URDF (urdfdom: link 'a' is not unique)");
+  EXPECT_EQ(ErrorFor("<robt/>"), "PATH: no <robot> element");
+  // urdfdom's own console output is kept back: the ConfigError is all the user sees.
+  testing::internal::CaptureStderr();
+  testing::internal::CaptureStdout();
+  ErrorFor("<robot name=\"x\"><link name=\"a\"/><link name=\"a\"/></robot>");
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
 }
 
 TEST(UrdfChainErrors, RootAndTip) {

@@ -1,0 +1,77 @@
+#include "model/urdf_numbers.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include <tinyxml.h>
+
+namespace tstune {
+namespace {
+
+// Whether text is whitespace-separated finite numbers (no overflow, no trailing junk).
+bool FiniteNumbers(const char* text) {
+  std::istringstream tokens(text);
+  std::string token;
+  while (tokens >> token) {
+    char* end = nullptr;
+    errno = 0;
+    const double x = std::strtod(token.c_str(), &end);
+    if (end != token.c_str() + token.size() || errno == ERANGE || !std::isfinite(x)) return false;
+  }
+  return true;
+}
+
+// The attributes of `element` are numbers, but for <mimic joint="...">: the elements
+// below are those urdfdom reads numbers from.
+void CheckAttributes(const TiXmlElement& element, const std::string& where, const std::string& owner, bool joint,
+                     const UrdfErrors& errors) {
+  for (const TiXmlAttribute* a = element.FirstAttribute(); a != nullptr; a = a->Next()) {
+    if (std::string(a->Name()) == "joint" || FiniteNumbers(a->Value())) continue;
+    const std::string rule = where + " " + a->Name() + " '" + a->Value() + "' is not a finite number";
+    if (joint) errors.Joint(owner, rule);
+    errors.Link(owner, rule);
+  }
+}
+
+const char* NameOf(const TiXmlElement& element) {
+  const char* name = element.Attribute("name");
+  return name != nullptr ? name : "";
+}
+
+}  // namespace
+
+void CheckUrdfNumbers(const std::string& text, const UrdfErrors& errors) {
+  TiXmlDocument document;
+  document.Parse(text.c_str());
+  if (document.Error()) {
+    const std::string line = document.ErrorRow() > 0 ? "line " + std::to_string(document.ErrorRow()) + ": " : "";
+    std::string description = document.ErrorDesc();
+    if (!description.empty() && description.back() == '.') description.pop_back();
+    errors.File("malformed XML (" + line + description + ")");
+  }
+  const TiXmlElement* robot = document.FirstChildElement("robot");
+  if (robot == nullptr) errors.File("no <robot> element");
+  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
+       joint = joint->NextSiblingElement("joint")) {
+    for (const char* tag : {"origin", "axis", "limit", "mimic", "dynamics"}) {
+      for (const TiXmlElement* e = joint->FirstChildElement(tag); e != nullptr; e = e->NextSiblingElement(tag)) {
+        CheckAttributes(*e, tag, NameOf(*joint), true, errors);
+      }
+    }
+  }
+  for (const TiXmlElement* link = robot->FirstChildElement("link"); link != nullptr;
+       link = link->NextSiblingElement("link")) {
+    for (const TiXmlElement* inertial = link->FirstChildElement("inertial"); inertial != nullptr;
+         inertial = inertial->NextSiblingElement("inertial")) {
+      for (const char* tag : {"origin", "mass", "inertia"}) {
+        for (const TiXmlElement* e = inertial->FirstChildElement(tag); e != nullptr; e = e->NextSiblingElement(tag)) {
+          CheckAttributes(*e, std::string(tag) == "origin" ? "inertial origin" : tag, NameOf(*link), false, errors);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace tstune
