@@ -11,6 +11,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <thread>
 
 #include "tstune/model/two_link_arm.h"
 #include "tstune/model/urdf_chain.h"
@@ -216,6 +217,35 @@ TEST(ChainArm, FillDynamicsDoesNotAllocate) {
     Eigen::internal::set_is_malloc_allowed(true);
     EXPECT_GT(terms.mass(0, 0), 0.0);
   }
+}
+
+TEST(ChainArm, ConcurrentCallsOnOneModelGiveTheSerialResults) {
+  // One shared model, no workspace in it: two threads agree with a serial pass bit for bit.
+  const ChainArm arm = Ur5();
+  std::mt19937 rng(81);
+  std::vector<Eigen::VectorXd> qs, qds;
+  std::vector<DynamicsTerms> serial;
+  for (int k = 0; k < 200; ++k) {
+    qs.push_back(RandomVector(&rng, 6, M_PI));
+    qds.push_back(RandomVector(&rng, 6, 3.0));
+    serial.emplace_back(6);
+    arm.ComputeDynamics(qs.back(), qds.back(), &serial.back());
+  }
+  int mismatches[2] = {0, 0};
+  const auto work = [&](int thread) {
+    DynamicsTerms terms(6);
+    for (int repeat = 0; repeat < 50; ++repeat) {
+      for (std::size_t k = 0; k < qs.size(); ++k) {
+        arm.ComputeDynamics(qs[k], qds[k], &terms);
+        mismatches[thread] += terms.mass != serial[k].mass || terms.coriolis_times_qd != serial[k].coriolis_times_qd ||
+                              terms.gravity != serial[k].gravity;
+      }
+    }
+  };
+  std::thread a(work, 0), b(work, 1);
+  a.join();
+  b.join();
+  EXPECT_EQ(mismatches[0] + mismatches[1], 0);
 }
 
 TEST(ChainArm, JointsDescribeTheChain) {

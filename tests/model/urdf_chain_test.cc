@@ -195,6 +195,9 @@ std::string ErrorFor(const std::string& text, const std::string& root = "base", 
 TEST(UrdfChainErrors, FileProblems) {
   const std::string missing = "/nonexistent/arm.urdf";
   EXPECT_EQ(test::ErrorOf([&] { LoadUrdfChain(missing, "a", "b"); }), missing + ": no such file");
+  const test::TempDir dir;
+  EXPECT_EQ(test::ErrorOf([&] { LoadUrdfChain(dir.path().string(), "a", "b"); }),
+            dir.path().string() + ": is a directory, not a URDF file");
   EXPECT_EQ(ErrorFor("<robot name=\"x\"><link name=\"a\">"), "PATH: malformed XML (Error reading Element value)");
   EXPECT_EQ(ErrorFor("<robot name=\"x\">\n<link name=\"a\"></lnk></robot>"),
             "PATH: malformed XML (line 2: Error reading end tag)");
