@@ -11,6 +11,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <thread>
 
 #include "tstune/model/two_link_arm.h"
 #include "tstune/model/urdf_chain.h"
@@ -70,6 +71,7 @@ void ExpectStructure(const ArmModel& model, unsigned seed) {
   const int n = model.dof();
   std::mt19937 rng(seed);
   DynamicsTerms terms(n);
+  double largest_skew = 0.0;
   for (int trial = 0; trial < 30; ++trial) {
     const Eigen::VectorXd q = RandomVector(&rng, n, M_PI);
     const Eigen::VectorXd qd = RandomVector(&rng, n, 3.0);
@@ -84,7 +86,7 @@ void ExpectStructure(const ArmModel& model, unsigned seed) {
         << "q = " << q.transpose();
     const Eigen::MatrixXd skew = MassRate(model, q, qd) - 2.0 * coriolis;
     EXPECT_LT((skew + skew.transpose()).cwiseAbs().maxCoeff(), 1e-7 * (1.0 + scale)) << "q = " << q.transpose();
-    EXPECT_GT(skew.cwiseAbs().maxCoeff(), 1e-3) << "a trivially zero M' - 2C tests nothing";
+    largest_skew = std::max(largest_skew, skew.cwiseAbs().maxCoeff());
     // G = dV/dq.
     const double h = 1e-6;
     for (int k = 0; k < n; ++k) {
@@ -93,6 +95,7 @@ void ExpectStructure(const ArmModel& model, unsigned seed) {
       EXPECT_NEAR(derivative, terms.gravity[k], 1e-7 * (1.0 + terms.gravity.cwiseAbs().maxCoeff())) << "k = " << k;
     }
   }
+  EXPECT_GT(largest_skew, 1e-2) << "a trivially zero M' - 2C tests nothing";
 }
 
 PlantPerturbation Heavier(const Eigen::Vector3d& offset = Eigen::Vector3d::Zero()) {
@@ -214,6 +217,35 @@ TEST(ChainArm, FillDynamicsDoesNotAllocate) {
     Eigen::internal::set_is_malloc_allowed(true);
     EXPECT_GT(terms.mass(0, 0), 0.0);
   }
+}
+
+TEST(ChainArm, ConcurrentCallsOnOneModelGiveTheSerialResults) {
+  // One shared model, no workspace in it: two threads agree with a serial pass bit for bit.
+  const ChainArm arm = Ur5();
+  std::mt19937 rng(81);
+  std::vector<Eigen::VectorXd> qs, qds;
+  std::vector<DynamicsTerms> serial;
+  for (int k = 0; k < 200; ++k) {
+    qs.push_back(RandomVector(&rng, 6, M_PI));
+    qds.push_back(RandomVector(&rng, 6, 3.0));
+    serial.emplace_back(6);
+    arm.ComputeDynamics(qs.back(), qds.back(), &serial.back());
+  }
+  int mismatches[2] = {0, 0};
+  const auto work = [&](int thread) {
+    DynamicsTerms terms(6);
+    for (int repeat = 0; repeat < 50; ++repeat) {
+      for (std::size_t k = 0; k < qs.size(); ++k) {
+        arm.ComputeDynamics(qs[k], qds[k], &terms);
+        mismatches[thread] += terms.mass != serial[k].mass || terms.coriolis_times_qd != serial[k].coriolis_times_qd ||
+                              terms.gravity != serial[k].gravity;
+      }
+    }
+  };
+  std::thread a(work, 0), b(work, 1);
+  a.join();
+  b.join();
+  EXPECT_EQ(mismatches[0] + mismatches[1], 0);
 }
 
 TEST(ChainArm, JointsDescribeTheChain) {
