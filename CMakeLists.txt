@@ -108,7 +108,8 @@ tstune_library(control
   SOURCES src/control/gains.cc src/control/controller.cc
   PUBLIC tstune::model)
 tstune_library(sim
-  SOURCES src/sim/waveform.cc src/sim/waveform_sampler.cc src/sim/scenario.cc src/sim/simulator.cc
+  SOURCES src/sim/waveform.cc src/sim/waveform_sampler.cc src/sim/scenario.cc src/sim/simulator.cc src/sim/simulation_2.cc src/sim/simulation_3.cc
+          src/sim/simulation_6.cc src/sim/simulation_7.cc src/sim/simulation_dynamic.cc
           src/sim/trajectory.cc src/sim/metrics.cc
   PUBLIC tstune::control tstune::model)
 tstune_library(optim
