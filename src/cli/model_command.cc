@@ -3,6 +3,7 @@
 // and their masses, and M(q), C(q, q') q', G(q) at one state. The first command to run on
 // your own URDF.
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -70,6 +71,19 @@ std::string AxisText(const Eigen::Vector3d& a) {
   return "(" + FormatNumber(a[0], 3) + ", " + FormatNumber(a[1], 3) + ", " + FormatNumber(a[2], 3) + ")";
 }
 
+// printf into a string of whatever length the values need (URDF names can be long).
+std::string Formatted(const char* format, ...) {
+  va_list args, copy;
+  va_start(args, format);
+  va_copy(copy, args);
+  const int size = std::vsnprintf(nullptr, 0, format, copy);
+  va_end(copy);
+  std::string out(size > 0 ? size : 0, '\0');
+  if (size > 0) std::vsnprintf(out.data(), out.size() + 1, format, args);
+  va_end(args);
+  return out;
+}
+
 void PrintVector(std::ostream& out, const std::string& title, const Eigen::VectorXd& v) {
   out << "  " << title << "\n   ";
   for (Eigen::Index i = 0; i < v.size(); ++i) out << ' ' << Cell(v[i], 11);
@@ -123,19 +137,16 @@ int RunModel(const ModelArgs& args) {
   out << "tstune model: " << config.name << ", " << (model == "urdf" ? "URDF " + arm_name + " (" +
          arm_json.value("root", "") + " -> " + arm_json.value("tip", "") + ")" : "the paper's two-link arm (closed form)")
       << ", " << n << " joints, moving mass " << FormatNumber(total_mass) << " kg\n\n";
-  char line[256];
-  std::snprintf(line, sizeof line, "  %-2s %-22s %-10s %-20s %9s %9s %9s %9s  %-20s %9s\n", "#", "joint", "type",
-                "axis", "lower", "upper", "velocity", "effort", "moves body", "mass [kg]");
-  out << line;
+  out << Formatted("  %-2s %-22s %-10s %-20s %9s %9s %9s %9s  %-20s %9s\n", "#", "joint", "type", "axis", "lower",
+                   "upper", "velocity", "effort", "moves body", "mass [kg]");
   for (int i = 0; i < n; ++i) {
     const JointInfo& j = joints[i];
-    std::snprintf(line, sizeof line, "  %-2d %-22s %-10s %-20s %s %s %s %s  %-20s %s\n", i + 1, j.name.c_str(),
-                  j.type.c_str(), AxisText(j.axis).c_str(), Cell(j.lower, 9).c_str(), Cell(j.upper, 9).c_str(),
-                  Cell(j.velocity_limit, 9).c_str(), Cell(j.effort_limit, 9).c_str(), j.body.c_str(),
-                  Cell(j.body_mass, 9).c_str());
-    out << line;
+    out << Formatted("  %-2d %-22s %-10s %-20s %s %s %s %s  %-20s %s\n", i + 1, j.name.c_str(), j.type.c_str(),
+                     AxisText(j.axis).c_str(), Cell(j.lower, 9).c_str(), Cell(j.upper, 9).c_str(),
+                     Cell(j.velocity_limit, 9).c_str(), Cell(j.effort_limit, 9).c_str(), j.body.c_str(),
+                     Cell(j.body_mass, 9).c_str());
   }
-  out << "  (limits in rad, rad/s and N m; '-': none given)\n\n";
+  out << "  (limits in rad, rad/s and N m; m, m/s and N for a prismatic joint; '-': none given)\n\n";
   out << "At q = " << VectorJson(q).dump() << " rad, q' = " << VectorJson(qd).dump() << " rad/s:\n";
   out << "  M(q) [kg m^2]\n";
   for (int i = 0; i < n; ++i) {

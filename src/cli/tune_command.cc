@@ -19,6 +19,7 @@
 #include "cli/report.h"
 #include "io/arm_json.h"
 #include "io/atomic_file.h"
+#include "io/file_digest.h"
 #include "io/json_reader.h"
 #include "tstune/io/config.h"
 #include "tstune/io/run_directory.h"
@@ -97,12 +98,14 @@ struct ResolvedRun {
   std::string urdf_source;  // a URDF arm's file, copied into a fresh run ("" otherwise)
 };
 
-// A run directory holds its arm's URDF beside config.json, so that the run can be resumed,
-// replayed and reported from anywhere: the resolved config names the copy.
+// A run directory holds its arm's URDF beside config.json, as arm.urdf (a fixed name: the
+// source's own could be config.json), so that the run can be resumed, replayed and
+// reported from anywhere: the resolved config names the copy.
+constexpr const char* kRunUrdf = "arm.urdf";
 void KeepUrdfWithRun(ResolvedRun* run) {
   run->urdf_source = UrdfPathOf(run->resolved["arm"], run->config.base_dir);
   if (run->urdf_source.empty()) return;
-  run->resolved["arm"]["urdf"] = std::filesystem::path(run->urdf_source).filename().string();
+  run->resolved["arm"]["urdf"] = kRunUrdf;
 }
 
 ResolvedRun ResolveRun(const TuneArgs& args) {
@@ -213,9 +216,14 @@ std::unique_ptr<RunLock> TakeRunDirectory(const ResolvedRun& run) {
   }
   if (!run.dir.replay) {
     if (!run.urdf_source.empty()) {
-      const std::string copy = dir + "/" + run.resolved["arm"]["urdf"].get<std::string>();
+      const std::string copy = dir + "/" + kRunUrdf;
       if (std::filesystem::absolute(copy).lexically_normal() != std::filesystem::absolute(run.urdf_source).lexically_normal()) {
-        WriteFileAtomically(copy, ReadUrdfFile(run.urdf_source));
+        // The bytes the model was made of: the digest in the config says so.
+        const std::string text = ReadUrdfFile(run.urdf_source);
+        if (DigestOf(text) != run.resolved["arm"].value("urdf_digest", "")) {
+          throw ConfigError(run.urdf_source + ": changed while tstune read it; run again");
+        }
+        WriteFileAtomically(copy, text);
       }
     }
     WriteFileAtomically(dir + "/config.json", run.resolved.dump(2) + "\n");

@@ -12,9 +12,6 @@
 namespace tstune {
 namespace {
 
-// A URDF larger than this is refused before it is read (the UR5's is 12 kB).
-constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;
-
 std::shared_ptr<const ArmModel> ParseTwoLinkArm(JsonReader r) {
   TwoLinkParameters p = TwoLinkParameters::Paper();
   auto pair = [&](const char* key, std::array<double, 2>* out, bool positive) {
@@ -62,13 +59,14 @@ std::shared_ptr<const ArmModel> ParseUrdfArm(JsonReader r, const std::string& ba
   const std::string tip = RequiredName(&r, "tip", "the chain's tip link in the URDF");
   const Eigen::Vector3d gravity = r.Vector("gravity", Eigen::Vector3d(0.0, 0.0, -9.81), 3);
   const std::string path = UrdfPathOf({{"model", "urdf"}, {"urdf", urdf}}, base_dir);
-  const std::string digest = DigestOf(ReadUrdfFile(path));
+  const std::string text = ReadUrdfFile(path);
+  const std::string digest = DigestOf(text);
   if (const nlohmann::json* recorded = r.Get("urdf_digest")) {
     Require(recorded->is_string() && *recorded == digest, r.Field("urdf_digest"), *recorded,
             "match the digest " + digest + " of " + path + " (the file changed since this config was written)");
   }
   r.Finish();
-  SerialChain chain = LoadUrdfChain(path, root, tip);
+  SerialChain chain = LoadUrdfChainFromText(text, path, root, tip);
   chain.gravity = gravity;
   nlohmann::json config = {{"model", "urdf"},
                            {"urdf", urdf},
@@ -83,7 +81,12 @@ std::shared_ptr<const ArmModel> ParseUrdfArm(JsonReader r, const std::string& ba
 
 std::string ReadUrdfFile(const std::string& path) {
   std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw ConfigError(path + ": is a directory, not a URDF file");
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (!std::filesystem::exists(status)) throw ConfigError(path + ": no such file (arm.urdf)");
+  if (std::filesystem::is_directory(status)) throw ConfigError(path + ": is a directory, not a URDF file (arm.urdf)");
+  if (!std::filesystem::is_regular_file(status)) {
+    throw ConfigError(path + ": is not a regular file (a device or a pipe; arm.urdf)");
+  }
   const auto size = std::filesystem::file_size(path, error);
   if (error) throw ConfigError(path + ": cannot read the URDF file (" + error.message() + ")");
   if (size > kMaxUrdfBytes) {
@@ -93,6 +96,7 @@ std::string ReadUrdfFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream buffer;
   if (!(in && buffer << in.rdbuf())) throw ConfigError(path + ": cannot read the URDF file");
+  if (buffer.str().empty()) throw ConfigError(path + ": the URDF file is empty");
   return buffer.str();
 }
 

@@ -137,12 +137,11 @@ bool IsPlainName(const std::string& name) {
   return true;
 }
 
-// About 65 lines: the "scenario" schema field by field in file order (the parts with
-// structure of their own, waveforms, friction and faults, have their own functions).
 ArmShape ArmShape::OfJoints(int dof) {
   ArmShape shape;
   shape.dof = dof;
   shape.effort_limit = Eigen::VectorXd::Constant(dof, std::numeric_limits<double>::infinity());
+  for (int i = 0; i < dof; ++i) shape.joint_names.push_back(std::to_string(i + 1));
   return shape;
 }
 
@@ -155,10 +154,16 @@ ArmShape ShapeOf(const ArmModel& arm) {
                (model == "urdf" ? j.value("urdf", "") : "'" + model + "'");
   shape.effort_limit.resize(shape.dof);
   const std::vector<JointInfo> joints = arm.Joints();
-  for (int i = 0; i < shape.dof; ++i) shape.effort_limit[i] = joints[i].effort_limit;
+  for (int i = 0; i < shape.dof; ++i) {
+    shape.effort_limit[i] = joints[i].effort_limit;
+    shape.joint_names.push_back(joints[i].name);
+  }
+  shape.takes_payload_offset = model == "urdf";
   return shape;
 }
 
+// About 65 lines: the "scenario" schema field by field in file order (the parts with
+// structure of their own, waveforms, friction and faults, have their own functions).
 Scenario ParseScenario(JsonReader r, const Scenario& d, const ArmShape& arm) {
   const int dof = arm.dof;
   r.SetArm(arm.name);
@@ -198,6 +203,9 @@ Scenario ParseScenario(JsonReader r, const Scenario& d, const ArmShape& arm) {
   s.plant.payload_mass = plant.Number("payload_mass", d.plant.payload_mass);
   Require(s.plant.payload_mass >= 0.0, plant.Field("payload_mass"), s.plant.payload_mass, "be >= 0 [kg]");
   s.plant.payload_offset = plant.Vector("payload_offset", d.plant.payload_offset, 3);
+  Require(arm.takes_payload_offset || s.plant.payload_offset.isZero(0.0), plant.Field("payload_offset"),
+          ToJsonArray(s.plant.payload_offset),
+          "be [0, 0, 0] for the two-link arm (its payload sits at the tip of link 2); a URDF arm takes an offset");
   s.plant.inertia_scale = plant.Number("inertia_scale", d.plant.inertia_scale);
   Require(s.plant.inertia_scale > 0.0, plant.Field("inertia_scale"), s.plant.inertia_scale, "be > 0");
   plant.Finish();
@@ -213,8 +221,12 @@ Scenario ParseScenario(JsonReader r, const Scenario& d, const ArmShape& arm) {
           s.noise.position_std, "be 0 unless scenario.mode = sampled (noise is a measurement effect)");
 
   if (const nlohmann::json* limit = r.Get("torque_limit"); limit && limit->is_string()) {
-    Require(*limit == "urdf" && arm.effort_limit.allFinite(), r.Field("torque_limit"), *limit,
-            "be a number, an array, null, or \"urdf\" for an arm whose every joint has an effort limit");
+    Require(*limit == "urdf", r.Field("torque_limit"), *limit, "be a number, an array, null, or \"urdf\"");
+    for (int i = 0; i < dof; ++i) {
+      Require(std::isfinite(arm.effort_limit[i]) && arm.effort_limit[i] > 0.0, r.Field("torque_limit"), *limit,
+              "take effort limits > 0 from the arm, and joint '" + arm.joint_names[i] + "' of " + arm.name +
+                  " has " + (std::isfinite(arm.effort_limit[i]) ? Brief(arm.effort_limit[i]) : std::string("none")));
+    }
     s.torque_limit = arm.effort_limit;
   } else if (limit && !limit->is_null()) {
     s.torque_limit = limit->is_number() ? Eigen::VectorXd::Constant(dof, AsNumber(*limit, r.Field("torque_limit")))

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +24,8 @@ struct ArmShape {
   int dof = 2;
   std::string name;              // for messages: "the 6-joint arm urdf/ur5.urdf"
   Eigen::VectorXd effort_limit;  // (dof) [N m], +inf where the model gives none ("torque_limit": "urdf")
+  std::vector<std::string> joint_names;  // (dof), for messages
+  bool takes_payload_offset = false;     // a URDF arm: a payload may sit off the tip frame's origin
   // dof joints, no name, no effort limits (tests, and callers without a model).
   static ArmShape OfJoints(int dof);
 };

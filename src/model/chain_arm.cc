@@ -1,6 +1,8 @@
 #include "tstune/model/chain_arm.h"
 
 #include <cassert>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -97,8 +99,12 @@ struct ChainArm::Impl {
 
 ChainArm::ChainArm(SerialChain chain, nlohmann::json config)
     : chain_(std::move(chain)), config_(std::move(config)) {
-  assert(chain_.dof() >= 1 && chain_.dof() <= kMaxChainJoints);
-  assert(chain_.bodies.size() == chain_.joints.size());
+  // Checked in Release too: the dynamics' stack arrays hold kMaxChainJoints joints.
+  if (chain_.dof() < 1 || chain_.dof() > kMaxChainJoints || chain_.bodies.size() != chain_.joints.size()) {
+    throw std::invalid_argument("ChainArm: a chain of 1 to " + std::to_string(kMaxChainJoints) +
+                                " joints with one body each, got " + std::to_string(chain_.dof()) + " joints and " +
+                                std::to_string(chain_.bodies.size()) + " bodies");
+  }
   auto impl = std::make_unique<Impl>();
   impl->constants = MakeConstants(chain_);
   impl->dynamics = DynamicsFor(chain_.dof());

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <mutex>
+#include <set>
+#include <utility>
+#include <vector>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -48,13 +50,31 @@ std::string Number(double x) {
 
 std::string ReadText(const std::string& path, const UrdfErrors& errors) {
   std::error_code error;
-  if (!std::filesystem::exists(path, error)) errors.File("no such file");
-  if (std::filesystem::is_directory(path, error)) errors.File("is a directory, not a URDF file");
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (!std::filesystem::exists(status)) errors.File("no such file");
+  if (std::filesystem::is_directory(status)) errors.File("is a directory, not a URDF file");
+  if (!std::filesystem::is_regular_file(status)) errors.File("is not a regular file (a device or a pipe)");
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxUrdfBytes) {
+    errors.File(std::to_string(size) + " bytes; a URDF file may have at most " + std::to_string(kMaxUrdfBytes));
+  }
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
   if (in) text << in.rdbuf();
   if (!in || in.bad()) errors.File("cannot read the file");
+  if (text.str().empty()) errors.File("is empty");
   return text.str();
+}
+
+// Names become CSV columns, table cells and plot legends.
+void CheckName(const std::string& name, const char* what, const UrdfErrors& errors) {
+  const bool plain = !name.empty() && std::none_of(name.begin(), name.end(), [](char c) {
+    return static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == ',' || c == '"';
+  });
+  if (plain) return;
+  const std::string rule = "its name must be printable, without ',' or '\"' (it names CSV columns)";
+  if (std::string(what) == "joint") errors.Joint(name, rule);
+  errors.Link(name, rule);
 }
 
 // urdfdom's model of the whole file; console_bridge's global handler is swapped for the
@@ -163,10 +183,13 @@ std::vector<urdf::JointSharedPtr> PathJoints(const urdf::ModelInterface& model, 
   if (!model.getLink(root)) errors.Link(root, "not found (the chain's root)");
   if (!model.getLink(tip)) errors.Link(tip, "not found (the chain's tip)");
   std::vector<urdf::JointSharedPtr> path;
+  std::set<std::string> seen;
   for (urdf::LinkConstSharedPtr link = model.getLink(tip); link->name != root;) {
     if (!link->parent_joint) errors.Link(tip, "is not below the root link '" + root + "'");
+    if (!seen.insert(link->name).second) errors.Link(link->name, "is its own ancestor: the URDF's links form a cycle");
     path.push_back(link->parent_joint);
     link = model.getLink(link->parent_joint->parent_link_name);
+    if (!link) errors.Joint(path.back()->name, "its parent link is not in the file");
   }
   std::reverse(path.begin(), path.end());
   return path;
@@ -205,8 +228,13 @@ ChainJoint MakeJoint(const urdf::Joint& joint, const Eigen::Isometry3d& origin, 
 }  // namespace
 
 SerialChain LoadUrdfChain(const std::string& path, const std::string& root, const std::string& tip) {
+  return LoadUrdfChainFromText(ReadText(path, UrdfErrors(path)), path, root, tip);
+}
+
+SerialChain LoadUrdfChainFromText(const std::string& text, const std::string& path, const std::string& root,
+                                  const std::string& tip) {
   const UrdfErrors errors(path);
-  const std::string text = ReadText(path, errors);
+  if (text.size() > kMaxUrdfBytes) errors.File(std::to_string(text.size()) + " bytes; a URDF file may have at most " + std::to_string(kMaxUrdfBytes));
   CheckUrdfNumbers(text, errors);
   const urdf::ModelInterfaceSharedPtr model = Parse(text, errors);
   const std::vector<urdf::JointSharedPtr> path_joints = PathJoints(*model, root, tip, errors);
@@ -235,6 +263,7 @@ SerialChain LoadUrdfChain(const std::string& path, const std::string& root, cons
       errors.Joint(joint->name, "the chain has more than " + std::to_string(kMaxChainJoints) +
                                     " moving joints (the dynamics keep their workspace on the stack)");
     }
+    CheckName(joint->name, "joint", errors);
     chain.joints.push_back(MakeJoint(*joint, pending * origin, errors));
     moving.push_back(joint.get());
     pending = Eigen::Isometry3d::Identity();
@@ -248,18 +277,26 @@ SerialChain LoadUrdfChain(const std::string& path, const std::string& root, cons
     ChainBody body;
     body.name = moving[i]->child_link_name;
     BodyAccumulator accumulator;
-    std::function<void(const urdf::Link&, const Eigen::Isometry3d&)> visit =
-        [&](const urdf::Link& link, const Eigen::Isometry3d& pose) {
-          if (link.name != body.name) body.merged.push_back(link.name);
-          AddInertial(link, pose, errors, &accumulator);
-          for (const urdf::JointSharedPtr& child : link.child_joints) {
-            if (child.get() == next) continue;
-            const urdf::LinkConstSharedPtr child_link = model->getLink(child->child_link_name);
-            // Off the chain, a moving joint is frozen at q = 0.
-            visit(*child_link, pose * JointOrigin(*child, errors));
-          }
-        };
-    visit(*model->getLink(body.name), Eigen::Isometry3d::Identity());
+    // The subtree, walked with a stack of its own (a deep tree must not overflow the
+    // call stack), each link once (a cycle is refused).
+    std::vector<std::pair<const urdf::Link*, Eigen::Isometry3d>> pending_links = {
+        {model->getLink(body.name).get(), Eigen::Isometry3d::Identity()}};
+    std::set<const urdf::Link*> visited;
+    while (!pending_links.empty()) {
+      const auto [link, pose] = pending_links.back();
+      pending_links.pop_back();
+      if (!visited.insert(link).second) errors.Link(link->name, "is reached twice: the URDF's links form a cycle");
+      if (link->name != body.name) body.merged.push_back(link->name);
+      CheckName(link->name, "link", errors);
+      AddInertial(*link, pose, errors, &accumulator);
+      for (const urdf::JointSharedPtr& child : link->child_joints) {
+        if (child.get() == next) continue;
+        const urdf::LinkConstSharedPtr child_link = model->getLink(child->child_link_name);
+        if (!child_link) errors.Joint(child->name, "its child link is not in the file");
+        // Off the chain, a moving joint is frozen at q = 0.
+        pending_links.push_back({child_link.get(), pose * JointOrigin(*child, errors)});
+      }
+    }
     accumulator.Fill(&body);
     if (body.mass <= 0.0) {
       errors.Link(body.name, "no inertial on it or on the links merged into it: every body a chain joint "

@@ -11,12 +11,21 @@ namespace tstune {
 class UrdfErrors {
  public:
   explicit UrdfErrors(const std::string& path) : path_(path) {}
-  [[noreturn]] void File(const std::string& rule) const { throw ConfigError(path_ + ": " + rule); }
+  // The message stays one line whatever the file holds: control characters in names or
+  // values become '?', and a name or value longer than 80 characters is cut.
+  [[noreturn]] void File(const std::string& rule) const { throw ConfigError(Printable(path_ + ": " + rule)); }
   [[noreturn]] void Link(const std::string& name, const std::string& rule) const {
-    File("link '" + name + "': " + rule);
+    File("link '" + Short(name) + "': " + rule);
   }
   [[noreturn]] void Joint(const std::string& name, const std::string& rule) const {
-    File("joint '" + name + "': " + rule);
+    File("joint '" + Short(name) + "': " + rule);
+  }
+  static std::string Short(const std::string& text) { return text.size() > 80 ? text.substr(0, 80) + "..." : text; }
+  static std::string Printable(std::string text) {
+    for (char& c : text) {
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+    }
+    return text;
   }
 
  private:

@@ -1,5 +1,6 @@
 #include "model/urdf_numbers.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -29,7 +30,7 @@ void CheckAttributes(const TiXmlElement& element, const std::string& where, cons
                      const UrdfErrors& errors) {
   for (const TiXmlAttribute* a = element.FirstAttribute(); a != nullptr; a = a->Next()) {
     if (std::string(a->Name()) == "joint" || FiniteNumbers(a->Value())) continue;
-    const std::string rule = where + " " + a->Name() + " '" + a->Value() + "' is not a finite number";
+    const std::string rule = where + " " + a->Name() + " '" + UrdfErrors::Short(a->Value()) + "' is not a finite number";
     if (joint) errors.Joint(owner, rule);
     errors.Link(owner, rule);
   }
@@ -40,9 +41,33 @@ const char* NameOf(const TiXmlElement& element) {
   return name != nullptr ? name : "";
 }
 
+// The deepest nesting of elements in text, counted from its tags before any parser sees
+// it: tinyxml recurses per level and slows with depth (200,000 levels crash it), while a
+// URDF needs four.
+int ElementDepth(const std::string& text) {
+  int depth = 0, deepest = 0;
+  for (std::size_t i = text.find('<'); i != std::string::npos; i = text.find('<', i + 1)) {
+    const char next = i + 1 < text.size() ? text[i + 1] : '\0';
+    if (next == '!' || next == '?') continue;  // comments, CDATA, declarations
+    if (next == '/') {
+      --depth;
+      continue;
+    }
+    const std::size_t close = text.find('>', i);
+    if (close != std::string::npos && close > i && text[close - 1] == '/') continue;  // <empty/>
+    deepest = std::max(deepest, ++depth);
+  }
+  return deepest;
+}
+
 }  // namespace
 
 void CheckUrdfNumbers(const std::string& text, const UrdfErrors& errors) {
+  constexpr int kMaxDepth = 64;
+  if (const int depth = ElementDepth(text); depth > kMaxDepth) {
+    errors.File("XML nested " + std::to_string(depth) + " elements deep; a URDF may nest at most " +
+                std::to_string(kMaxDepth));
+  }
   TiXmlDocument document;
   document.Parse(text.c_str());
   if (document.Error()) {

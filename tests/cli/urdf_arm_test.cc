@@ -91,10 +91,10 @@ TEST_F(CliTest, ATuningRunKeepsItsUrdfAndResumesFromItsOwnDirectory) {
   const Result first = Run(tune);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const fs::path run = dir_ / "run";
-  ASSERT_TRUE(fs::exists(run / "planar3.urdf"));
-  EXPECT_EQ(ReadFile(run / "planar3.urdf"), ReadFile(kConfigs + "/urdf/planar3.urdf"));
+  ASSERT_TRUE(fs::exists(run / "arm.urdf"));
+  EXPECT_EQ(ReadFile(run / "arm.urdf"), ReadFile(kConfigs + "/urdf/planar3.urdf"));
   const nlohmann::json config = nlohmann::json::parse(ReadFile(run / "config.json"));
-  EXPECT_EQ(config["arm"]["urdf"], "planar3.urdf");
+  EXPECT_EQ(config["arm"]["urdf"], "arm.urdf");
   const std::string gains = ReadFile(run / "gains.json");
   // From another working directory, the run finds its arm.
   fs::create_directories(dir_ / "elsewhere");
@@ -107,10 +107,24 @@ TEST_F(CliTest, ATuningRunKeepsItsUrdfAndResumesFromItsOwnDirectory) {
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_THAT(again.out, HasSubstr("replaying"));
   // A run whose URDF copy was edited is refused by its digest.
-  WriteFile(run / "planar3.urdf", ReadFile(run / "planar3.urdf") + "\n<!-- edited -->\n");
+  WriteFile(run / "arm.urdf", ReadFile(run / "arm.urdf") + "\n<!-- edited -->\n");
   const Result edited = Run({"tune", "--resume", run.string()});
   EXPECT_EQ(edited.exit_code, 2);
   EXPECT_THAT(edited.err, HasSubstr("urdf_digest"));
+}
+
+// The copy has a fixed name: a URDF called config.json cannot overwrite the run's config.
+TEST_F(CliTest, AUrdfNamedLikeARunFileDoesNotOverwriteIt) {
+  fs::create_directories(dir_ / "sub");
+  fs::copy_file(kConfigs + "/urdf/planar3.urdf", dir_ / "sub" / "config.json");
+  nlohmann::json config = nlohmann::json::parse(ReadFile(kPlanar3));
+  config["arm"]["urdf"] = "sub/config.json";
+  config["scenario"]["duration"] = 1.0;
+  WriteFile(dir_ / "p3.json", config.dump());
+  ASSERT_EQ(Run({"tune", "p3.json", "--budget", "3", "--out", "run", "--set", "tuning.local.enabled=false"}).exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(dir_ / "run" / "config.json"))["name"], "planar3");
+  const Result resumed = Run({"tune", "--resume", "run"});
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
 }
 
 TEST_F(CliTest, CheckAndCompareRunOnSixJoints) {

@@ -138,6 +138,30 @@ TEST(UrdfScenario, TorqueLimitUrdfTakesTheEffortLimits) {
   EXPECT_NE(test::ErrorOf([&] { ParseConfig(two, kConfigs); }).find("scenario.torque_limit"), std::string::npos);
 }
 
+TEST(UrdfScenario, TorqueLimitUrdfRefusesAZeroEffortNamingTheJoint) {
+  test::TempDir dir;
+  std::ifstream in(kConfigs + "/urdf/planar3.urdf");
+  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string effort = "effort=\"80\"";
+  ASSERT_NE(urdf.find(effort), std::string::npos);
+  urdf.replace(urdf.find(effort), effort.size(), "effort=\"0\"");
+  std::ofstream(dir.path().string() + "/p3.urdf") << urdf;
+  nlohmann::json document = LoadJsonFile(kConfigs + "/planar3.json");
+  document["arm"]["urdf"] = "p3.urdf";
+  const std::string error = test::ErrorOf([&] { ParseConfig(document, dir.path().string()); });
+  EXPECT_NE(error.find("scenario.torque_limit"), std::string::npos) << error;
+  EXPECT_NE(error.find("joint 'joint1'"), std::string::npos) << error;
+  EXPECT_NE(error.find("has 0"), std::string::npos) << error;
+}
+
+TEST(UrdfScenario, TheTwoLinkArmRefusesAPayloadOffsetItCannotPlace) {
+  nlohmann::json document = LoadJsonFile(kConfigs + "/paper.json");
+  document["scenario"]["plant"] = {{"payload_mass", 1.0}, {"payload_offset", {0.1, 0.0, 0.0}}};
+  const std::string error = test::ErrorOf([&] { ParseConfig(document, kConfigs); });
+  EXPECT_NE(error.find("scenario.plant.payload_offset"), std::string::npos) << error;
+  EXPECT_NE(error.find("two-link"), std::string::npos) << error;
+}
+
 TEST(UrdfScenario, PayloadOffsetIsReadAndWrittenOnlyWhenSet) {
   const Config plain = ParseConfig(Ur5({{"duration", 1.0}}), kConfigs);
   EXPECT_FALSE(ConfigToJson(plain)["scenario"]["plant"].contains("payload_offset"));

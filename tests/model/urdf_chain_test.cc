@@ -286,5 +286,46 @@ TEST(UrdfChainErrors, TooManyJoints) {
   EXPECT_EQ(ErrorFor(Robot(body), "l1", "l" + std::to_string(kMaxChainJoints + 1)), "");  // 16 is allowed
 }
 
+
+// Hostile files: cycles, deep nesting, names that would break CSV columns or the one-line
+// message, files that are not regular or are empty.
+TEST(UrdfChainErrors, ACycleAmongTheLinksIsRefusedNotWalkedForever) {
+  // A fixed joint from b back to a gives a two parents, and the walk a loop.
+  const std::string looped = TwoJointArm();
+  const std::string cycle = looped.substr(0, looped.size() - std::string("</robot>").size()) +
+                            Joint("back", "fixed", "b", "a") + "</robot>";
+  const std::string message = ErrorFor(cycle);
+  EXPECT_THAT(message, HasSubstr("cycle")) << message;
+}
+
+TEST(UrdfChainErrors, XmlNestedTooDeepIsRefusedBeforeParsing) {
+  std::string deep = "<robot name=\"x\"><link name=\"a\"/>";
+  for (int i = 0; i < 5000; ++i) deep += "<n>";
+  for (int i = 0; i < 5000; ++i) deep += "</n>";
+  deep += "</robot>";
+  EXPECT_THAT(ErrorFor(deep, "a", "a"), HasSubstr("nested 5001 elements deep; a URDF may nest at most 64"));
+}
+
+TEST(UrdfChainErrors, NamesThatWouldBreakCsvOrTheMessageAreRefused) {
+  const std::string comma = TwoJointArm(Inertial("1"), Inertial("1"),
+                                        Joint("j,2", "revolute", "a", "b", "0.3 0 0", "0 0 0", "0 0 1", kLimit));
+  EXPECT_THAT(ErrorFor(comma), HasSubstr("joint 'j,2': its name must be printable, without ','"));
+  const std::string newline = TwoJointArm(Inertial("1"), Inertial("1"),
+                                          Joint("j&#10;2", "revolute", "a", "b", "0.3 0 0", "0 0 0", "0 0 1", kLimit));
+  const std::string message = ErrorFor(newline);  // ErrorFor asserts one line
+  EXPECT_THAT(message, HasSubstr("joint 'j?2'")) << message;
+}
+
+TEST(UrdfChainErrors, ADeviceAnEmptyFileAndTheTextEntryPoint) {
+  EXPECT_EQ(test::ErrorOf([] { LoadUrdfChain("/dev/zero", "a", "b"); }),
+            "/dev/zero: is not a regular file (a device or a pipe)");
+  EXPECT_EQ(ErrorFor(""), "PATH: is empty");
+  // The text entry point reads the same as the file one and names the path it is given.
+  const SerialChain from_text = LoadUrdfChainFromText(TwoJointArm(), "given.urdf", "base", "b");
+  EXPECT_EQ(from_text.dof(), 2);
+  EXPECT_THAT(test::ErrorOf([] { LoadUrdfChainFromText("<robt/>", "given.urdf", "a", "b"); }),
+              HasSubstr("given.urdf: no <robot> element"));
+}
+
 }  // namespace
 }  // namespace tstune

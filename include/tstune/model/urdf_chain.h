@@ -1,6 +1,7 @@
 // Reads the serial chain between two links of a URDF file (urdfdom, the ROS parser).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "tstune/model/serial_chain.h"
@@ -21,7 +22,17 @@ namespace tstune {
 // a non-finite number (origins, axes, limits, inertials), lower > upper, a mass <= 0 where
 // an inertial is given, an inertia tensor that is not positive definite or breaks the
 // triangle inequality, and a moving body without mass (each joint's child link, with the
-// links merged into it, must carry some: M must stay positive definite).
+// links merged into it, must carry some: M must stay positive definite), a cycle among the
+// links, XML nested deeper than 64 elements, a chain joint or body name with a control
+// character, ',' or '"' (names become CSV columns), a path that is not a regular file, an
+// empty file, a file over kMaxUrdfBytes.
 SerialChain LoadUrdfChain(const std::string& path, const std::string& root, const std::string& tip);
+// The same from the file's text, already read (path only names it in messages): what a
+// caller that also digests or copies the bytes uses, so that all see the same file.
+SerialChain LoadUrdfChainFromText(const std::string& text, const std::string& path, const std::string& root,
+                                  const std::string& tip);
+
+// The largest URDF file read [bytes] (the UR5's is 6 kB).
+constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;
 
 }  // namespace tstune
