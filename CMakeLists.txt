@@ -21,6 +21,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(NLopt 2.7 CONFIG REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
+find_package(pagmo 2.18 CONFIG REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -73,7 +74,7 @@ add_custom_target(tstune_build_info
 #   model    arm models, friction, actuator faults                       Eigen, JSON
 #   control  gains, the sliding-mode law, the observer                   model
 #   sim      scenarios, time signals, the simulator, trajectories, metrics control
-#   optim    the generic problem, the tuner, the history                 NLopt, Ceres, JSON
+#   optim    the generic problem, the tuner, the history                 NLopt, pagmo2, Ceres, JSON
 #   tuning   parameter space and the tuning cost over scenarios          sim, optim, OpenMP
 #   io       configs, scenario sets, gains files, outputs                tuning
 # Public headers are include/tstune/<layer>/; headers under src/ are the layers' own.
@@ -105,10 +106,11 @@ tstune_library(sim
   PUBLIC tstune::control tstune::model)
 tstune_library(optim
   SOURCES src/optim/problem.cc src/optim/algorithms.cc src/optim/history.cc src/optim/evaluator.cc
-          src/optim/global_stage.cc src/optim/local_evaluations.cc src/optim/multipliers.cc
+          src/optim/global_stage.cc src/optim/nlopt_island.cc src/optim/pagmo_problem.cc src/optim/pagmo_island.cc
+          src/optim/local_evaluations.cc src/optim/multipliers.cc
           src/optim/local_residuals.cc src/optim/local_stage.cc src/optim/tuner.cc
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE NLopt::nlopt Ceres::ceres Threads::Threads)
+  PRIVATE NLopt::nlopt Ceres::ceres Pagmo::pagmo Threads::Threads)
 tstune_library(tuning
   SOURCES src/tuning/parameter_space.cc src/tuning/tuning_cost.cc
   PUBLIC tstune::sim tstune::optim
@@ -157,6 +159,7 @@ find_dependency(nlohmann_json 3.10)
 # Private dependencies of the static optim and tuning libraries, needed on their link line.
 find_dependency(NLopt 2.7 CONFIG)
 find_dependency(Ceres 2.1)
+find_dependency(pagmo 2.18 CONFIG)
 find_dependency(OpenMP)
 find_dependency(Threads)
 include("${CMAKE_CURRENT_LIST_DIR}/tstuneTargets.cmake")

@@ -275,10 +275,10 @@ int RunTune(const TuneArgs& args) {
 
 std::function<int()> AddTuneCommand(CLI::App* app) {
   auto args = std::make_shared<TuneArgs>();
-  CLI::App* cmd = app->add_subcommand("tune", "Tune the gains: NLopt global search, then Ceres refinement");
+  CLI::App* cmd = app->add_subcommand("tune", "Tune the gains: global search (CMA-ES and NLopt islands), then Ceres refinement");
   cmd->add_option("config", args->config, "Config file (JSON) with an optional \"tuning\" section");
   AddOverridesOption(cmd, &args->overrides);
-  cmd->add_option("--budget", args->budget, "Global-stage evaluations (tuning.global.evaluations)");
+  cmd->add_option("--budget", args->budget, "Total evaluations, global and local stages together (tuning.global.evaluations)");
   cmd->add_option("--seed", args->seed, "Seed of every random choice (tuning.seed)");
   AddThreadsOption(cmd, &args->threads);
   cmd->add_option("--out", args->out, "Run directory (default tuning_runs/<config name>)");

@@ -3,13 +3,14 @@
 namespace tstune {
 
 LocalEvaluations::LocalEvaluations(const Problem& problem, Evaluator* evaluator, StageSummary* summary,
-                                   double fd_step, int threads)
+                                   double fd_step, int threads, long budget)
     : evaluator_(evaluator),
       summary_(summary),
       threads_(threads),
       lo_(problem.LowerBounds()),
       hi_(problem.UpperBounds()),
       step_(fd_step * (hi_ - lo_)),
+      budget_(budget),
       last_sweep_{ProbeSet(lo_, lo_, hi_, step_, false), {}} {}
 
 const Evaluation* LocalEvaluations::FindCentre(const Eigen::VectorXd& z) const {
@@ -32,6 +33,10 @@ ProbedEvaluations LocalEvaluations::Evaluate(const Eigen::VectorXd& z_in, bool w
   }
   const size_t first = known ? 1 : 0;
   const std::vector<Eigen::VectorXd> fresh_points(points.begin() + static_cast<long>(first), points.end());
+  if (count_ + static_cast<long>(fresh_points.size()) > budget_) {
+    budget_spent_ = true;
+    throw LocalBudgetSpent{};
+  }
   const std::vector<Evaluation> fresh = evaluator_->Run("local", 0, count_, fresh_points, threads_, summary_);
   count_ += static_cast<long>(fresh_points.size());
   for (size_t p = 0; p < fresh_points.size(); ++p) best_.Offer(fresh_points[p], fresh[p]);

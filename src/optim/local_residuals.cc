@@ -27,6 +27,8 @@ bool LocalResiduals::Evaluate(double const* const* parameters, double* residuals
   if (error_) return false;
   try {
     return EvaluateOrThrow(parameters, residuals, jacobians);
+  } catch (const LocalBudgetSpent&) {
+    return false;
   } catch (...) {
     error_ = std::current_exception();
     return false;

@@ -32,9 +32,11 @@ class LocalResiduals : public ceres::CostFunction {
   void SetLagrangian(const Eigen::VectorXd& multipliers, double penalty);
 
   // Exceptions must not cross Ceres: keep the first, fail this evaluation, and let the
-  // iteration callback abort; the local stage rethrows it after Solve.
+  // iteration callback abort; the local stage rethrows it after Solve. A request past the
+  // budget fails the evaluation too, and the callback stops Ceres.
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
   std::exception_ptr error() const { return error_; }
+  bool budget_spent() const { return evaluations_->budget_spent(); }
 
  private:
   bool EvaluateOrThrow(double const* const* parameters, double* residuals, double** jacobians) const;
@@ -47,12 +49,13 @@ class LocalResiduals : public ceres::CostFunction {
   mutable std::exception_ptr error_;
 };
 
-// Stops Ceres on Ctrl-C, or once the residuals have caught an exception.
+// Stops Ceres on Ctrl-C, once the residuals have caught an exception, or once the budget
+// is spent.
 class StopCallback : public ceres::IterationCallback {
  public:
   StopCallback(const std::atomic<bool>* flag, const LocalResiduals* residuals) : flag_(flag), residuals_(residuals) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
-    const bool stop = (flag_ && flag_->load()) || residuals_->error();
+    const bool stop = (flag_ && flag_->load()) || residuals_->error() || residuals_->budget_spent();
     return stop ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
   }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <string>
 
@@ -36,8 +37,8 @@ ceres::Solver::Options SolverOptions() {
   // steps of a nearly converged round early.
   solver.function_tolerance = 1e-12;
   solver.parameter_tolerance = 1e-12;
-  solver.logging_type = ceres::SILENT;
-  solver.minimizer_progress_to_stdout = false;
+  solver.logging_type = getenv("TSTUNE_DEBUG_CERES") ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+  solver.minimizer_progress_to_stdout = getenv("TSTUNE_DEBUG_CERES") != nullptr;
   return solver;
 }
 
@@ -86,6 +87,7 @@ int SolveInRounds(const TunerOptions& options, int constraints, Lagrangian* lagr
     ++rounds;
     if (residuals->error()) std::rethrow_exception(residuals->error());
     if (options.interrupt && options.interrupt->load()) break;
+    if (residuals->budget_spent()) break;
     // Iteration 0 (the start) counts as a successful step in Ceres's summary, not here.
     const int used = last->iterations.empty() ? 1 : last->iterations.back().iteration;
     iterations_left -= std::max(1, used);
@@ -110,15 +112,14 @@ int SolveInRounds(const TunerOptions& options, int constraints, Lagrangian* lagr
 
 }  // namespace
 
-void RunLocalStage(const TunerOptions& options, const Problem& problem, Evaluator* evaluator,
+void RunLocalStage(const TunerOptions& options, const Problem& problem, long budget, Evaluator* evaluator,
                    TunerSummary* summary, Incumbent* best) {
   const int d = problem.dimension();
   const int constraints = problem.num_constraints();
-  // Roughly one Jacobian (2d + 1 points) and one trial step per iteration.
-  evaluator->BeginStage("local", static_cast<long>(options.local_iterations + 1) * (2 * d + 2));
+  evaluator->BeginStage("local", budget);
   const Eigen::VectorXd lo = problem.LowerBounds(), hi = problem.UpperBounds();
   Eigen::VectorXd z = best->z().cwiseMax(lo).cwiseMin(hi);  // a start Ceres accepts as feasible
-  LocalEvaluations evaluations(problem, evaluator, &summary->local, options.fd_step, std::max(1, options.threads));
+  LocalEvaluations evaluations(problem, evaluator, &summary->local, options.fd_step, std::max(1, options.threads), budget);
   auto* residuals = new LocalResiduals(problem, &evaluations, kInitialPenalty);
   ceres::Problem ceres_problem;  // owns residuals
   ceres_problem.AddResidualBlock(residuals, nullptr, z.data());
@@ -131,20 +132,26 @@ void RunLocalStage(const TunerOptions& options, const Problem& problem, Evaluato
   solver.callbacks.push_back(&stop);
 
   Lagrangian lagrangian;
-  // At most a 5 % shift of the hinge (lambda / mu): an estimate, not a certainty.
-  lagrangian.multipliers = constraints > 0 ? FirstOrderMultipliers(evaluations.Evaluate(z, /*with_probes=*/true),
-                                                                   0.05 * kInitialPenalty)
-                                           : Eigen::VectorXd::Zero(0);
   ceres::Solver::Summary last;
-  const int rounds =
-      SolveInRounds(options, constraints, &lagrangian, residuals, evaluations, &ceres_problem, &z, &solver, &last);
+  int rounds = 0;
+  try {
+    // At most a 5 % shift of the hinge (lambda / mu): an estimate, not a certainty.
+    lagrangian.multipliers = constraints > 0 ? FirstOrderMultipliers(evaluations.Evaluate(z, /*with_probes=*/true),
+                                                                     0.05 * kInitialPenalty)
+                                             : Eigen::VectorXd::Zero(0);
+    rounds =
+        SolveInRounds(options, constraints, &lagrangian, residuals, evaluations, &ceres_problem, &z, &solver, &last);
+  } catch (const LocalBudgetSpent&) {
+    // The multiplier sweep alone did not fit: nothing left to refine with.
+  }
 
   summary->interrupted = options.interrupt && options.interrupt->load();
   const std::string brief = ceres::TerminationTypeToString(last.termination_type) + std::string(": ") + last.message;
   summary->local.termination =
-      summary->interrupted ? "interrupted"
-      : constraints > 0    ? "augmented Lagrangian, " + std::to_string(rounds) + " round(s); last: " + brief
-                           : brief;
+      summary->interrupted           ? "interrupted"
+      : evaluations.budget_spent()   ? "evaluation budget reached after " + std::to_string(rounds) + " round(s)"
+      : constraints > 0              ? "augmented Lagrangian, " + std::to_string(rounds) + " round(s); last: " + brief
+                                     : brief;
   best->Offer(evaluations.best());
   summary->local.best_cost = evaluations.best().empty() ? best->evaluation().cost : evaluations.best().evaluation().cost;
   summary->local.wall_time = evaluator->StageElapsed();

@@ -8,14 +8,23 @@
 
 namespace tstune {
 
-// The NLopt islands in parallel from the problem's start point (island 0) and seeded
-// random points (the others); offers each island's best to *best, in island order.
-// Fills summary->global but for best_cost and wall_time.
-void RunGlobalStage(const TunerOptions& options, const Problem& problem, Evaluator* evaluator,
+// The islands of PlanIslands(options.algorithm, options.islands) in parallel, together
+// making at most `budget` evaluations; offers each island's best to *best, in island
+// order. Fills summary->global but for best_cost and wall_time.
+void RunGlobalStage(const TunerOptions& options, const Problem& problem, long budget, Evaluator* evaluator,
                     TunerSummary* summary, Incumbent* best);
 
-// Ceres from best->z(); offers the stage's best to *best and fills summary->local.
-void RunLocalStage(const TunerOptions& options, const Problem& problem, Evaluator* evaluator,
+// Ceres from best->z(), making at most `budget` evaluations; offers the stage's best to
+// *best and fills summary->local.
+void RunLocalStage(const TunerOptions& options, const Problem& problem, long budget, Evaluator* evaluator,
                    TunerSummary* summary, Incumbent* best);
+
+// How the total budget (TunerOptions::evaluations) splits: 1 for the start point, the
+// local stage's share, and the rest for the global stage.
+struct BudgetSplit {
+  long global = 0;
+  long local = 0;
+};
+BudgetSplit SplitBudget(const TunerOptions& options, int dimension);
 
 }  // namespace tstune

@@ -9,6 +9,26 @@
 
 namespace tstune {
 
+namespace {
+// The local stage gets at most this fraction of the total budget: on the tuning costs
+// measured (docs/tuner.md) the global stage's evaluations buy more.
+constexpr double kLocalShareMax = 0.2;
+}  // namespace
+
+BudgetSplit SplitBudget(const TunerOptions& options, int dimension) {
+  BudgetSplit split;
+  const long after_start = std::max(0L, options.evaluations - 1);
+  if (options.local) {
+    // Roughly one Jacobian (2d + 1 points) and one trial step per iteration, and the
+    // first-order multiplier sweep.
+    const long wanted = static_cast<long>(options.local_iterations + 1) * (2 * dimension + 2);
+    split.local = std::min(wanted, static_cast<long>(kLocalShareMax * static_cast<double>(after_start)));
+    if (split.local < 2 * dimension + 1) split.local = 0;  // not even one Jacobian
+  }
+  split.global = after_start - split.local;
+  return split;
+}
+
 void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* summary) {
   Evaluator evaluator(problem, options);
   *summary = TunerSummary();
@@ -22,14 +42,17 @@ void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* sum
   Incumbent best;
   best.Offer(summary->initial_z, summary->initial);
 
-  evaluator.BeginStage("global", options.evaluations);
-  RunGlobalStage(options, problem, &evaluator, summary, &best);
+  const BudgetSplit budget = SplitBudget(options, problem.dimension());
+  evaluator.BeginStage("global", budget.global);
+  RunGlobalStage(options, problem, budget.global, &evaluator, summary, &best);
   summary->interrupted = options.interrupt && options.interrupt->load();
   if (summary->interrupted) summary->global.termination = "interrupted";
   summary->global.best_cost = best.evaluation().cost;
   summary->global.wall_time = evaluator.StageElapsed();
 
-  if (options.local && !summary->interrupted) RunLocalStage(options, problem, &evaluator, summary, &best);
+  if (budget.local > 0 && !summary->interrupted) {
+    RunLocalStage(options, problem, budget.local, &evaluator, summary, &best);
+  }
   summary->best_z = best.z();
   summary->best = best.evaluation();
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "optim/deb_fitness.h"
 #include "optim/synthetic_problem.h"
 #include "tstune/optim/algorithms.h"
 
@@ -48,16 +49,17 @@ TEST(Tuner, FindsTheConstrainedOptimumOfASyntheticProblem) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(summary.best_z[i], kConstrainedOptimum[i], 1e-2) << i;
   EXPECT_TRUE(summary.best.feasible()) << "g = " << summary.best.constraints.at(0);
   EXPECT_LE(summary.best_z[0] + summary.best_z[1] - 3.0, 0.0);
-  EXPECT_NEAR(summary.best.cost, 2.0, 2e-3);
+  EXPECT_NEAR(summary.best.cost, 2.0, 2e-3) << summary.BriefReport();
   EXPECT_LT(summary.best.cost, summary.initial.cost);
   EXPECT_FALSE(summary.interrupted);
   EXPECT_EQ(summary.global.termination.find("NLopt failure"), std::string::npos)
       << summary.global.termination;
   EXPECT_NE(summary.local.termination, "not run");
   EXPECT_GT(summary.local.evaluations, 0);
-  // The budget is the global stage's, over all islands (AUGLAG may overrun it by one
-  // evaluation per island: it evaluates its subproblem's result once more).
-  EXPECT_LE(summary.global.evaluations, options.evaluations + options.islands);
+  // The budget is the total: the start point, the islands and the local stage.
+  EXPECT_LE(1 + summary.global.evaluations + summary.local.evaluations, options.evaluations);
+  EXPECT_EQ(static_cast<long>(problem.evaluated().size()),
+            1 + summary.global.evaluations + summary.local.evaluations);
   EXPECT_GT(summary.global.evaluations, options.evaluations / 2);
   ExpectEveryPointInsideTheBox(problem);
 }
@@ -67,8 +69,10 @@ TEST(Tuner, FindsTheConstrainedOptimumOfASyntheticProblem) {
 // made Levenberg-Marquardt crawl there (15 iterations got 2.00818 -> 2.0035).
 TEST(Tuner, LocalStageRefinesOntoAnActiveConstraint) {
   const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
+  TunerOptions options = SyntheticOptions();
+  options.algorithm = "GN_CRS2_LM";  // AUGLAG(CRS2) ends 0.04 short along the limit
   TunerSummary summary;
-  Tune(SyntheticOptions(), problem, &summary);
+  Tune(options, problem, &summary);
   ASSERT_EQ(summary.best_z.size(), 3);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(summary.best_z[i], kConstrainedOptimum[i], 1e-2) << i;
   EXPECT_TRUE(summary.best.feasible());
@@ -90,38 +94,31 @@ TEST(Tuner, LocalStageRefinesWhenTheConstraintIsInactive) {
   ExpectEveryPointInsideTheBox(problem);
 }
 
-TEST(Tuner, GlobalBudgetIsRespected) {
-  for (const bool constrained : {false, true}) {
-    for (const long budget : {4L, 7L, 40L, 400L}) {
-      const QuadraticProblem problem(kBeyondTheConstraint, constrained);
-      TunerOptions options = SyntheticOptions();
-      options.evaluations = budget;
-      options.local = false;
-      TunerSummary summary;
-      Tune(options, problem, &summary);
-      // NLopt's maxeval is not strict (CRS2 and AUGLAG overrun it by a few evaluations).
-      EXPECT_LE(summary.global.evaluations, 1.1 * budget + 2 * options.islands)
-          << "budget " << budget << (constrained ? ", constrained" : "");
-      EXPECT_GE(summary.global.evaluations, options.islands);
-      EXPECT_EQ(summary.local.termination, "not run");
-      EXPECT_EQ(static_cast<long>(problem.evaluated().size()), 1 + summary.global.evaluations);
+// The budget is the total, never passed, whatever the algorithm (NLopt's AUGLAG used to
+// overrun maxeval: its inner searches each got the limit) and with or without the local stage.
+TEST(Tuner, TotalBudgetIsNeverPassed) {
+  for (const char* algorithm : {"auto", "GN_CRS2_LM", "GN_ISRES", "PAGMO_CMAES", "PAGMO_SADE"}) {
+    for (const bool constrained : {false, true}) {
+      for (const bool local : {false, true}) {
+        for (const long budget : {2L, 3L, 4L, 7L, 40L, 400L}) {
+          const QuadraticProblem problem(kBeyondTheConstraint, constrained);
+          TunerOptions options = SyntheticOptions();
+          options.algorithm = algorithm;
+          options.evaluations = budget;
+          options.local = local;
+          TunerSummary summary;
+          Tune(options, problem, &summary);
+          const std::string what = std::string(algorithm) + ", budget " + std::to_string(budget) +
+                                   (constrained ? ", constrained" : "") + (local ? ", local" : "");
+          const long total = static_cast<long>(problem.evaluated().size());
+          EXPECT_EQ(total, 1 + summary.global.evaluations + summary.local.evaluations) << what;
+          EXPECT_LE(total, budget) << what;
+          // The global stage spends its share (none of these converges that early).
+          if (budget >= 40) EXPECT_GE(total, budget / 2) << what;
+          if (!local) EXPECT_EQ(summary.local.termination, "not run") << what;
+        }
+      }
     }
-  }
-}
-
-// Regression: with constraints an island runs AUGLAG, which spends one evaluation at x0
-// and gives its inner optimiser what is left; with a share of 1 that was 0, which NLopt
-// reads as "no limit" (CRS2 then ran ~1000 evaluations). An island's share of 1 is now
-// its start point alone.
-TEST(Tuner, TinyBudgetWithConstraintsIsRespected) {
-  for (const long budget : {2L, 3L}) {
-    const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
-    TunerOptions options = SyntheticOptions();
-    options.evaluations = budget;
-    options.local = false;
-    TunerSummary summary;
-    Tune(options, problem, &summary);
-    EXPECT_LE(summary.global.evaluations, 1.1 * budget + 2 * options.islands) << "budget " << budget;
   }
 }
 
@@ -174,6 +171,25 @@ TEST(IsBetter, FeasibleFirstThenViolationThenCost) {
   EXPECT_FALSE(IsBetter(feasible_low, feasible_low));
 }
 
+// DebFitness orders any two evaluations as IsBetter does.
+TEST(DebFitness, RanksAsIsBetter) {
+  std::vector<Evaluation> all;
+  for (const double cost : {-3.0, 0.0, 0.5, 4.0, 2000.0}) {
+    for (const double g : {-0.5, 0.0, 1e-4, 0.01, 0.5, 1e6}) {
+      Evaluation e;
+      e.cost = cost;
+      e.constraints = {g, -1.0};
+      all.push_back(e);
+    }
+  }
+  for (const Evaluation& a : all) {
+    for (const Evaluation& b : all) {
+      EXPECT_EQ(IsBetter(a, b), DebFitness(a) < DebFitness(b))
+          << "cost " << a.cost << " g " << a.constraints[0] << " against cost " << b.cost << " g " << b.constraints[0];
+    }
+  }
+}
+
 // An exception thrown inside the local stage (a failed history write, a bad replay) must
 // not cross Ceres: Tune rethrows it, with its message, after the solver has stopped.
 class ThrowingInLocalStage final : public Problem {
@@ -198,7 +214,8 @@ TEST(Tuner, ExceptionInTheLocalStageIsRethrownNotLost) {
   const QuadraticProblem quadratic(Eigen::Vector3d(1.0, 1.2, 0.8), /*constrained=*/false);
   const ThrowingInLocalStage problem(quadratic);
   TunerOptions options = SyntheticOptions();
-  options.evaluations = 40;
+  options.algorithm = "GN_CRS2_LM";  // one point at a time (pagmo islands ask batches)
+  options.evaluations = 60;
   TunerSummary summary;
   try {
     Tune(options, problem, &summary);
@@ -208,21 +225,61 @@ TEST(Tuner, ExceptionInTheLocalStageIsRethrownNotLost) {
   }
 }
 
-// Every algorithm of the table runs on the constrained problem (inside AUGLAG when it
-// takes no constraints itself), evaluates only inside the box, and beats the start.
-TEST(Tuner, EveryListedAlgorithmRuns) {
-  for (const GlobalAlgorithm& algorithm : GlobalAlgorithms()) {
+// Every algorithm offered solves the constrained problem (NLopt ones inside AUGLAG when
+// they take no constraints themselves, pagmo ones by Deb's rules), with the local stage,
+// evaluating only inside the box and within the total budget.
+TEST(Tuner, EveryAlgorithmSolvesTheConstrainedProblem) {
+  std::vector<std::string> names = {"auto"};
+  for (const GlobalAlgorithm& algorithm : GlobalAlgorithms()) names.push_back(algorithm.name);
+  for (const std::string& name : names) {
     const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
     TunerOptions options = SyntheticOptions();
-    options.algorithm = algorithm.name;
-    options.evaluations = 200;
-    options.local = false;
+    options.algorithm = name;
     TunerSummary summary;
     Tune(options, problem, &summary);
     EXPECT_EQ(summary.global.termination.find("NLopt failure"), std::string::npos)
-        << algorithm.name << ": " << summary.global.termination;
-    EXPECT_LT(summary.best.cost, summary.initial.cost) << algorithm.name;
+        << name << ": " << summary.global.termination;
+    ASSERT_EQ(summary.best_z.size(), 3) << name;
+    EXPECT_TRUE(summary.best.feasible()) << name;
+    // Solved: within 0.5 % of the optimal cost, and 0.05 of the optimum in each coordinate.
+    EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << name << ": " << summary.BriefReport();
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(summary.best_z[i], kConstrainedOptimum[i], 5e-2) << name << " " << i;
+    EXPECT_LE(static_cast<long>(problem.evaluated().size()), options.evaluations) << name;
     ExpectEveryPointInsideTheBox(problem);
+  }
+}
+
+// The global stage alone: every pagmo algorithm gets within 2 % of the constrained
+// optimum's cost on its own, feasible (Deb's rules keep it on the feasible side).
+TEST(Tuner, EveryPagmoAlgorithmSolvesTheConstrainedProblemAlone) {
+  for (const GlobalAlgorithm& algorithm : GlobalAlgorithms()) {
+    if (algorithm.library != AlgorithmLibrary::kPagmo) continue;
+    const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
+    TunerOptions options = SyntheticOptions();
+    options.algorithm = algorithm.name;
+    options.local = false;
+    TunerSummary summary;
+    Tune(options, problem, &summary);
+    EXPECT_TRUE(summary.best.feasible()) << algorithm.name;
+    EXPECT_NEAR(summary.best.cost, 2.0, 0.04) << algorithm.name << ": " << summary.BriefReport();
+    ExpectEveryPointInsideTheBox(problem);
+  }
+}
+
+// Same seed, same result, for every pagmo algorithm and auto, on 1 or 2 threads.
+TEST(Tuner, PagmoIslandsAreReproducibleWhateverTheThreads) {
+  for (const char* name : {"auto", "PAGMO_CMAES", "PAGMO_CMAES_IPOP", "PAGMO_SADE"}) {
+    const QuadraticProblem a(kBeyondTheConstraint, true), b(kBeyondTheConstraint, true);
+    TunerOptions options = SyntheticOptions();
+    options.algorithm = name;
+    options.evaluations = 500;
+    TunerSummary first, second;
+    Tune(options, a, &first);
+    options.threads = 1;
+    Tune(options, b, &second);
+    EXPECT_EQ(first.best_z, second.best_z) << name;
+    EXPECT_EQ(first.best.cost, second.best.cost) << name;
+    EXPECT_EQ(a.evaluated().size(), b.evaluated().size()) << name;
   }
 }
 
@@ -236,8 +293,12 @@ TEST(Tuner, UnknownAlgorithmIsAProgrammersError) {
 
 TEST(GlobalAlgorithms, OneTableForNamesAndAuto) {
   ASSERT_NE(FindGlobalAlgorithm("auto"), nullptr);
-  EXPECT_STREQ(FindGlobalAlgorithm("auto")->name, "GN_CRS2_LM");
-  EXPECT_FALSE(FindGlobalAlgorithm("auto")->takes_constraints);
+  EXPECT_STREQ(FindGlobalAlgorithm("auto")->name, "PAGMO_CMAES_IPOP");
+  ASSERT_NE(FindGlobalAlgorithm("PAGMO_CMAES"), nullptr);
+  EXPECT_EQ(FindGlobalAlgorithm("PAGMO_CMAES")->library, AlgorithmLibrary::kPagmo);
+  EXPECT_EQ(FindGlobalAlgorithm("PAGMO_CMAES")->population, 20);
+  EXPECT_FALSE(FindGlobalAlgorithm("PAGMO_CMAES")->restarts);
+  EXPECT_TRUE(FindGlobalAlgorithm("PAGMO_CMAES_IPOP")->restarts);
   ASSERT_NE(FindGlobalAlgorithm("LN_COBYLA"), nullptr);
   EXPECT_TRUE(FindGlobalAlgorithm("LN_COBYLA")->takes_constraints);
   EXPECT_EQ(FindGlobalAlgorithm("GN_MLSL"), nullptr);
@@ -247,6 +308,26 @@ TEST(GlobalAlgorithms, OneTableForNamesAndAuto) {
   std::string names;
   for (const GlobalAlgorithm& a : GlobalAlgorithms()) names += (names.empty() ? "" : ", ") + std::string(a.name);
   EXPECT_EQ(names, GlobalAlgorithmNames());
+}
+
+// auto keeps an NLopt island beside CMA-ES; a named algorithm runs on every island.
+TEST(GlobalAlgorithms, AutoPlansCmaesBesideAnNloptIsland) {
+  const std::vector<IslandPlan> plan = PlanIslands("auto", 2);
+  ASSERT_EQ(plan.size(), 2u);
+  EXPECT_STREQ(plan[0].algorithm->name, "PAGMO_CMAES_IPOP");
+  EXPECT_STREQ(plan[1].algorithm->name, "GN_CRS2_LM");
+  EXPECT_DOUBLE_EQ(plan[0].share + plan[1].share, 1.0);
+  EXPECT_GT(plan[0].share, plan[1].share);
+  const std::vector<IslandPlan> three = PlanIslands("auto", 3);
+  ASSERT_EQ(three.size(), 3u);
+  EXPECT_STREQ(three[2].algorithm->name, "PAGMO_CMAES_IPOP");
+  EXPECT_DOUBLE_EQ(three[0].share + three[1].share + three[2].share, 1.0);
+  EXPECT_STREQ(PlanIslands("auto", 1).at(0).algorithm->name, "PAGMO_CMAES_IPOP");
+  for (const IslandPlan& p : PlanIslands("GN_ESCH", 3)) {
+    EXPECT_STREQ(p.algorithm->name, "GN_ESCH");
+    EXPECT_DOUBLE_EQ(p.share, 1.0 / 3.0);
+  }
+  EXPECT_THROW(PlanIslands("GN_MLSL", 2), std::invalid_argument);
 }
 
 }  // namespace

@@ -11,7 +11,8 @@
 //     "local": {"enabled": true, "iterations": 15, "fd_step": 0.005},
 //     "seed": 1
 //   }
-// Every key is optional; unknown keys are errors.
+// Every key is optional; unknown keys are errors. global.evaluations is the TOTAL budget
+// (start point, global and local stages together; TunerOptions::evaluations).
 #pragma once
 
 #include <cstdint>
@@ -25,7 +26,7 @@
 
 namespace tstune {
 
-// The largest global budget a config or --budget may ask for: a million simulations of
+// The largest budget a config or --budget may ask for: a million simulations of
 // the paper's run take about a day on two cores.
 constexpr long kMaxEvaluations = 1000000;
 
@@ -34,7 +35,7 @@ struct TuningSettings {
   CostOptions cost;
   CostConstraints constraints;
   std::string algorithm = "auto";  // "auto" or a GlobalAlgorithms() name (tstune/optim/algorithms.h)
-  long evaluations = 2400;         // global-stage budget over all islands
+  long evaluations = 2400;         // total budget: start point, all islands and the local stage
   double time_limit = 0.0;         // global-stage wall-time limit [s]; 0: none (a limit breaks reproducibility)
   int islands = 2;                 // independent seeded searches, run in parallel
   std::uint64_t seed = 1;

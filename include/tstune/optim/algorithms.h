@@ -1,6 +1,8 @@
-// The NLopt algorithms the global stage accepts, in one table: the config's name, the
-// NLopt enum value, and whether the algorithm takes nonlinear constraints itself (the
-// others run inside AUGLAG when the problem has constraints).
+// The global stage's algorithms, in one table: the config's name, the library that runs
+// it (NLopt or pagmo2), and what it needs. NLopt algorithms that do not take nonlinear
+// constraints themselves run inside AUGLAG when the problem has constraints; pagmo2's
+// population algorithms rank points by Deb's feasibility rules (src/optim/deb_fitness.h).
+// "auto" is not an algorithm but a plan of islands (PlanIslands).
 #pragma once
 
 #include <string>
@@ -8,18 +10,38 @@
 
 namespace tstune {
 
+enum class AlgorithmLibrary { kNlopt, kPagmo };
+enum class PagmoAlgorithm { kNone, kCmaes, kSade };
+
 struct GlobalAlgorithm {
-  const char* name;        // as in the config: "GN_CRS2_LM"
-  int nlopt;               // an nlopt_algorithm (int here: NLopt's header stays in the layer)
-  bool takes_constraints;  // handles g_i <= 0 itself
+  const char* name;          // as in the config: "GN_CRS2_LM", "PAGMO_CMAES"
+  AlgorithmLibrary library;
+  int nlopt = 0;             // NLopt: an nlopt_algorithm (int here: NLopt's header stays in the layer)
+  bool takes_constraints = false;  // NLopt: handles g_i <= 0 itself
+  PagmoAlgorithm pagmo = PagmoAlgorithm::kNone;
+  int population = 0;        // pagmo: points per generation (one batch of evaluations)
+  bool restarts = false;     // pagmo CMA-ES: IPOP restarts (population doubled) when it converges
 };
 
 // Every supported algorithm, in the order error messages list them.
 const std::vector<GlobalAlgorithm>& GlobalAlgorithms();
-// The entry for a name, or nullptr (unknown, gradient-based or unsupported names).
-// "auto" is CRS2 (GN_CRS2_LM; AUGLAG around it with constraints).
+// The entry for a name ("auto" included: its first island's algorithm), or nullptr
+// (unknown, gradient-based or unsupported names).
 const GlobalAlgorithm* FindGlobalAlgorithm(const std::string& name);
 // The supported names, comma-separated: "GN_CRS2_LM, GN_ESCH, ...".
 std::string GlobalAlgorithmNames();
+
+// What one island runs and its share of the global stage's budget (the shares of a plan
+// sum to 1).
+struct IslandPlan {
+  const GlobalAlgorithm* algorithm;
+  double share;
+};
+// The islands for an algorithm name: a named algorithm on every island, equal shares.
+// "auto": island 0 runs CMA-ES with IPOP restarts on 3/4 of the budget, island 1
+// AUGLAG(CRS2) on 1/4 (the NLopt search the design keeps), further islands CMA-ES again,
+// sharing the CMA-ES part equally; one island alone is CMA-ES. Why: docs/tuner.md.
+// Throws std::invalid_argument for an unknown name or islands < 1.
+std::vector<IslandPlan> PlanIslands(const std::string& name, int islands);
 
 }  // namespace tstune

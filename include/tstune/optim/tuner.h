@@ -1,6 +1,7 @@
-// The tuner: an NLopt global stage (independent seeded islands in parallel), then a
-// Ceres trust-region refinement from the global best with a parallel central-difference
-// Jacobian. Options, then Tune, then a Summary (Ceres's shape). It minimises any Problem.
+// The tuner: a global stage (independent seeded islands in parallel: NLopt searches and
+// pagmo2 population searches, see algorithms.h), then a Ceres trust-region refinement
+// from the global best with a parallel central-difference Jacobian. Options, then Tune,
+// then a Summary (Ceres's shape). It minimises any Problem.
 #pragma once
 
 #include <atomic>
@@ -19,15 +20,17 @@ namespace tstune {
 struct TunerProgress {
   std::string stage;
   long evaluations = 0;  // so far in this stage (replayed ones included)
-  long budget = 0;       // of this stage (local: an estimate)
+  long budget = 0;       // of this stage (the most it may make)
   double best_cost = 0.0;
   double elapsed = 0.0;  // [s] in this stage
 };
 
 struct TunerOptions {
   // Global stage.
-  std::string algorithm = "auto";  // a GlobalAlgorithms() name; auto: CRS2, or AUGLAG(CRS2) with constraints
-  long evaluations = 2400;         // budget over all islands (>= islands)
+  std::string algorithm = "auto";  // a GlobalAlgorithms() name or "auto" (PlanIslands)
+  // The TOTAL budget: the start point, every island and the local stage together never
+  // make more evaluations. The local stage takes at most a fifth of it (SplitBudget).
+  long evaluations = 2400;
   double time_limit = 0.0;         // wall-time limit [s]; 0: none (a limit breaks reproducibility)
   int islands = 2;                 // independent seeded searches, run in parallel
   std::uint64_t seed = 1;

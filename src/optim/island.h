@@ -1,0 +1,46 @@
+// One island of the global stage: an independent seeded search with its own budget and
+// history keys (global/<index>/0, 1, 2, ...). The NLopt islands (nlopt_island.cc) and
+// the pagmo2 population islands (pagmo_island.cc) fill the same record.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <exception>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "optim/evaluator.h"
+#include "optim/incumbent.h"
+#include "tstune/optim/algorithms.h"
+#include "tstune/optim/problem.h"
+#include "tstune/optim/tuner.h"
+
+namespace tstune {
+
+struct Island {
+  int index = 0;
+  int threads = 1;       // evaluations at once within this island
+  long budget = 0;       // evaluations this island may make; never exceeded
+  std::uint64_t seed = 1;
+  double time_limit = 0.0;  // [s] of the stage; 0: none
+  Evaluator* evaluator = nullptr;
+  StageSummary* summary = nullptr;
+  const std::atomic<bool>* interrupt = nullptr;
+  // Filled by the run:
+  long count = 0;  // evaluations so far: the next history index
+  Incumbent best;
+  std::string termination = "not run";
+  std::exception_ptr error;
+
+  bool Interrupted() const { return interrupt && interrupt->load(); }
+  bool OutOfTime() const { return time_limit > 0.0 && evaluator->StageElapsed() >= time_limit; }
+};
+
+// Island 0 starts from the problem's start point, the others from seeded random points.
+Eigen::VectorXd IslandStart(std::uint64_t seed, const Problem& problem, int island);
+
+void RunNloptIsland(const GlobalAlgorithm& algorithm, const Problem& problem, Island* island);
+void RunPagmoIsland(const GlobalAlgorithm& algorithm, const Problem& problem, Island* island);
+
+}  // namespace tstune
