@@ -15,11 +15,12 @@ GlobalAlgorithm Nlopt(const char* name, nlopt_algorithm algorithm, bool takes_co
   return a;
 }
 
-GlobalAlgorithm Pagmo(const char* name, PagmoAlgorithm algorithm, int population, bool restarts) {
+GlobalAlgorithm Pagmo(const char* name, PagmoAlgorithm algorithm, int population, bool restarts, double step = 0.5) {
   GlobalAlgorithm a{name, AlgorithmLibrary::kPagmo};
   a.pagmo = algorithm;
   a.population = population;
   a.restarts = restarts;
+  a.step = step;
   return a;
 }
 
@@ -50,7 +51,9 @@ const std::vector<GlobalAlgorithm>& GlobalAlgorithms() {
       Nlopt("LN_NELDERMEAD", NLOPT_LN_NELDERMEAD, false),
       Nlopt("LN_PRAXIS", NLOPT_LN_PRAXIS, false),
       Pagmo("PAGMO_CMAES", PagmoAlgorithm::kCmaes, 20, false),
-      Pagmo("PAGMO_CMAES_IPOP", PagmoAlgorithm::kCmaes, 20, true),
+      // IPOP: CMA-ES's own population to begin with (11 for 14 gains), doubled at each restart,
+      // and a smaller first step than pagmo's half box.
+      Pagmo("PAGMO_CMAES_IPOP", PagmoAlgorithm::kCmaes, 0, true, 0.3),
       Pagmo("PAGMO_SADE", PagmoAlgorithm::kSade, 20, false),
   };
   return table;

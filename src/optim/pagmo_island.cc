@@ -29,8 +29,6 @@ namespace {
 // Smaller populations than this are not evolved (pagmo's CMA-ES needs 5, SADE 7): what
 // is left of the budget goes to random points.
 constexpr long kMinimumPopulation = 8;
-// CMA-ES's initial step size, as a fraction of each box width (pagmo's default).
-constexpr double kCmaesSigma = 0.5;
 // Stagnation (restarts only): the best fitness improved by less than this fraction over
 // Hansen's TolHistFun window of 10 + 30 n / lambda generations.
 constexpr double kStagnationImprovement = 1e-4;
@@ -45,7 +43,7 @@ pagmo::algorithm MakeAlgorithm(const GlobalAlgorithm& a, unsigned seed) {
   switch (a.pagmo) {
     case PagmoAlgorithm::kCmaes:
       // One generation an evolve, state kept between them (memory), never outside the box.
-      return pagmo::algorithm(pagmo::cmaes(1, -1, -1, -1, -1, kCmaesSigma, 1e-9, 1e-9, /*memory=*/true,
+      return pagmo::algorithm(pagmo::cmaes(1, -1, -1, -1, -1, a.step, 1e-9, 1e-9, /*memory=*/true,
                                            /*force_bounds=*/true, seed));
     case PagmoAlgorithm::kSade:
       return pagmo::algorithm(pagmo::sade(1, 2, 1, 1e-9, 1e-9, /*memory=*/true, seed));
@@ -131,10 +129,14 @@ struct PagmoIsland {
   }
 
   void Run() {
-    long population = algorithm.population;
+    // CMA-ES's default population for n coordinates: 4 + floor(3 ln n).
+    long population = algorithm.population > 0
+                          ? algorithm.population
+                          : 4 + static_cast<long>(std::floor(3.0 * std::log(static_cast<double>(lo.size()))));
+    population = std::max(population, kMinimumPopulation);
     int restart = 0;
-    const long window = 10 + (30 * lo.size()) / std::max(1L, population);
     while (true) {
+      const long window = 10 + (30 * lo.size()) / population;
       const long left = island->budget - island->count;
       if (left < std::min(population, kMinimumPopulation)) {
         // Too little for a population: the rest on seeded random points.

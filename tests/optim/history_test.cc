@@ -144,6 +144,47 @@ TEST(EvaluationLog, TornLastLineIsCutAndEvaluatedAgain) {
   EXPECT_EQ(TextLines(text).size(), lines.size());
 }
 
+// Killed in the middle of a generation (the history ends part-way through a batch, its
+// last line torn), a resumed search with any algorithm, batch ones included, replays what
+// is on record, evaluates the rest, and ends where the uninterrupted one did.
+TEST(EvaluationLog, KilledMidBatchEveryAlgorithmResumesToTheSameResult) {
+  for (const char* algorithm : {"auto", "PAGMO_CMAES", "PAGMO_CMAES_IPOP", "PAGMO_SADE", "GN_CRS2_LM"}) {
+    TempDir dir;
+    const std::string path = dir / "history.jsonl";
+    TunerOptions options = test::SyntheticOptions();
+    options.algorithm = algorithm;
+    options.evaluations = 300;
+    const QuadraticProblem a(kTarget, true);
+    TunerSummary first;
+    {
+      EvaluationLog log(path, false);
+      options.log = &log;
+      Tune(options, a, &first);
+    }
+    const std::vector<std::string> lines = TextLines(FileText(path));
+    // 1 start point + 8 (island 0's first population) + 5: five points into a generation.
+    const size_t kept = 14;
+    ASSERT_GT(lines.size(), kept + 1) << algorithm;
+    {
+      std::ofstream out(path, std::ios::trunc);
+      for (size_t k = 0; k < kept; ++k) out << lines[k] << "\n";
+      out << lines[kept].substr(0, lines[kept].size() / 3);
+    }
+    const QuadraticProblem b(kTarget, true);
+    TunerSummary second;
+    {
+      EvaluationLog log(path, true);
+      options.log = &log;
+      options.threads = 1;  // and on another thread count
+      Tune(options, b, &second);
+    }
+    EXPECT_EQ(b.evaluated().size(), a.evaluated().size() - kept) << algorithm;
+    EXPECT_EQ(second.best_z, first.best_z) << algorithm;
+    EXPECT_EQ(second.best.cost, first.best.cost) << algorithm;
+    EXPECT_EQ(TextLines(FileText(path)).size(), lines.size()) << algorithm;
+  }
+}
+
 TEST(EvaluationLog, AnotherSearchThrowsHistoryMismatch) {
   TempDir dir;
   const std::string path = dir / "history.jsonl";

@@ -299,6 +299,7 @@ TEST(GlobalAlgorithms, OneTableForNamesAndAuto) {
   EXPECT_EQ(FindGlobalAlgorithm("PAGMO_CMAES")->population, 20);
   EXPECT_FALSE(FindGlobalAlgorithm("PAGMO_CMAES")->restarts);
   EXPECT_TRUE(FindGlobalAlgorithm("PAGMO_CMAES_IPOP")->restarts);
+  EXPECT_EQ(FindGlobalAlgorithm("PAGMO_CMAES_IPOP")->population, 0);  // CMA-ES's default
   ASSERT_NE(FindGlobalAlgorithm("LN_COBYLA"), nullptr);
   EXPECT_TRUE(FindGlobalAlgorithm("LN_COBYLA")->takes_constraints);
   EXPECT_EQ(FindGlobalAlgorithm("GN_MLSL"), nullptr);

@@ -19,8 +19,11 @@ struct GlobalAlgorithm {
   int nlopt = 0;             // NLopt: an nlopt_algorithm (int here: NLopt's header stays in the layer)
   bool takes_constraints = false;  // NLopt: handles g_i <= 0 itself
   PagmoAlgorithm pagmo = PagmoAlgorithm::kNone;
-  int population = 0;        // pagmo: points per generation (one batch of evaluations)
-  bool restarts = false;     // pagmo CMA-ES: IPOP restarts (population doubled) when it converges
+  // pagmo: points per generation (one batch of evaluations); 0: CMA-ES's own default,
+  // 4 + floor(3 ln n) for n coordinates.
+  int population = 0;
+  bool restarts = false;     // pagmo CMA-ES: IPOP restarts (population doubled) when it converges or stagnates
+  double step = 0.5;         // pagmo CMA-ES: initial step size sigma0, as a fraction of each box width
 };
 
 // Every supported algorithm, in the order error messages list them.

@@ -1,0 +1,159 @@
+#!/usr/bin/env python3
+"""Optimizer benchmark: the global algorithms on the project's tuning costs.
+
+Runs `tstune tune` for every (config, entry, seed) at one TOTAL budget (global and local
+stages together), then prints per entry the median and worst final cost, the spread of
+the final costs (max - min, relative to the median) and the median number of evaluations
+needed to come within 2 % of the best cost any run of that config found.
+
+An entry is an algorithm name as tuning.global.algorithm takes it, run ALONE (one
+island, no local stage), or "auto" (the default tuner: its islands and local stage), or
+a name with options after colons: "GN_CRS2_LM:islands=2:local" (the old default:
+AUGLAG(CRS2) on 2 islands, then Ceres), "PAGMO_CMAES:local".
+
+Evaluations needed: every history record gets a place on one clock. The islands are taken
+to advance in lockstep, one evaluation each in island order, so island i's k-th record
+comes at 1 + sum_j min(k + 1, n_j) (the start point is evaluation 1, n_j the records of
+island j); local records follow the global ones. Only feasible records count.
+
+Runs are kept under --out (one tstune run directory each) and reused: a finished run is
+read back, an interrupted one resumed, so the benchmark can be run partially and
+completed later. Measure with --threads 1 (the default): the counts and costs do not
+depend on it, and sharing a machine does not spoil them.
+
+  tests/bench/optimizer_bench.py                       # everything: slow (hours)
+  tests/bench/optimizer_bench.py --configs paper-sampled --seeds 1 2 --budget 600 \
+      --entries auto PAGMO_CMAES GN_ISRES
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def all_algorithms(tstune, config):
+    """The algorithm names tstune offers, from its own error message for an unknown one."""
+    out = subprocess.run([tstune, "tune", config, "--set", "tuning.global.algorithm=?", "--out", os.devnull],
+                         capture_output=True, text=True)
+    text = out.stderr + out.stdout
+    marker = "one of "
+    if marker not in text:
+        sys.exit("cannot read the algorithm names from tstune: " + text.strip())
+    return [n.strip() for n in text.split(marker, 1)[1].strip().split(",")]
+
+
+def parse_entry(entry):
+    name, *options = entry.split(":")
+    settings = {}
+    if name != "auto":
+        settings = {"tuning.global.algorithm": name, "tuning.global.islands": "1", "tuning.local.enabled": "false"}
+    for option in options:
+        if option == "local":
+            settings["tuning.local.enabled"] = "true"
+        elif option.startswith("islands="):
+            settings["tuning.global.islands"] = option.split("=", 1)[1]
+        else:
+            sys.exit("unknown entry option: " + option)
+    return settings
+
+
+def run(tstune, config, entry, seed, budget, threads, out):
+    directory = os.path.join(out, os.path.splitext(os.path.basename(config))[0], entry.replace(":", "+"),
+                             "budget%s-seed%d" % (budget or "default", seed))
+    summary = os.path.join(directory, "summary.json")
+    if not os.path.exists(summary):
+        if os.path.exists(os.path.join(directory, "history.jsonl")):
+            command = [tstune, "tune", "--resume", directory, "--threads", str(threads), "--no-report"]
+        else:
+            command = [tstune, "tune", config, "--seed", str(seed), "--threads", str(threads), "--no-report",
+                       "--out", directory]
+            if budget:
+                command += ["--budget", str(budget)]
+            for key, value in parse_entry(entry).items():
+                command += ["--set", "%s=%s" % (key, value)]
+        print("running:", " ".join(command), file=sys.stderr, flush=True)
+        subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+    with open(summary) as f:
+        result = json.load(f)["result"]
+    return {"final": result["cost"] if result["feasible"] else float("inf"), "curve": feasible_curve(directory)}
+
+
+def feasible_curve(directory):
+    """(evaluation on the lockstep clock, feasible cost) of every feasible record, in clock order."""
+    records = []
+    with open(os.path.join(directory, "history.jsonl")) as f:
+        for line in f:
+            try:
+                record = json.loads(line)
+            except ValueError:
+                continue  # a torn last line
+            if "stage" in record:
+                records.append(record)
+    sizes = {}
+    for r in records:
+        if r["stage"] == "global":
+            sizes[r["island"]] = max(sizes.get(r["island"], 0), r["index"] + 1)
+    global_total = sum(sizes.values())
+    curve = []
+    for r in records:
+        if r["stage"] == "initial":
+            clock = 1
+        elif r["stage"] == "global":
+            k, i = r["index"], r["island"]
+            clock = 1 + sum(min(k + (1 if j <= i else 0), n) for j, n in sizes.items())
+        else:
+            clock = 1 + global_total + r["index"] + 1
+        if all(g <= 0.0 for g in r.get("constraints", [])):
+            curve.append((clock, r["cost"]))
+    curve.sort()
+    return curve
+
+
+def evaluations_to_reach(curve, target):
+    for clock, cost in curve:
+        if cost <= target:
+            return clock
+    return float("inf")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--tstune", default=os.path.join(ROOT, "build", "tstune"))
+    parser.add_argument("--configs", nargs="+", default=["paper-sampled", "robust"],
+                        help="names under configs/ (or paths)")
+    parser.add_argument("--entries", nargs="+", help="default: auto and every algorithm alone")
+    parser.add_argument("--seeds", nargs="+", type=int, default=[1, 2, 3, 4, 5])
+    parser.add_argument("--budget", type=int, help="total evaluations (default: each config's own)")
+    parser.add_argument("--threads", type=int, default=1)
+    parser.add_argument("--within", type=float, default=0.02, help="the 'evaluations needed' tolerance")
+    parser.add_argument("--out", default=os.path.join(ROOT, "build", "optimizer_bench"))
+    args = parser.parse_args()
+
+    for name in args.configs:
+        config = name if os.path.exists(name) else os.path.join(ROOT, "configs", name + ".json")
+        entries = args.entries or ["auto"] + all_algorithms(args.tstune, config)
+        results = {e: [run(args.tstune, config, e, s, args.budget, args.threads, args.out) for s in args.seeds]
+                   for e in entries}
+        best = min(r["final"] for rs in results.values() for r in rs)
+        best = min([best] + [c for rs in results.values() for r in rs for _, c in r["curve"]])
+        print("\n%s, budget %s, seeds %s; best cost of any run %.6g" %
+              (name, args.budget or "config's own", " ".join(map(str, args.seeds)), best))
+        print("| entry | median final | worst final | spread | median evaluations to within %g %% |" % (100 * args.within))
+        print("|---|---|---|---|---|")
+        for entry, rs in results.items():
+            finals = [r["final"] for r in rs]
+            needed = [evaluations_to_reach(r["curve"], best * (1 + args.within)) for r in rs]
+            median = statistics.median(finals)
+            spread = (max(finals) - min(finals)) / median if median > 0 else float("nan")
+            reached = statistics.median(needed)
+            print("| %s | %.6g | %.6g | %.2f %% | %s |" % (entry, median, max(finals), 100 * spread,
+                                                          "not reached" if reached == float("inf") else "%d" % reached))
+        sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
