@@ -12,7 +12,7 @@ namespace tstune {
 namespace {
 // The local stage gets at most this fraction of the total budget: on the tuning costs
 // measured (docs/tuner.md) the global stage's evaluations buy more.
-constexpr double kLocalShareMax = 0.2;
+constexpr double kLocalShareMax = 0.1;
 }  // namespace
 
 BudgetSplit SplitBudget(const TunerOptions& options, int dimension) {

@@ -215,7 +215,7 @@ TEST(Tuner, ExceptionInTheLocalStageIsRethrownNotLost) {
   const ThrowingInLocalStage problem(quadratic);
   TunerOptions options = SyntheticOptions();
   options.algorithm = "GN_CRS2_LM";  // one point at a time (pagmo islands ask batches)
-  options.evaluations = 60;
+  options.evaluations = 100;         // a tenth of it, 9, holds a Jacobian (7)
   TunerSummary summary;
   try {
     Tune(options, problem, &summary);
