@@ -137,7 +137,7 @@ TEST_F(GateTest, ReportRendersPlotsAndTables) {
     const std::string script = std::string(png).substr(0, std::string(png).size() - 4) + ".gp";
     EXPECT_TRUE(fs::exists(dir_ / "run" / "report" / script)) << script;
   }
-  EXPECT_THAT(md, HasSubstr("| global | 6 |"));
+  EXPECT_THAT(md, HasSubstr("| global | 5 |"));  // the budget is the total: 1 for the start point
   EXPECT_THAT(md, HasSubstr("| zeta1 | 1 |"));
   // No temporary left behind.
   for (const auto& entry : fs::directory_iterator(dir_ / "run" / "report")) {

@@ -139,15 +139,16 @@ TEST(TuneCommand, SameSeedSameGainsWhateverTheThreads) {
   EXPECT_TRUE(ValidateGains(GainsFromJson(ga), &error)) << error;
 }
 
-// Interrupted runs: budget 40 leaves time to stop the run after a few evaluations; 8
-// local iterations leave time to stop it in the local stage too (its first Jacobian
-// appends 29 lines at once, then each trial step one).
-constexpr long kResumeBudget = 40;
+// Interrupted runs: a total budget of 401 leaves time to stop the run after a few
+// evaluations, and gives the local stage its tenth, 40: time to stop it there too (its
+// first Jacobian appends 29 lines at once, then each trial step one).
+constexpr long kResumeBudget = 401;
 constexpr long kResumeSeed = 11;
 constexpr int kResumeIterations = 8;
-// Lines of history.jsonl once the global stage is over: the initial point and the budget
-// (AUGLAG may add one per island).
-constexpr long kGlobalLines = 1 + kResumeBudget;
+constexpr long kLocalBudget = 40;  // SplitBudget: min(9 * 30, 0.1 * 400)
+constexpr long kGlobalBudget = kResumeBudget - 1 - kLocalBudget;
+// Lines of history.jsonl once the global stage is over: the initial point and the global budget.
+constexpr long kGlobalLines = 1 + kGlobalBudget;
 
 // The gains of the uninterrupted run, computed once for all tests that compare with it.
 const nlohmann::json& UninterruptedGains() {
@@ -228,7 +229,9 @@ TEST(TuneCommand, KilledInTheGlobalStageAndResumedEqualsUninterrupted) {
 TEST(TuneCommand, KilledInTheLocalStageAndResumedEqualsUninterrupted) {
   const nlohmann::json summary = KillAndResume(kGlobalLines + 3);
   ASSERT_TRUE(summary.is_object());
-  EXPECT_GE(summary.at("global").at("replayed").get<long>(), kResumeBudget);
+  // The whole global stage (an NLopt island may end a little short of its share).
+  EXPECT_EQ(summary.at("global").at("replayed").get<long>(), summary.at("global").at("evaluations").get<long>());
+  EXPECT_GT(summary.at("global").at("replayed").get<long>(), kGlobalBudget - 5);
   EXPECT_GT(summary.at("local").at("replayed").get<long>(), 0);
 }
 

@@ -52,7 +52,7 @@ TEST(TunerOnTheRealCost, EveryEvaluatedGainSetIsAdmissible) {
   const Config config = SampledConfig({"scenario.duration=3"});
   TuningSettings settings = ParseTuningSettings(config.tuning);
   settings.parameters = ParameterSpace::DefaultParameters();
-  settings.evaluations = 24;
+  settings.evaluations = 300;  // a tenth, 29, for the local stage: one Jacobian (2 * 14 + 1)
   settings.local_iterations = 2;
   const ParameterSpace space(settings.parameters, config.controller.gains);
   const TuningCost cost(config.arm, config.controller, config.scenarios, config.metrics, settings.cost,
