@@ -15,8 +15,10 @@ GlobalAlgorithm Nlopt(const char* name, nlopt_algorithm algorithm, bool takes_co
   return a;
 }
 
-GlobalAlgorithm Pagmo(const char* name, PagmoAlgorithm algorithm, int population, bool restarts, double step = 0.5) {
+GlobalAlgorithm Pagmo(const char* name, PagmoAlgorithm algorithm, int population, bool restarts, double step = 0.5,
+                      bool lagrangian = false) {
   GlobalAlgorithm a{name, AlgorithmLibrary::kPagmo};
+  a.lagrangian = lagrangian;
   a.pagmo = algorithm;
   a.population = population;
   a.restarts = restarts;
@@ -54,6 +56,8 @@ const std::vector<GlobalAlgorithm>& GlobalAlgorithms() {
       // IPOP: CMA-ES's own population to begin with (11 for 14 gains), doubled at each restart,
       // and a smaller first step than pagmo's half box.
       Pagmo("PAGMO_CMAES_IPOP", PagmoAlgorithm::kCmaes, 0, true, 0.3),
+      // The same with an augmented Lagrangian for the constraints instead of Deb's rules.
+      Pagmo("PAGMO_CMAES_IPOP_AL", PagmoAlgorithm::kCmaes, 0, true, 0.3, true),
       Pagmo("PAGMO_SADE", PagmoAlgorithm::kSade, 20, false),
   };
   return table;

@@ -73,7 +73,8 @@ struct PagmoIsland {
         lo(p.LowerBounds()),
         hi(p.UpperBounds()),
         evaluations(std::make_shared<PagmoEvaluations>(
-            [this](const std::vector<Eigen::VectorXd>& points) { return EvaluateKeyed(points); })),
+            [this](const std::vector<Eigen::VectorXd>& points) { return EvaluateKeyed(points); },
+            a.lagrangian, p.num_constraints())),
         udp(PagmoProblem(evaluations, lo, hi)) {}
 
   // The island's evaluations, keyed global/<island>/<count>, offered to its best in order.
@@ -188,6 +189,7 @@ struct PagmoIsland {
         EvaluateBatch(pop.get_problem(), asked);
         evaluations->BeginAnswering();
         pop = evolver.evolve(pop);
+        evaluations->EndGeneration();
         const double generation_best = pop.get_f()[pop.best_idx()][0];
         if (generation_best < best - kStagnationImprovement * std::max(std::abs(best), 1e-12) || !std::isfinite(best)) {
           since_progress = 0;

@@ -31,7 +31,7 @@ std::vector<double> PagmoEvaluations::Fitness(const std::vector<Eigen::VectorXd>
       answers_.clear();
       for (size_t i = 0; i < points.size(); ++i) {
         answers_.emplace_back(points[i], fresh[i]);
-        out.push_back(DebFitness(fresh[i]));
+        out.push_back(FitnessOf(fresh[i]));
       }
       return out;
     }
@@ -42,11 +42,22 @@ std::vector<double> PagmoEvaluations::Fitness(const std::vector<Eigen::VectorXd>
           throw std::logic_error("pagmo island: the algorithm asked for a point its look-ahead did not (its "
                                  "generation depends on its own fitness values; it cannot be evaluated as a batch)");
         }
-        out.push_back(DebFitness(*e));
+        out.push_back(FitnessOf(*e));
       }
       return out;
   }
   return out;
+}
+
+double PagmoEvaluations::FitnessOf(const Evaluation& e) const { return lagrangian_ ? fitness_(e) : DebFitness(e); }
+
+void PagmoEvaluations::EndGeneration() {
+  if (!lagrangian_ || answers_.empty()) return;
+  const Evaluation* best = &answers_.front().second;
+  for (const auto& answer : answers_) {
+    if (fitness_(answer.second) < fitness_(*best)) best = &answer.second;
+  }
+  fitness_.Update(*best);
 }
 
 PagmoProblem::PagmoProblem(std::shared_ptr<PagmoEvaluations> evaluations, const Eigen::VectorXd& lower,

@@ -1,5 +1,5 @@
 // The project's Problem as a pagmo2 user-defined problem: one objective, DebFitness
-// (constraints folded in by Deb's rules), over the problem's box. Both fitness and
+// (constraints folded in by Deb's rules) or a LagrangianFitness, over the problem's box. Both fitness and
 // batch_fitness go through a PagmoEvaluations, which keys every evaluation in the history
 // and evaluates a whole batch through Problem::EvaluateBatch at once (in parallel now,
 // across MPI ranks later).
@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 #include <pagmo/types.hpp>
 
+#include "optim/lagrangian_fitness.h"
 #include "tstune/optim/problem.h"
 
 namespace tstune {
@@ -29,7 +30,9 @@ class PagmoEvaluations {
  public:
   // evaluate: the island's keyed batch evaluation (history and budget are the island's).
   using BatchFunction = std::function<std::vector<Evaluation>(const std::vector<Eigen::VectorXd>&)>;
-  explicit PagmoEvaluations(BatchFunction evaluate) : evaluate_(std::move(evaluate)) {}
+  // lagrangian: rank by an augmented Lagrangian (else by Deb's rules).
+  PagmoEvaluations(BatchFunction evaluate, bool lagrangian, int constraints)
+      : evaluate_(std::move(evaluate)), lagrangian_(lagrangian), fitness_(constraints) {}
 
   // Look-ahead: collect the points asked for, answer 0.
   void BeginLookAhead() {
@@ -42,15 +45,20 @@ class PagmoEvaluations {
   // Answer: every point asked for must be among the answers (std::logic_error if not).
   void BeginAnswering() { mode_ = Mode::kAnswer; }
 
-  // The DebFitness of each point (look-ahead: 0).
+  // The fitness of each point (look-ahead: 0).
   std::vector<double> Fitness(const std::vector<Eigen::VectorXd>& points);
+  // After a generation: the augmented Lagrangian follows the answers' best point (Deb: nothing).
+  void EndGeneration();
 
  private:
   enum class Mode { kLookAhead, kEvaluate, kAnswer };
   const Evaluation* Answer(const Eigen::VectorXd& z) const;
+  double FitnessOf(const Evaluation& e) const;
 
   BatchFunction evaluate_;
   Mode mode_ = Mode::kEvaluate;
+  bool lagrangian_;
+  LagrangianFitness fitness_;
   std::vector<Eigen::VectorXd> asked_;
   std::vector<std::pair<Eigen::VectorXd, Evaluation>> answers_;
 };

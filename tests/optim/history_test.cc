@@ -148,7 +148,7 @@ TEST(EvaluationLog, TornLastLineIsCutAndEvaluatedAgain) {
 // last line torn), a resumed search with any algorithm, batch ones included, replays what
 // is on record, evaluates the rest, and ends where the uninterrupted one did.
 TEST(EvaluationLog, KilledMidBatchEveryAlgorithmResumesToTheSameResult) {
-  for (const char* algorithm : {"auto", "PAGMO_CMAES", "PAGMO_CMAES_IPOP", "PAGMO_SADE", "GN_CRS2_LM"}) {
+  for (const char* algorithm : {"auto", "PAGMO_CMAES", "PAGMO_CMAES_IPOP", "PAGMO_CMAES_IPOP_AL", "PAGMO_SADE", "GN_CRS2_LM"}) {
     TempDir dir;
     const std::string path = dir / "history.jsonl";
     TunerOptions options = test::SyntheticOptions();

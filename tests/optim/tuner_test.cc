@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "optim/deb_fitness.h"
+#include "optim/lagrangian_fitness.h"
 #include "optim/synthetic_problem.h"
 #include "tstune/optim/algorithms.h"
 
@@ -190,6 +191,30 @@ TEST(DebFitness, RanksAsIsBetter) {
   }
 }
 
+// The augmented Lagrangian is continuous across the limit (Deb's rules jump there), and
+// its multiplier grows while the generation's best violates the constraint.
+TEST(LagrangianFitness, ContinuousAcrossTheLimitAndMultiplierFollowsViolation) {
+  LagrangianFitness h(1);
+  Evaluation violating;
+  violating.cost = 1.0;
+  violating.constraints = {0.5};
+  h.Update(violating);  // lambda = 0 + 1 * 0.5, omega 1 -> 2
+  ASSERT_EQ(h.multipliers().size(), 1u);
+  EXPECT_DOUBLE_EQ(h.multipliers()[0], 0.5);
+  Evaluation below = violating, above = violating, far_inside = violating;
+  below.constraints = {-1e-9};
+  above.constraints = {1e-9};
+  far_inside.constraints = {-10.0};
+  EXPECT_NEAR(h(below), h(above), 1e-8);
+  EXPECT_LT(h(below), h(above));
+  EXPECT_LT(h(above), h(violating));
+  // Deep inside, the constraint adds the constant -lambda^2 / (2 omega): the cost alone ranks.
+  EXPECT_DOUBLE_EQ(h(far_inside), 1.0 - 0.5 * 0.5 * 0.5 / 2.0);
+  EXPECT_GT(DebFitness(above) - DebFitness(below), 1e6) << "Deb's rules jump at the limit";
+  h.Update(violating);
+  EXPECT_DOUBLE_EQ(h.multipliers()[0], 0.5 + 2.0 * 0.5);
+}
+
 // An exception thrown inside the local stage (a failed history write, a bad replay) must
 // not cross Ceres: Tune rethrows it, with its message, after the solver has stopped.
 class ThrowingInLocalStage final : public Problem {
@@ -268,7 +293,7 @@ TEST(Tuner, EveryPagmoAlgorithmSolvesTheConstrainedProblemAlone) {
 
 // Same seed, same result, for every pagmo algorithm and auto, on 1 or 2 threads.
 TEST(Tuner, PagmoIslandsAreReproducibleWhateverTheThreads) {
-  for (const char* name : {"auto", "PAGMO_CMAES", "PAGMO_CMAES_IPOP", "PAGMO_SADE"}) {
+  for (const char* name : {"auto", "PAGMO_CMAES", "PAGMO_CMAES_IPOP", "PAGMO_CMAES_IPOP_AL", "PAGMO_SADE"}) {
     const QuadraticProblem a(kBeyondTheConstraint, true), b(kBeyondTheConstraint, true);
     TunerOptions options = SyntheticOptions();
     options.algorithm = name;

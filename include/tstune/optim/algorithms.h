@@ -1,7 +1,8 @@
 // The global stage's algorithms, in one table: the config's name, the library that runs
 // it (NLopt or pagmo2), and what it needs. NLopt algorithms that do not take nonlinear
 // constraints themselves run inside AUGLAG when the problem has constraints; pagmo2's
-// population algorithms rank points by Deb's feasibility rules (src/optim/deb_fitness.h).
+// population algorithms rank points by Deb's feasibility rules (src/optim/deb_fitness.h)
+// or by an augmented Lagrangian (src/optim/lagrangian_fitness.h).
 // "auto" is not an algorithm but a plan of islands (PlanIslands).
 #pragma once
 
@@ -24,6 +25,7 @@ struct GlobalAlgorithm {
   int population = 0;
   bool restarts = false;     // pagmo CMA-ES: IPOP restarts (population doubled) when it converges or stagnates
   double step = 0.5;         // pagmo CMA-ES: initial step size sigma0, as a fraction of each box width
+  bool lagrangian = false;   // pagmo: rank by an augmented Lagrangian instead of Deb's rules
 };
 
 // Every supported algorithm, in the order error messages list them.
