@@ -43,7 +43,8 @@ struct IslandPlan {
   double share;
 };
 // The islands for an algorithm name: a named algorithm on every island, equal shares.
-// "auto": island 0 runs CMA-ES with IPOP restarts on 9/10 of the budget, island 1
+// "auto": island 0 runs CMA-ES with IPOP restarts and the augmented Lagrangian
+// (PAGMO_CMAES_IPOP_AL) on 9/10 of the budget, island 1
 // AUGLAG(CRS2) on 1/10 (the NLopt search the design keeps), further islands CMA-ES again,
 // sharing the CMA-ES part equally; one island alone is CMA-ES. Why: docs/tuner.md.
 // Throws std::invalid_argument for an unknown name or islands < 1.
