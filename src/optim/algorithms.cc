@@ -26,7 +26,7 @@ GlobalAlgorithm Pagmo(const char* name, PagmoAlgorithm algorithm, int population
   return a;
 }
 
-constexpr const char* kAutoCmaes = "PAGMO_CMAES";
+constexpr const char* kAutoCmaes = "PAGMO_CMAES_IPOP";
 constexpr const char* kAutoNlopt = "GN_CRS2_LM";
 constexpr double kAutoNloptShare = 0.1;
 
