@@ -7,7 +7,7 @@
 //     "aggregate": "mean" | "worst",
 //     "constraints": {"settling_bound_max": 60, "torque_peak_max": 30,
 //                     "torque_peak_max_relative": 1.2, "sync_spread_max": 0.02},
-//     "global": {"algorithm": "auto", "evaluations": 2400, "time_limit": 0, "islands": 2},
+//     "global": {"algorithm": "auto", "evaluations": 1200, "time_limit": 0, "islands": 2},
 //     "local": {"enabled": true, "iterations": 15, "fd_step": 0.005},
 //     "seed": 1
 //   }
@@ -35,7 +35,7 @@ struct TuningSettings {
   CostOptions cost;
   CostConstraints constraints;
   std::string algorithm = "auto";  // "auto" or a GlobalAlgorithms() name (tstune/optim/algorithms.h)
-  long evaluations = 2400;         // total budget: start point, all islands and the local stage
+  long evaluations = 1200;         // total budget: start point, all islands and the local stage
   double time_limit = 0.0;         // global-stage wall-time limit [s]; 0: none (a limit breaks reproducibility)
   int islands = 2;                 // independent seeded searches, run in parallel
   std::uint64_t seed = 1;

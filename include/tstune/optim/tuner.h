@@ -30,7 +30,7 @@ struct TunerOptions {
   std::string algorithm = "auto";  // a GlobalAlgorithms() name or "auto" (PlanIslands)
   // The TOTAL budget: the start point, every island and the local stage together never
   // make more evaluations. The local stage takes at most a tenth of it (SplitBudget).
-  long evaluations = 2400;
+  long evaluations = 1200;
   double time_limit = 0.0;         // wall-time limit [s]; 0: none (a limit breaks reproducibility)
   int islands = 2;                 // independent seeded searches, run in parallel
   std::uint64_t seed = 1;
