@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <string>
 
@@ -37,8 +36,8 @@ ceres::Solver::Options SolverOptions() {
   // steps of a nearly converged round early.
   solver.function_tolerance = 1e-12;
   solver.parameter_tolerance = 1e-12;
-  solver.logging_type = getenv("TSTUNE_DEBUG_CERES") ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
-  solver.minimizer_progress_to_stdout = getenv("TSTUNE_DEBUG_CERES") != nullptr;
+  solver.logging_type = ceres::SILENT;
+  solver.minimizer_progress_to_stdout = false;
   return solver;
 }
 
