@@ -95,13 +95,6 @@ TEST_F(CliTest, ReplayingACompleteRunChangesNoFile) {
     }
   }
   const Result r = Run("tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") + " --out run");
-  if (r.exit_code != 0 && (r.err.find("was at another point") != std::string::npos ||
-                           r.err.find("already holds a tuning run of another config") != std::string::npos)) {
-    // The search or the config's budget changed (issue 11: CMA-ES islands, the total
-    // budget of 1200): the committed run replays again once it is re-made with this build
-    // and config (docs/tuner.md).
-    GTEST_SKIP() << "tuning_runs/paper-sampled was made by an earlier search or config: " << r.err;
-  }
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, ::testing::HasSubstr("outputs are kept as they are"));
   for (const auto& [path, text] : before) EXPECT_EQ(ReadFile(path), text) << path << " was rewritten";

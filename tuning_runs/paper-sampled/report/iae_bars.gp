@@ -3,6 +3,7 @@ set output 'iae_bars.png.tmp'
 set title 'IAE per joint'
 set ylabel 'IAE [rad s]'
 set style data histograms
+set xtics noenhanced rotate by -30
 set style histogram clustered gap 1
 set style fill solid 0.8 border -1
 set grid ytics

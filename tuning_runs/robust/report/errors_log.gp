@@ -7,4 +7,4 @@ set grid
 set key outside right
 set logscale y
 set format y '10^{%L}'
-plot 'error_baseline.dat' using 1:2 with lines dt 2 lw 1.5 title 'baseline joint 1', 'error_tuned.dat' using 1:2 with lines lw 1.5 title 'tuned joint 1', 'error_baseline.dat' using 1:3 with lines dt 2 lw 1.5 title 'baseline joint 2', 'error_tuned.dat' using 1:3 with lines lw 1.5 title 'tuned joint 2'
+plot 'error_baseline.dat' using 1:2 with lines lc 1 dt 2 lw 1.5 title 'baseline joint 1' noenhanced, 'error_tuned.dat' using 1:2 with lines lc 1 lw 1.5 title 'tuned joint 1' noenhanced, 'error_baseline.dat' using 1:3 with lines lc 2 dt 2 lw 1.5 title 'baseline joint 2' noenhanced, 'error_tuned.dat' using 1:3 with lines lc 2 lw 1.5 title 'tuned joint 2' noenhanced
