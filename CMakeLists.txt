@@ -10,6 +10,11 @@ option(TSTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TSTUNE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(TSTUNE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # Under ASan, Eigen stops trusting malloc's 16-byte alignment and over-allocates by hand
+  # (Eigen/src/Core/util/Memory.h); pagmo2's library, built without ASan, then frees such
+  # a block with plain free() (pagmo::cmaes copies its Eigen members in our code and
+  # destroys them in its own). ASan's malloc does return 16-byte-aligned blocks on x86-64.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 option(TSTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs (when Google Benchmark is found)" ON)
