@@ -18,6 +18,7 @@
 #include "cli/progress.h"
 #include "cli/report.h"
 #include "io/arm_json.h"
+#include "tstune/model/urdf_chain.h"
 #include "io/atomic_file.h"
 #include "io/file_digest.h"
 #include "io/json_reader.h"
@@ -219,7 +220,7 @@ std::unique_ptr<RunLock> TakeRunDirectory(const ResolvedRun& run) {
       const std::string copy = dir + "/" + kRunUrdf;
       if (std::filesystem::absolute(copy).lexically_normal() != std::filesystem::absolute(run.urdf_source).lexically_normal()) {
         // The bytes the model was made of: the digest in the config says so.
-        const std::string text = ReadUrdfFile(run.urdf_source);
+        const std::string text = ReadUrdfText(run.urdf_source);
         if (DigestOf(text) != run.resolved["arm"].value("urdf_digest", "")) {
           throw ConfigError(run.urdf_source + ": changed while tstune read it; run again");
         }

@@ -1,8 +1,6 @@
 #include "io/arm_json.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "io/file_digest.h"
 #include "tstune/model/chain_arm.h"
@@ -59,7 +57,7 @@ std::shared_ptr<const ArmModel> ParseUrdfArm(JsonReader r, const std::string& ba
   const std::string tip = RequiredName(&r, "tip", "the chain's tip link in the URDF");
   const Eigen::Vector3d gravity = r.Vector("gravity", Eigen::Vector3d(0.0, 0.0, -9.81), 3);
   const std::string path = UrdfPathOf({{"model", "urdf"}, {"urdf", urdf}}, base_dir);
-  const std::string text = ReadUrdfFile(path);
+  const std::string text = ReadUrdfText(path);
   const std::string digest = DigestOf(text);
   if (const nlohmann::json* recorded = r.Get("urdf_digest")) {
     Require(recorded->is_string() && *recorded == digest, r.Field("urdf_digest"), *recorded,
@@ -78,27 +76,6 @@ std::shared_ptr<const ArmModel> ParseUrdfArm(JsonReader r, const std::string& ba
 }
 
 }  // namespace
-
-std::string ReadUrdfFile(const std::string& path) {
-  std::error_code error;
-  const std::filesystem::file_status status = std::filesystem::status(path, error);
-  if (!std::filesystem::exists(status)) throw ConfigError(path + ": no such file (arm.urdf)");
-  if (std::filesystem::is_directory(status)) throw ConfigError(path + ": is a directory, not a URDF file (arm.urdf)");
-  if (!std::filesystem::is_regular_file(status)) {
-    throw ConfigError(path + ": is not a regular file (a device or a pipe; arm.urdf)");
-  }
-  const auto size = std::filesystem::file_size(path, error);
-  if (error) throw ConfigError(path + ": cannot read the URDF file (" + error.message() + ")");
-  if (size > kMaxUrdfBytes) {
-    throw ConfigError(path + ": " + std::to_string(size) + " bytes; a URDF file may have at most " +
-                      std::to_string(kMaxUrdfBytes) + " bytes");
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  if (!(in && buffer << in.rdbuf())) throw ConfigError(path + ": cannot read the URDF file");
-  if (buffer.str().empty()) throw ConfigError(path + ": the URDF file is empty");
-  return buffer.str();
-}
 
 std::string UrdfPathOf(const nlohmann::json& arm, const std::string& base_dir) {
   if (!arm.is_object() || arm.value("model", "") != "urdf" || !arm.contains("urdf")) return "";

@@ -16,9 +16,6 @@ namespace tstune {
 // the file's bytes; an object that carries a digest must match the file.
 std::shared_ptr<const ArmModel> ParseArm(JsonReader reader, const std::string& base_dir);
 
-// The bytes of a URDF file, at most 16 MiB. Throws ConfigError naming the file.
-std::string ReadUrdfFile(const std::string& path);
-
 // The file a URDF arm reads (base_dir joined with its "urdf"), or "" for other models.
 std::string UrdfPathOf(const nlohmann::json& arm, const std::string& base_dir);
 

@@ -227,8 +227,10 @@ ChainJoint MakeJoint(const urdf::Joint& joint, const Eigen::Isometry3d& origin, 
 
 }  // namespace
 
+std::string ReadUrdfText(const std::string& path) { return ReadText(path, UrdfErrors(path)); }
+
 SerialChain LoadUrdfChain(const std::string& path, const std::string& root, const std::string& tip) {
-  return LoadUrdfChainFromText(ReadText(path, UrdfErrors(path)), path, root, tip);
+  return LoadUrdfChainFromText(ReadUrdfText(path), path, root, tip);
 }
 
 SerialChain LoadUrdfChainFromText(const std::string& text, const std::string& path, const std::string& root,

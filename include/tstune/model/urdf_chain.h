@@ -32,7 +32,12 @@ SerialChain LoadUrdfChain(const std::string& path, const std::string& root, cons
 SerialChain LoadUrdfChainFromText(const std::string& text, const std::string& path, const std::string& root,
                                   const std::string& tip);
 
-// The largest URDF file read [bytes] (the UR5's is 6 kB).
+// The largest URDF file read [bytes] (the bundled UR5's is 5 kB).
 constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;
+
+// The bytes of the URDF file at path: a regular file, not empty, at most kMaxUrdfBytes.
+// Throws ConfigError "PATH: <rule>" otherwise. LoadUrdfChain reads with it; so does a
+// caller that also digests or copies the file (then LoadUrdfChainFromText).
+std::string ReadUrdfText(const std::string& path);
 
 }  // namespace tstune
