@@ -15,7 +15,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "model/urdf_errors.h"
-#include "model/urdf_numbers.h"
+#include "model/urdf_precheck.h"
 
 namespace tstune {
 namespace {
@@ -237,7 +237,7 @@ SerialChain LoadUrdfChainFromText(const std::string& text, const std::string& pa
                                   const std::string& tip) {
   const UrdfErrors errors(path);
   if (text.size() > kMaxUrdfBytes) errors.File(std::to_string(text.size()) + " bytes; a URDF file may have at most " + std::to_string(kMaxUrdfBytes));
-  CheckUrdfNumbers(text, errors);
+  PrecheckUrdf(text, errors);
   const urdf::ModelInterfaceSharedPtr model = Parse(text, errors);
   const std::vector<urdf::JointSharedPtr> path_joints = PathJoints(*model, root, tip, errors);
 

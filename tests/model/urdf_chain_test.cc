@@ -294,8 +294,14 @@ TEST(UrdfChainErrors, ACycleAmongTheLinksIsRefusedNotWalkedForever) {
   const std::string looped = TwoJointArm();
   const std::string cycle = looped.substr(0, looped.size() - std::string("</robot>").size()) +
                             Joint("back", "fixed", "b", "a") + "</robot>";
-  const std::string message = ErrorFor(cycle);
-  EXPECT_THAT(message, HasSubstr("cycle")) << message;
+  EXPECT_THAT(ErrorFor(cycle), HasSubstr("link 'a': is the child of two joints ('j1' and 'back'): the URDF's "
+                                          "links form a cycle, not a tree"));
+  // A loop off the chain, each link with one parent: refused before urdfdom builds it
+  // (urdfdom's links would hold each other and never be freed).
+  const std::string off_chain = looped.substr(0, looped.size() - std::string("</robot>").size()) +
+                                "<link name=\"c\"/><link name=\"d\"/>" + Joint("cd", "fixed", "c", "d") +
+                                Joint("dc", "fixed", "d", "c") + "</robot>";
+  EXPECT_THAT(ErrorFor(off_chain), HasSubstr("is its own ancestor: the URDF's links form a cycle"));
 }
 
 TEST(UrdfChainErrors, XmlNestedTooDeepIsRefusedBeforeParsing) {

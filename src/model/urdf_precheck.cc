@@ -1,10 +1,12 @@
-#include "model/urdf_numbers.h"
+#include "model/urdf_precheck.h"
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <sstream>
+#include <vector>
 
 #include <tinyxml.h>
 
@@ -60,9 +62,47 @@ int ElementDepth(const std::string& text) {
   return deepest;
 }
 
+// Each link the child of at most one joint, and no link its own ancestor. Iterative and
+// linear in the joints: each link's walk up stops at a link already known to be fine.
+void CheckTree(const TiXmlElement& robot, const UrdfErrors& errors) {
+  struct ParentJoint {
+    std::string joint, parent;
+  };
+  std::map<std::string, ParentJoint> parent_of;  // child link -> its joint and parent link
+  for (const TiXmlElement* joint = robot.FirstChildElement("joint"); joint != nullptr;
+       joint = joint->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = joint->FirstChildElement("parent");
+    const TiXmlElement* child = joint->FirstChildElement("child");
+    const char* parent_link = parent != nullptr ? parent->Attribute("link") : nullptr;
+    const char* child_link = child != nullptr ? child->Attribute("link") : nullptr;
+    if (parent_link == nullptr || child_link == nullptr) continue;  // urdfdom names it
+    const auto [it, inserted] = parent_of.insert({child_link, {NameOf(*joint), parent_link}});
+    if (!inserted) {
+      errors.Link(child_link, "is the child of two joints ('" + UrdfErrors::Short(it->second.joint) + "' and '" +
+                                  UrdfErrors::Short(NameOf(*joint)) + "'): the URDF's links form a cycle, not a tree");
+    }
+  }
+  enum class Walk { kOnPath, kFine };
+  std::map<std::string, Walk> state;
+  for (const auto& entry : parent_of) {
+    std::vector<std::string> path;
+    for (std::string link = entry.first;;) {
+      const auto known = state.find(link);
+      if (known != state.end() && known->second == Walk::kFine) break;
+      if (known != state.end()) errors.Link(link, "is its own ancestor: the URDF's links form a cycle");
+      state[link] = Walk::kOnPath;
+      path.push_back(link);
+      const auto up = parent_of.find(link);
+      if (up == parent_of.end()) break;  // a root
+      link = up->second.parent;
+    }
+    for (const std::string& link : path) state[link] = Walk::kFine;
+  }
+}
+
 }  // namespace
 
-void CheckUrdfNumbers(const std::string& text, const UrdfErrors& errors) {
+void PrecheckUrdf(const std::string& text, const UrdfErrors& errors) {
   constexpr int kMaxDepth = 64;
   if (const int depth = ElementDepth(text); depth > kMaxDepth) {
     errors.File("XML nested " + std::to_string(depth) + " elements deep; a URDF may nest at most " +
@@ -78,6 +118,7 @@ void CheckUrdfNumbers(const std::string& text, const UrdfErrors& errors) {
   }
   const TiXmlElement* robot = document.FirstChildElement("robot");
   if (robot == nullptr) errors.File("no <robot> element");
+  CheckTree(*robot, errors);
   for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
        joint = joint->NextSiblingElement("joint")) {
     for (const char* tag : {"origin", "axis", "limit", "mimic", "dynamics"}) {
