@@ -84,8 +84,9 @@ add_custom_target(tstune_build_info
 #   model    arm models, serial chains from URDF, friction, faults       Eigen, JSON, urdfdom
 #   control  gains, the sliding-mode law, the observer                   model
 #   sim      scenarios, time signals, the simulator, trajectories, metrics control
+#   parallel batches of simulation jobs on threads or MPI ranks           sim, OpenMP, MPI
 #   optim    the generic problem, the tuner, the history                 NLopt, pagmo2, Ceres, JSON
-#   tuning   parameter space and the tuning cost over scenarios          sim, optim, OpenMP
+#   tuning   parameter space and the tuning cost over scenarios          sim, optim, parallel
 #   io       configs, scenario sets, gains files, outputs                tuning
 # Public headers are include/tstune/<layer>/; headers under src/ are the layers' own.
 function(tstune_library layer)
@@ -116,8 +117,26 @@ tstune_library(control
 tstune_library(sim
   SOURCES src/sim/waveform.cc src/sim/waveform_sampler.cc src/sim/scenario.cc src/sim/simulator.cc src/sim/simulation_2.cc src/sim/simulation_3.cc
           src/sim/simulation_6.cc src/sim/simulation_7.cc src/sim/simulation_dynamic.cc
-          src/sim/trajectory.cc src/sim/metrics.cc
+          src/sim/trajectory.cc src/sim/metrics.cc src/sim/simulation_case.cc
   PUBLIC tstune::control tstune::model)
+# MPI (docs/scaling.md): on when an MPI library is found, unless switched off.
+find_package(MPI COMPONENTS CXX QUIET)
+option(TSTUNE_MPI "Run tuning campaigns across MPI ranks (needs an MPI library: libopenmpi-dev)" ${MPI_CXX_FOUND})
+if(TSTUNE_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "TSTUNE_MPI is on but no MPI library was found (apt-get install libopenmpi-dev openmpi-bin)")
+endif()
+message(STATUS "tstune: MPI ${TSTUNE_MPI}")
+if(TSTUNE_MPI)
+  set(TSTUNE_MPI_SOURCES src/parallel/mpi_world.cc src/parallel/mpi_dispatcher.cc)
+  set(TSTUNE_MPI_LIBRARY MPI::MPI_CXX)
+else()
+  set(TSTUNE_MPI_SOURCES src/parallel/mpi_absent.cc)
+  set(TSTUNE_MPI_LIBRARY "")
+endif()
+tstune_library(parallel
+  SOURCES src/parallel/thread_dispatcher.cc src/parallel/metrics_wire.cc ${TSTUNE_MPI_SOURCES}
+  PUBLIC tstune::sim
+  PRIVATE OpenMP::OpenMP_CXX Threads::Threads ${TSTUNE_MPI_LIBRARY})
 tstune_library(optim
   SOURCES src/optim/problem.cc src/optim/algorithms.cc src/optim/history.cc src/optim/evaluator.cc
           src/optim/global_stage.cc src/optim/nlopt_island.cc src/optim/pagmo_problem.cc src/optim/pagmo_island.cc
@@ -127,8 +146,7 @@ tstune_library(optim
   PRIVATE NLopt::nlopt Ceres::ceres Pagmo::pagmo Threads::Threads)
 tstune_library(tuning
   SOURCES src/tuning/parameter_space.cc src/tuning/tuning_cost.cc
-  PUBLIC tstune::sim tstune::optim
-  PRIVATE OpenMP::OpenMP_CXX)
+  PUBLIC tstune::sim tstune::optim tstune::parallel)
 tstune_library(io
   SOURCES ${TSTUNE_BUILD_INFO_SOURCE} src/io/json_reader.cc src/io/json_text.cc src/io/gains_json.cc src/io/scenario_json.cc
           src/io/scenario_set.cc src/io/config.cc src/io/tuning_config.cc src/io/trajectory_io.cc src/io/run_directory.cc src/io/run_lock.cc
@@ -146,6 +164,7 @@ add_executable(tstune
   src/cli/check_command.cc
   src/cli/compare_command.cc
   src/cli/model_command.cc
+  src/cli/ranks.cc
 )
 target_link_libraries(tstune PRIVATE tstune::io CLI11::CLI11 OpenMP::OpenMP_CXX)
 target_include_directories(tstune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -154,7 +173,7 @@ target_compile_options(tstune PRIVATE -Wall -Wextra -Wpedantic)
 
 # Installed: the command, the layer libraries, their public headers, and a package
 # config, so that another CMake project can find_package(tstune) and link tstune::sim.
-set(TSTUNE_LAYERS model control sim optim tuning io)
+set(TSTUNE_LAYERS model control sim parallel optim tuning io)
 set(TSTUNE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/tstune)
 install(TARGETS tstune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(layer IN LISTS TSTUNE_LAYERS)
@@ -179,6 +198,10 @@ find_dependency(Ceres 2.1)
 find_dependency(pagmo 2.18 CONFIG)
 find_dependency(OpenMP)
 find_dependency(Threads)
+# Private dependency of the static parallel library when built with MPI.
+if(@TSTUNE_MPI@)
+  find_dependency(MPI COMPONENTS CXX)
+endif()
 include("${CMAKE_CURRENT_LIST_DIR}/tstuneTargets.cmake")
 check_required_components(tstune)
 ]=])

@@ -15,6 +15,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/ranks.h"
 #include "io/atomic_file.h"
 #include "tstune/io/config.h"
 #include "io/json_reader.h"
@@ -79,10 +80,8 @@ std::string JUnit(const std::string& suite, const std::vector<Case>& cases, doub
 
 // About 70 lines, in order: thresholds from flags or the config, the simulations, the
 // table, the JUnit file; each step is a few lines and reads the one before.
-int RunCheck(const CheckArgs& args) {
-  const Config config = LoadConfig(args.config, args.gains, args.overrides, nullptr);
-
-  // Flags first, then the config's "check" object.
+// The thresholds: flags first, then the config's "check" object.
+std::vector<Threshold> Thresholds(const CheckArgs& args, const Config& config) {
   JsonReader from_config(config.check, "check");
   auto pick = [&](const std::optional<double>& flag, const char* key) {
     const double from_file = from_config.Number(key, NAN);  // read (and validated) either way
@@ -113,10 +112,14 @@ int RunCheck(const CheckArgs& args) {
     throw ConfigError("check: no thresholds; give --max-spread, --max-iae, --max-post-fault-error or "
                       "--max-torque, or a \"check\" object in the config");
   }
+  return thresholds;
+}
 
+int RunChecks(const CheckArgs& args, const Config& config, const std::vector<Threshold>& thresholds,
+              const JobDispatcher& dispatcher) {
   const auto start = std::chrono::steady_clock::now();
   const int count = static_cast<int>(config.scenarios.size());
-  const std::vector<Metrics> metrics = RunScenarios({config}, args.threads).front();
+  const std::vector<Metrics> metrics = RunScenarios({config}, dispatcher).front();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::vector<Case> cases;
@@ -149,6 +152,22 @@ int RunCheck(const CheckArgs& args) {
     WriteFileAtomically(args.junit, JUnit("tstune check " + config.name, cases, seconds));
   }
   return failures ? kExitCheckFailed : kExitOk;
+}
+
+int RunCheck(const CheckArgs& args) {
+  Config config;
+  std::vector<Threshold> thresholds;
+  auto prepare = [&] {
+    nlohmann::json resolved;
+    config = LoadConfig(args.config, args.gains, args.overrides, &resolved);
+    thresholds = Thresholds(args, config);
+    RankWork work{ScenarioCases({config}), ""};
+    work.fingerprint = RankFingerprint({resolved}, work.cases.size());
+    return work;
+  };
+  return RunOnRanks(args.threads, prepare, [&](const RankContext& ranks) {
+    return RunChecks(args, config, thresholds, ranks.dispatcher);
+  });
 }
 
 }  // namespace

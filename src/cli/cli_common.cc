@@ -15,57 +15,82 @@
 #include "io/json_reader.h"
 #include "tstune/build_info.h"
 #include "tstune/io/trajectory_io.h"
+#include "tstune/parallel/mpi_world.h"
 #include "tstune/sim/simulator.h"
 
 namespace tstune::cli {
 
-int Guarded(const std::function<int()>& body) {
+int ExitCodeOf(const std::function<int()>& body, std::string* error) {
   try {
     return body();
   } catch (const ConfigError& e) {
-    std::cerr << "tstune: error: " << e.what() << "\n";
+    *error = e.what();
     return kExitBadInput;
   } catch (const nlohmann::json::exception& e) {
     // A file of ours (gains.json, summary.json) that parses but lacks what it should hold.
-    std::cerr << "tstune: error: unexpected JSON content: " << e.what() << "\n";
+    *error = std::string("unexpected JSON content: ") + e.what();
     return kExitBadInput;
   } catch (const IoError& e) {
-    std::cerr << "tstune: error: " << e.what() << "\n";
+    *error = e.what();
     return kExitIo;
   } catch (const std::exception& e) {
-    std::cerr << "tstune: internal error: " << e.what() << "\n";
+    *error = std::string("internal error: ") + e.what();
     return kExitInternal;
   }
 }
 
-int ResolveThreads(int requested) {
-  return requested > 0 ? requested : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+int Guarded(const std::function<int()>& body) {
+  std::string error;
+  const int code = ExitCodeOf(body, &error);
+  if (!error.empty()) {
+    // "tstune: internal error: ..." for a bug, "tstune: error: ..." for the user's to fix.
+    const bool internal = code == kExitInternal;
+    std::cerr << "tstune: " << (internal ? "" : "error: ") << error << "\n";
+  }
+  return code;
 }
 
-std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& configs, int threads) {
-  std::vector<std::pair<size_t, size_t>> jobs;  // (config, scenario): one flat parallel loop
-  std::vector<std::vector<Metrics>> out(configs.size());
-  for (size_t c = 0; c < configs.size(); ++c) {
-    out[c].resize(configs[c].scenarios.size());
-    for (size_t s = 0; s < configs[c].scenarios.size(); ++s) jobs.push_back({c, s});
+int ResolveThreads(int requested) {
+  if (requested > 0) return requested;
+  // Under MPI the ranks on a host share its cores.
+  const MpiWorld* world = CurrentWorld();
+  const int sharing = world ? world->local_size() : 1;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / sharing);
+}
+
+std::vector<SimulationCase> ScenarioCases(const std::vector<Config>& configs) {
+  std::vector<SimulationCase> cases;
+  for (const Config& config : configs) {
+    for (SimulationCase& c : MakeCases(config.arm, config.controller, config.scenarios, config.metrics)) {
+      cases.push_back(std::move(c));
+    }
+  }
+  return cases;
+}
+
+std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& configs, const JobDispatcher& dispatcher) {
+  std::vector<SimulationJob> jobs;  // (config, scenario): one flat batch
+  for (const Config& config : configs) {
+    for (std::size_t s = 0; s < config.scenarios.size(); ++s) {
+      jobs.push_back({static_cast<int>(jobs.size()), config.controller.gains});
+    }
   }
   // Many scenarios take a while: progress on stderr, as tune shows it.
   ProgressLine progress(stderr);
   const auto start = std::chrono::steady_clock::now();
-  long done = 0;
-#pragma omp parallel for schedule(dynamic) num_threads(ResolveThreads(threads))
-  for (size_t j = 0; j < jobs.size(); ++j) {
-    const Config& config = configs[jobs[j].first];
-    const Scenario& scenario = config.scenarios[jobs[j].second];
-    out[jobs[j].first][jobs[j].second] =
-        Evaluate(Simulate(config.arm, config.controller, scenario), config.metrics.ForScenario(scenario));
-#pragma omp critical(tstune_progress)
-    if (jobs.size() > 1) {
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      progress.Update({"simulate", ++done, static_cast<long>(jobs.size()), std::nan(""), elapsed});
-    }
-  }
+  const long count = static_cast<long>(jobs.size());
+  const std::vector<Metrics> flat = dispatcher.Run(jobs, ScenarioCases(configs), [&](long finished) {
+    if (count < 2) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    progress.Update({"simulate", finished, count, std::nan(""), elapsed});
+  });
   progress.Finish();
+  std::vector<std::vector<Metrics>> out;
+  std::size_t next = 0;
+  for (const Config& config : configs) {
+    out.emplace_back(flat.begin() + next, flat.begin() + next + config.scenarios.size());
+    next += config.scenarios.size();
+  }
   return out;
 }
 

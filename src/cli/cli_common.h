@@ -10,7 +10,9 @@
 
 #include "tstune/io/config.h"
 #include "tstune/control/gains.h"
+#include "tstune/parallel/job_dispatcher.h"
 #include "tstune/sim/metrics.h"
+#include "tstune/sim/simulation_case.h"
 #include "tstune/sim/scenario.h"
 
 namespace CLI {
@@ -30,8 +32,11 @@ enum ExitCode : int {
 // Runs body, turning ConfigError into kExitBadInput, IoError into kExitIo and any other
 // exception into kExitInternal, each with one line on stderr.
 int Guarded(const std::function<int()>& body);
+// The same without printing: the exit code, and the one-line error in *error.
+int ExitCodeOf(const std::function<int()>& body, std::string* error);
 
-// The number of simulations to run at once: requested when > 0, else one per core.
+// The number of simulations to run at once: requested when > 0, else one per core (under
+// MPI, the host's cores shared by its ranks).
 int ResolveThreads(int requested);
 
 // Registers --set (repeatable dotted.path=value overrides) on a subcommand.
@@ -42,9 +47,11 @@ void AddThreadsOption(CLI::App* command, int* threads);
 // {"tstune_version", "tstune_build"}: which tool wrote an output.
 nlohmann::json BuildStamp();
 
-// The metrics of every scenario of every config, runs spread over `threads` threads
-// (ResolveThreads): result[c][s] is config c on its scenario s.
-std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& configs, int threads);
+// One case per scenario of each config, in order: what RunScenarios runs.
+std::vector<SimulationCase> ScenarioCases(const std::vector<Config>& configs);
+// The metrics of every scenario of every config (each with its own gains), in one batch:
+// result[c][s] is config c on its scenario s.
+std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& configs, const JobDispatcher& dispatcher);
 
 // The metadata every output file carries: tool version and the resolved config.
 nlohmann::json RunMetadata(const nlohmann::json& resolved_config);

@@ -12,6 +12,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/ranks.h"
 #include "cli/report.h"
 #include "io/atomic_file.h"
 #include "tstune/io/config.h"
@@ -33,13 +34,27 @@ std::string Relative(double value, double reference) {
   return buffer;
 }
 
+int Compare(const CompareArgs& args, const std::vector<Config>& configs, const RankContext& ranks);
+
 int RunCompare(const CompareArgs& args) {
   if (args.gains.size() < 1) throw ConfigError("compare: give at least one gains file");
   // Every gain set on the same scenarios: parse them all before simulating anything.
   std::vector<Config> configs;
-  for (const std::string& g : args.gains) configs.push_back(LoadConfig(args.config, g, args.overrides, nullptr));
+  auto prepare = [&] {
+    std::vector<nlohmann::json> resolved(args.gains.size());
+    for (std::size_t g = 0; g < args.gains.size(); ++g) {
+      configs.push_back(LoadConfig(args.config, args.gains[g], args.overrides, &resolved[g]));
+    }
+    RankWork work{ScenarioCases(configs), ""};
+    work.fingerprint = RankFingerprint(resolved, work.cases.size());
+    return work;
+  };
+  return RunOnRanks(args.threads, prepare, [&](const RankContext& ranks) { return Compare(args, configs, ranks); });
+}
+
+int Compare(const CompareArgs& args, const std::vector<Config>& configs, const RankContext& ranks) {
   const size_t sets = configs.size(), scenarios = configs.front().scenarios.size();
-  const std::vector<std::vector<Metrics>> metrics = RunScenarios(configs, args.threads);
+  const std::vector<std::vector<Metrics>> metrics = RunScenarios(configs, ranks.dispatcher);
   // table[row][set]: the mean over scenarios (a failed run makes its cell inf).
   const auto& rows = Headlines();
   std::vector<std::vector<double>> table(rows.size(), std::vector<double>(sets, 0.0));

@@ -1,5 +1,6 @@
 // tstune: gain tuning for time-synchronized fault-tolerant control of manipulators.
 #include <iostream>
+#include <memory>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -8,11 +9,20 @@
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "tstune/build_info.h"
+#include "tstune/parallel/mpi_world.h"
 
 int main(int argc, char** argv) {
   using namespace tstune::cli;
   google::InitGoogleLogging(argv[0]);  // Ceres logs through glog
   FLAGS_minloglevel = 2;
+  // Under mpirun or srun: MPI for the whole process's life (tstune/parallel/mpi_world.h).
+  std::unique_ptr<tstune::MpiWorld> world;
+  try {
+    world = tstune::MpiWorld::Start(&argc, &argv);
+  } catch (const std::exception& e) {
+    std::cerr << "tstune: error: " << e.what() << "\n";
+    return kExitInternal;
+  }
   CLI::App app{"tstune: simulate and tune time-synchronized sliding-mode control of manipulators"};
   app.set_version_flag("--version", std::string("tstune ") + TSTUNE_VERSION + " (build " + tstune::BuildRevision() + ")");
   app.require_subcommand(1);
@@ -29,6 +39,10 @@ int main(int argc, char** argv) {
     std::cerr << "tstune: error: " << e.what() << " (see tstune --help)\n";
     return kExitBadInput;
   }
+  // tune, check and compare spread their simulations over the ranks; the other commands
+  // run on rank 0 alone.
+  const bool distributed = app.got_subcommand("tune") || app.got_subcommand("check") || app.got_subcommand("compare");
+  if (tstune::CurrentWorld() && !tstune::CurrentWorld()->is_lead() && !distributed) return kExitOk;
   for (auto& command : commands) {
     const int code = command();
     if (code >= 0) return code;

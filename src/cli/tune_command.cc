@@ -16,6 +16,7 @@
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "cli/ranks.h"
 #include "cli/report.h"
 #include "io/arm_json.h"
 #include "tstune/model/urdf_chain.h"
@@ -156,10 +157,11 @@ void WarnAboutBaseline(const Config& config, const TuningCost& cost) {
   }
 }
 
-nlohmann::json SummaryToJson(const TuningSettings& settings, int threads, const TunerSummary& summary) {
+nlohmann::json SummaryToJson(const TuningSettings& settings, const RankContext& ranks, const TunerSummary& summary) {
   nlohmann::json json = {
       {"seed", settings.seed},
-      {"threads", threads},
+      {"threads", ranks.threads},
+      {"ranks", ranks.ranks},
       {"interrupted", summary.interrupted},
       {"global", StageToJson(summary.global)},
       {"local", StageToJson(summary.local)},
@@ -241,22 +243,23 @@ std::unique_ptr<EvaluationLog> OpenHistory(const ResolvedRun& run, const std::st
   return log;
 }
 
-int RunTune(const TuneArgs& args) {
-  const ResolvedRun run = ResolveRun(args);
+// The tuning itself, on rank 0 (or the only process): the search, the history and every output.
+int LeadTune(const TuneArgs& args, const ResolvedRun& run, const RankContext& ranks) {
   const Config& config = run.config;
   const TuningSettings& settings = run.settings;
   const std::string& dir = run.dir.path;
-  const int threads = ResolveThreads(args.threads);
+  const int threads = ranks.threads;
 
   const std::unique_ptr<RunLock> lock = TakeRunDirectory(run);
 
-  std::printf("tstune tune: %s, %zu scenario(s), %d gains, seed %llu, %d thread(s), output %s\n",
+  const std::string ranks_text = ranks.ranks > 1 ? " over " + std::to_string(ranks.ranks) + " MPI ranks" : "";
+  std::printf("tstune tune: %s, %zu scenario(s), %d gains, seed %llu, %d thread(s)%s, output %s\n",
               config.name.c_str(), config.scenarios.size(), static_cast<int>(settings.parameters.size()),
-              static_cast<unsigned long long>(settings.seed), threads, dir.c_str());
+              static_cast<unsigned long long>(settings.seed), threads, ranks_text.c_str(), dir.c_str());
   std::fflush(stdout);
   const ParameterSpace space(settings.parameters, config.controller.gains);
   const TuningCost cost(config.arm, config.controller, config.scenarios, config.metrics, settings.cost,
-                        settings.constraints, space, threads);
+                        settings.constraints, space, threads, &ranks.dispatcher);
   WarnAboutBaseline(config, cost);
   const std::string history = dir + "/history.jsonl";
   const std::unique_ptr<EvaluationLog> log = OpenHistory(run, history);
@@ -274,7 +277,7 @@ int RunTune(const TuneArgs& args) {
   progress.Finish();
 
   const bool keep_outputs = NothingNew(dir, summary);
-  if (!keep_outputs) WriteFileAtomically(dir + "/summary.json", SummaryToJson(settings, threads, summary).dump(2) + "\n");
+  if (!keep_outputs) WriteFileAtomically(dir + "/summary.json", SummaryToJson(settings, ranks, summary).dump(2) + "\n");
   if (summary.interrupted) {
     std::fprintf(stderr, "tstune: interrupted; nothing is lost: continue with tstune tune --resume %s\n",
                  dir.c_str());
@@ -297,6 +300,17 @@ int RunTune(const TuneArgs& args) {
     std::printf("wrote %s\n", report.c_str());
   }
   return kExitOk;
+}
+
+int RunTune(const TuneArgs& args) {
+  ResolvedRun run;
+  auto prepare = [&] {
+    run = ResolveRun(args);
+    RankWork work{MakeCases(run.config.arm, run.config.controller, run.config.scenarios, run.config.metrics), ""};
+    work.fingerprint = RankFingerprint({run.resolved}, work.cases.size());
+    return work;
+  };
+  return RunOnRanks(args.threads, prepare, [&](const RankContext& ranks) { return LeadTune(args, run, ranks); });
 }
 
 }  // namespace

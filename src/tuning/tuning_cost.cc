@@ -1,12 +1,9 @@
 #include "tstune/tuning/tuning_cost.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 
 #include "tstune/errors.h"
-#include "tstune/sim/simulator.h"
 
 namespace tstune {
 
@@ -41,30 +38,26 @@ double CostEvaluation::violation() const {
 
 TuningCost::TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings base,
                        std::vector<Scenario> scenarios, MetricOptions metrics, CostOptions options,
-                       CostConstraints constraints, ParameterSpace space, int threads)
-    : arm_(std::move(arm)),
-      base_(std::move(base)),
+                       CostConstraints constraints, ParameterSpace space, int threads,
+                       const JobDispatcher* dispatcher)
+    : cases_(MakeCases(arm, base, scenarios, metrics)),
       scenarios_(std::move(scenarios)),
       options_(options),
       constraints_(constraints),
-      space_(std::move(space)) {
-  for (const Scenario& s : scenarios_) metric_options_.push_back(metrics.ForScenario(s));
-  baseline_ = MetricsFor(base_.gains, threads);
+      space_(std::move(space)),
+      dispatcher_(dispatcher) {
+  baseline_ = MetricsFor(base.gains, threads);
 }
 
-Metrics TuningCost::Run(const Gains& gains, int scenario) const {
-  ControllerSettings settings = base_;
-  settings.gains = gains;
-  const Trajectory trajectory = Simulate(arm_, settings, scenarios_[scenario]);
-  return tstune::Evaluate(trajectory, metric_options_[scenario]);
+std::vector<Metrics> TuningCost::RunJobs(const std::vector<SimulationJob>& jobs, int threads) const {
+  if (dispatcher_) return dispatcher_->Run(jobs, cases_);
+  return ThreadDispatcher(threads).Run(jobs, cases_);
 }
 
 std::vector<Metrics> TuningCost::MetricsFor(const Gains& gains, int threads) const {
-  const int count = static_cast<int>(scenarios_.size());
-  std::vector<Metrics> out(count);
-#pragma omp parallel for schedule(dynamic) num_threads(std::max(1, threads))
-  for (int s = 0; s < count; ++s) out[s] = Run(gains, s);
-  return out;
+  std::vector<SimulationJob> jobs;
+  for (int s = 0; s < static_cast<int>(cases_.size()); ++s) jobs.push_back({s, gains});
+  return RunJobs(jobs, threads);
 }
 
 namespace {
@@ -146,18 +139,20 @@ CostEvaluation TuningCost::Combine(const Gains& gains, const std::vector<Metrics
 std::vector<CostEvaluation> TuningCost::EvaluateCosts(const std::vector<Eigen::VectorXd>& points,
                                                       int threads) const {
   const int count = static_cast<int>(scenarios_.size());
-  const int jobs = static_cast<int>(points.size()) * count;
   std::vector<Gains> gains(points.size());
   for (size_t p = 0; p < points.size(); ++p) gains[p] = space_.ToGains(points[p]);
-  std::vector<std::vector<Metrics>> metrics(points.size(), std::vector<Metrics>(count));
-  // One flat loop over (point, scenario) pairs: both cores work even for one scenario.
-#pragma omp parallel for schedule(dynamic) num_threads(std::max(1, threads))
-  for (int job = 0; job < jobs; ++job) {
-    metrics[job / count][job % count] = Run(gains[job / count], job % count);
+  // One flat batch of (point, scenario) jobs: every thread works even for one scenario.
+  std::vector<SimulationJob> jobs;
+  jobs.reserve(points.size() * count);
+  for (size_t p = 0; p < points.size(); ++p) {
+    for (int s = 0; s < count; ++s) jobs.push_back({s, gains[p]});
   }
+  const std::vector<Metrics> metrics = RunJobs(jobs, threads);
   std::vector<CostEvaluation> out;
   out.reserve(points.size());
-  for (size_t p = 0; p < points.size(); ++p) out.push_back(Combine(gains[p], metrics[p]));
+  for (size_t p = 0; p < points.size(); ++p) {
+    out.push_back(Combine(gains[p], std::vector<Metrics>(metrics.begin() + p * count, metrics.begin() + (p + 1) * count)));
+  }
   return out;
 }
 

@@ -18,6 +18,7 @@
 #include "tstune/control/controller.h"
 #include "tstune/model/arm_model.h"
 #include "tstune/optim/problem.h"
+#include "tstune/parallel/job_dispatcher.h"
 #include "tstune/sim/metrics.h"
 #include "tstune/sim/scenario.h"
 #include "tstune/tuning/parameter_space.h"
@@ -67,10 +68,13 @@ const CostEvaluation& CostDetail(const Evaluation& evaluation);
 
 class TuningCost final : public Problem {
  public:
-  // Runs the baseline gains (base.gains) on every scenario to get the normalisers.
+  // Runs the baseline gains (base.gains) on every scenario to get the normalisers. Every
+  // batch of simulations goes to `dispatcher` when given (it must outlive the cost; an
+  // MPI run's), else to `threads` threads here (the threads of each call).
   TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings base,
              std::vector<Scenario> scenarios, MetricOptions metrics, CostOptions options,
-             CostConstraints constraints, ParameterSpace space, int threads);
+             CostConstraints constraints, ParameterSpace space, int threads,
+             const JobDispatcher* dispatcher = nullptr);
 
   // The Problem: the box of the space, starting at the baseline gains (clamped into it).
   Eigen::VectorXd LowerBounds() const override { return space_.LowerBounds(); }
@@ -95,23 +99,22 @@ class TuningCost final : public Problem {
   // The Evaluation of a cost evaluation: its cost, constraints and residuals, and itself as detail.
   Evaluation ToEvaluation(CostEvaluation evaluation) const;
 
-  // Simulations of all (point, scenario) pairs spread over `threads` threads (OpenMP).
+  // Simulations of all (point, scenario) pairs in one batch (see the constructor).
   std::vector<CostEvaluation> EvaluateCosts(const std::vector<Eigen::VectorXd>& points, int threads) const;
   CostEvaluation Evaluate(const Eigen::VectorXd& z, int threads) const;
   // Metrics of gains on every scenario.
   std::vector<Metrics> MetricsFor(const Gains& gains, int threads) const;
 
  private:
-  Metrics Run(const Gains& gains, int scenario) const;
+  std::vector<Metrics> RunJobs(const std::vector<SimulationJob>& jobs, int threads) const;
   CostEvaluation Combine(const Gains& gains, const std::vector<Metrics>& metrics) const;
 
-  std::shared_ptr<const ArmModel> arm_;
-  ControllerSettings base_;
+  std::vector<SimulationCase> cases_;  // one per scenario, in order
   std::vector<Scenario> scenarios_;
-  std::vector<MetricOptions> metric_options_;
   CostOptions options_;
   CostConstraints constraints_;
   ParameterSpace space_;
+  const JobDispatcher* dispatcher_;
   std::vector<Metrics> baseline_;
 };
 

@@ -1,0 +1,45 @@
+// Where a batch of simulations runs. A job is one case (tstune/sim/simulation_case.h)
+// with one gain set; a batch is every job the optimizer needs before it can go on (a
+// population, a Jacobian's probes). A dispatcher returns each job's Metrics in the order
+// given, whichever thread or MPI rank ran it, so results never depend on where they ran.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "tstune/control/gains.h"
+#include "tstune/sim/metrics.h"
+#include "tstune/sim/simulation_case.h"
+
+namespace tstune {
+
+struct SimulationJob {
+  int case_index = 0;  // into the cases the batch is run with
+  Gains gains;
+};
+
+// Called as jobs finish with the number finished so far (from one thread at a time).
+using JobProgress = std::function<void(long finished)>;
+
+class JobDispatcher {
+ public:
+  virtual ~JobDispatcher() = default;
+  // The metrics of every job, in order. Every process that runs jobs holds the same
+  // cases (checked when an MPI run starts).
+  virtual std::vector<Metrics> Run(const std::vector<SimulationJob>& jobs, const std::vector<SimulationCase>& cases,
+                                   const JobProgress& progress = nullptr) const = 0;
+};
+
+// In this process: the jobs spread over `threads` threads (OpenMP, dynamic schedule: a
+// run that diverges ends early, scenarios differ in length).
+class ThreadDispatcher final : public JobDispatcher {
+ public:
+  explicit ThreadDispatcher(int threads) : threads_(threads < 1 ? 1 : threads) {}
+  std::vector<Metrics> Run(const std::vector<SimulationJob>& jobs, const std::vector<SimulationCase>& cases,
+                           const JobProgress& progress = nullptr) const override;
+
+ private:
+  int threads_;
+};
+
+}  // namespace tstune

@@ -1,0 +1,54 @@
+#include "cli/ranks.h"
+
+#include <cstdio>
+#include <memory>
+#include <numeric>
+
+#include "cli/cli_common.h"
+#include "io/file_digest.h"
+#include "tstune/build_info.h"
+#include "tstune/parallel/mpi_world.h"
+
+namespace tstune::cli {
+
+std::string RankFingerprint(const std::vector<nlohmann::json>& resolved_configs, std::size_t case_count) {
+  std::string configs;
+  for (const nlohmann::json& c : resolved_configs) configs += c.dump() + "\n";
+  return std::string("tstune ") + TSTUNE_VERSION + " build " + BuildRevision() + ", " + std::to_string(case_count) +
+         " cases, config digest " + DigestOf(configs);
+}
+
+int RunOnRanks(int threads, const std::function<RankWork()>& prepare,
+               const std::function<int(const RankContext&)>& lead) {
+  const int resolved = ResolveThreads(threads);
+  const MpiWorld* world = CurrentWorld();
+  if (!world) {
+    prepare();
+    const ThreadDispatcher dispatcher(resolved);
+    return lead({dispatcher, resolved, 1});
+  }
+  RankWork work;
+  MpiWorld::Setup mine;
+  mine.threads = resolved;
+  mine.exit_code = ExitCodeOf([&] {
+    work = prepare();
+    return kExitOk;
+  }, &mine.error);
+  if (mine.exit_code == kExitOk) mine.fingerprint = work.fingerprint;
+  if (!world->is_lead() && mine.exit_code != kExitOk) mine.error = mine.error.empty() ? "failed" : mine.error;
+  const MpiWorld::Agreement agreement = world->Agree(mine);
+  if (agreement.exit_code != kExitOk) {
+    if (world->is_lead() && mine.exit_code == kExitOk) std::fprintf(stderr, "tstune: error: %s\n", agreement.message.c_str());
+    if (world->is_lead() && mine.exit_code != kExitOk) std::fprintf(stderr, "tstune: error: %s\n", mine.error.c_str());
+    return agreement.exit_code;
+  }
+  if (!world->is_lead()) {
+    ServeJobs(*world, work.cases, resolved);
+    return kExitOk;
+  }
+  const MpiDispatcher dispatcher(*world, resolved, agreement.threads, static_cast<int>(work.cases.size()));
+  const int total = std::accumulate(agreement.threads.begin(), agreement.threads.end(), 0);
+  return lead({dispatcher, total, world->size()});
+}
+
+}  // namespace tstune::cli

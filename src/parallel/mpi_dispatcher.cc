@@ -1,0 +1,360 @@
+// Rank 0's post office and the workers' loop. Only one thread per rank calls MPI after
+// the start (the post office's, or the worker's main thread): MPI_THREAD_SERIALIZED.
+//
+// Messages, all MPI_DOUBLE (whole numbers are exact in a double up to 2^53):
+//   kTagJobs    0 -> w   per job: batch id, job index, case index, the kNumGains gains
+//   kTagResults w -> 0   per job: batch id, job index, the packed Metrics
+//   kTagStop    0 -> w   empty: return from ServeJobs
+// A worker is given at most as many jobs as it has threads, and one more each time it
+// returns one: the queue stays on rank 0, so the last jobs of a batch go to whichever rank
+// is free. Sends are non-blocking (two ranks each sending a large message to the other
+// must not wait on each other).
+#include <mpi.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <list>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "parallel/metrics_wire.h"
+#include "tstune/parallel/mpi_world.h"
+
+namespace tstune {
+namespace {
+
+constexpr int kTagJobs = 1;
+constexpr int kTagResults = 2;
+constexpr int kTagStop = 3;
+
+// Non-blocking sends whose buffers live until MPI is done with them.
+class Outbox {
+ public:
+  void Send(std::vector<double> data, int to, int tag) {
+    sends_.push_back({std::move(data), MPI_REQUEST_NULL});
+    Pending& p = sends_.back();
+    MPI_Isend(p.data.data(), static_cast<int>(p.data.size()), MPI_DOUBLE, to, tag, MPI_COMM_WORLD, &p.request);
+  }
+  void Reap() {
+    for (auto it = sends_.begin(); it != sends_.end();) {
+      int done = 0;
+      MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
+      it = done ? sends_.erase(it) : std::next(it);
+    }
+  }
+  void Flush() {
+    for (Pending& p : sends_) MPI_Wait(&p.request, MPI_STATUS_IGNORE);
+    sends_.clear();
+  }
+
+ private:
+  struct Pending {
+    std::vector<double> data;
+    MPI_Request request;
+  };
+  std::list<Pending> sends_;  // a list: a request's address must not move
+};
+
+// A message of `tag` from `source` (or any) if one is waiting, received whole.
+bool Receive(int source, int tag, std::vector<double>* data, int* from) {
+  int waiting = 0;
+  MPI_Status status;
+  MPI_Iprobe(source, tag, MPI_COMM_WORLD, &waiting, &status);
+  if (!waiting) return false;
+  int count = 0;
+  MPI_Get_count(&status, MPI_DOUBLE, &count);
+  data->resize(count);
+  MPI_Recv(data->data(), count, MPI_DOUBLE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  if (from) *from = status.MPI_SOURCE;
+  return true;
+}
+
+// Polling without burning a core: short naps while busy, longer ones (up to 200 us)
+// while idle, so a returned job waits at most that long for its successor.
+class Backoff {
+ public:
+  void Reset() { nap_ = std::chrono::microseconds(10); }
+  void Nap() {
+    std::this_thread::sleep_for(nap_);
+    nap_ = std::min(nap_ * 2, std::chrono::microseconds(200));
+  }
+
+ private:
+  std::chrono::microseconds nap_{10};
+};
+
+long WholeNumber(double x) {
+  if (!(x >= 0.0) || x != static_cast<double>(static_cast<long>(x))) {
+    throw std::runtime_error("MPI message: bad index " + std::to_string(x));
+  }
+  return static_cast<long>(x);
+}
+
+}  // namespace
+
+class MpiDispatcher::PostOffice {
+ public:
+  PostOffice(const MpiWorld& world, int threads, const std::vector<int>& worker_threads, int case_count)
+      : world_(world), case_count_(case_count), credit_(worker_threads) {
+    if (static_cast<int>(credit_.size()) != world.size()) throw std::logic_error("MpiDispatcher: threads per rank");
+    credit_[0] = 0;  // rank 0's jobs are taken by its own threads
+    for (int t = 0; t < std::max(1, threads); ++t) local_.emplace_back([this] { Compute(); });
+    post_ = std::thread([this] { Post(); });
+  }
+
+  ~PostOffice() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    work_.notify_all();
+    for (std::thread& t : local_) t.join();
+    post_.join();
+  }
+
+  std::vector<Metrics> Run(const std::vector<SimulationJob>& jobs, const std::vector<SimulationCase>& cases,
+                           const JobProgress& progress) {
+    if (static_cast<int>(cases.size()) != case_count_) {
+      throw std::logic_error("MpiDispatcher: a batch of other cases than the workers hold");
+    }
+    for (const SimulationJob& job : jobs) {
+      if (job.case_index < 0 || job.case_index >= case_count_) throw std::out_of_range("MpiDispatcher: case index");
+    }
+    Batch batch{&jobs, &cases, std::vector<Metrics>(jobs.size()), 0, &progress, nullptr, {}};
+    std::unique_lock<std::mutex> lock(mutex_);
+    const long id = next_batch_++;
+    batches_[id] = &batch;
+    for (long j = 0; j < static_cast<long>(jobs.size()); ++j) queue_.push_back({id, j});
+    work_.notify_all();
+    batch.done.wait(lock, [&] { return batch.finished == static_cast<long>(jobs.size()); });
+    batches_.erase(id);
+    if (batch.error) std::rethrow_exception(batch.error);
+    return std::move(batch.results);
+  }
+
+ private:
+  struct Batch {
+    const std::vector<SimulationJob>* jobs;
+    const std::vector<SimulationCase>* cases;
+    std::vector<Metrics> results;
+    long finished;
+    const JobProgress* progress;
+    std::exception_ptr error;
+    std::condition_variable done;
+  };
+  struct QueuedJob {
+    long batch, job;
+  };
+
+  // Called with mutex_ held.
+  void Deliver(long id, long job, Metrics metrics, std::exception_ptr error) {
+    const auto it = batches_.find(id);
+    if (it == batches_.end()) throw std::runtime_error("MPI message: a result for no batch in flight");
+    Batch& batch = *it->second;
+    if (job >= static_cast<long>(batch.results.size())) throw std::runtime_error("MPI message: job index");
+    batch.results[job] = std::move(metrics);
+    if (error && !batch.error) batch.error = error;
+    ++batch.finished;
+    if (*batch.progress) (*batch.progress)(batch.finished);
+    if (batch.finished == static_cast<long>(batch.results.size())) batch.done.notify_all();
+  }
+
+  // Rank 0's own simulation threads.
+  void Compute() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (true) {
+      work_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+      if (queue_.empty()) return;  // stopping
+      const QueuedJob q = queue_.front();
+      queue_.pop_front();
+      const Batch& batch = *batches_.at(q.batch);
+      const SimulationJob& job = (*batch.jobs)[q.job];
+      const SimulationCase& c = (*batch.cases)[job.case_index];
+      lock.unlock();
+      Metrics metrics;
+      std::exception_ptr error;
+      try {
+        metrics = RunCase(c, job.gains);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      lock.lock();
+      Deliver(q.batch, q.job, std::move(metrics), error);
+    }
+  }
+
+  // The one thread that talks to the workers.
+  void Post() {
+    try {
+      Outbox outbox;
+      Backoff backoff;
+      std::vector<double> message;
+      while (true) {
+        bool busy = false;
+        int from = 0;
+        while (Receive(MPI_ANY_SOURCE, kTagResults, &message, &from)) {
+          busy = true;
+          std::size_t at = 0;
+          std::lock_guard<std::mutex> lock(mutex_);
+          while (at < message.size()) {
+            const long id = WholeNumber(message[at++]);
+            const long job = WholeNumber(message[at++]);
+            Deliver(id, job, UnpackMetrics(message, &at), nullptr);
+            ++credit_[from];
+          }
+        }
+        bool stop = false;
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          for (int w = 1; w < world_.size() && !queue_.empty(); ++w) {
+            if (credit_[w] == 0) continue;
+            message.clear();
+            for (; credit_[w] > 0 && !queue_.empty(); --credit_[w]) {
+              const QueuedJob q = queue_.front();
+              queue_.pop_front();
+              const SimulationJob& job = (*batches_.at(q.batch)->jobs)[q.job];
+              message.push_back(static_cast<double>(q.batch));
+              message.push_back(static_cast<double>(q.job));
+              message.push_back(static_cast<double>(job.case_index));
+              PackGains(job.gains, &message);
+            }
+            outbox.Send(message, w, kTagJobs);
+            busy = true;
+          }
+          stop = stopping_ && batches_.empty();
+        }
+        outbox.Reap();
+        if (stop) {
+          for (int w = 1; w < world_.size(); ++w) outbox.Send({}, w, kTagStop);
+          outbox.Flush();
+          return;
+        }
+        if (busy) {
+          backoff.Reset();
+        } else {
+          backoff.Nap();
+        }
+      }
+    } catch (const std::exception& e) {
+      world_.Fatal(std::string("internal error in the job dispatcher: ") + e.what());
+      MPI_Abort(MPI_COMM_WORLD, 3);
+    }
+  }
+
+  const MpiWorld& world_;
+  const int case_count_;
+  std::mutex mutex_;
+  std::condition_variable work_;
+  std::deque<QueuedJob> queue_;
+  std::map<long, Batch*> batches_;
+  long next_batch_ = 0;
+  bool stopping_ = false;
+  std::vector<int> credit_;  // per rank: jobs it may be sent now
+  std::vector<std::thread> local_;
+  std::thread post_;
+};
+
+MpiDispatcher::MpiDispatcher(const MpiWorld& world, int threads, const std::vector<int>& worker_threads,
+                             int case_count)
+    : office_(std::make_unique<PostOffice>(world, threads, worker_threads, case_count)) {}
+
+MpiDispatcher::~MpiDispatcher() = default;
+
+std::vector<Metrics> MpiDispatcher::Run(const std::vector<SimulationJob>& jobs,
+                                        const std::vector<SimulationCase>& cases, const JobProgress& progress) const {
+  return office_->Run(jobs, cases, progress);
+}
+
+void ServeJobs(const MpiWorld& world, const std::vector<SimulationCase>& cases, int threads) {
+  struct Job {
+    double batch, index;
+    int case_index;
+    Gains gains;
+  };
+  std::mutex mutex;
+  std::condition_variable work;
+  std::deque<Job> queue;
+  std::vector<double> results;  // finished jobs not yet sent, in the kTagResults layout
+  bool stopping = false;
+  auto compute = [&] {
+    std::vector<double> packed;
+    std::unique_lock<std::mutex> lock(mutex);
+    while (true) {
+      work.wait(lock, [&] { return stopping || !queue.empty(); });
+      if (queue.empty()) return;
+      const Job job = queue.front();
+      queue.pop_front();
+      lock.unlock();
+      packed = {job.batch, job.index};
+      try {
+        PackMetrics(RunCase(cases[job.case_index], job.gains), &packed);
+      } catch (const std::exception& e) {
+        world.Fatal(std::string("a simulation failed: ") + e.what());
+        MPI_Abort(MPI_COMM_WORLD, 3);
+      }
+      lock.lock();
+      results.insert(results.end(), packed.begin(), packed.end());
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(compute);
+  try {
+    Outbox outbox;
+    Backoff backoff;
+    std::vector<double> message;
+    while (true) {
+      bool busy = false;
+      if (Receive(0, kTagStop, &message, nullptr)) break;
+      while (Receive(0, kTagJobs, &message, nullptr)) {
+        busy = true;
+        constexpr std::size_t kJobSize = 3 + kNumGains;
+        if (message.size() % kJobSize != 0) throw std::runtime_error("MPI message: jobs of the wrong size");
+        std::lock_guard<std::mutex> lock(mutex);
+        for (std::size_t at = 0; at < message.size();) {
+          Job job;
+          job.batch = message[at++];
+          job.index = message[at++];
+          const long case_index = WholeNumber(message[at++]);
+          if (case_index >= static_cast<long>(cases.size())) throw std::runtime_error("MPI message: case index");
+          job.case_index = static_cast<int>(case_index);
+          job.gains = UnpackGains(message, &at);
+          queue.push_back(job);
+        }
+        work.notify_all();
+      }
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!results.empty()) {
+          outbox.Send(std::move(results), 0, kTagResults);
+          results.clear();
+          busy = true;
+        }
+      }
+      outbox.Reap();
+      if (busy) {
+        backoff.Reset();
+      } else {
+        backoff.Nap();
+      }
+    }
+    outbox.Flush();
+  } catch (const std::exception& e) {
+    world.Fatal(std::string("internal error serving jobs: ") + e.what());
+    MPI_Abort(MPI_COMM_WORLD, 3);
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    stopping = true;
+  }
+  work.notify_all();
+  for (std::thread& t : pool) t.join();
+}
+
+}  // namespace tstune

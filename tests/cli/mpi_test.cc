@@ -1,0 +1,240 @@
+// tstune under mpirun (built when TSTUNE_MPI is on): the same history and gains as one
+// process for any rank count, a killed worker that ends the job and a run that resumes on
+// another rank count, ranks that read different configs refused, and rank 0 alone
+// printing. The runs are a short robust set: 6 scenarios of 3 s, 60 evaluations.
+#include <signal.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "support/cli_fixture.h"
+#include "support/temp_dir.h"
+
+namespace tstune {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const std::string kRobust = TSTUNE_SOURCE_DIR "/configs/robust.json";
+
+std::vector<std::string> TuneArguments(const std::string& out) {
+  return {"tune", kRobust, "--set", "scenario_set.generate.count=6", "--set", "scenario.duration=3",
+          "--budget", "60", "--threads", "1", "--out", out, "--no-report"};
+}
+
+// mpirun's own arguments: ranks may outnumber cores, and CI runs as root. Quiet: without
+// mpirun's banner when a rank exits non-zero (tstune's own line is the message).
+std::vector<std::string> Mpirun(int ranks, bool quiet = true) {
+  std::vector<std::string> argv = {"mpirun", "-np", std::to_string(ranks), "--oversubscribe", "--allow-run-as-root"};
+  if (quiet) argv.push_back("-q");
+  return argv;
+}
+
+std::vector<std::string> OnRanks(int ranks, const std::vector<std::string>& arguments) {
+  std::vector<std::string> argv = Mpirun(ranks);
+  argv.push_back(TSTUNE_BINARY);
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
+  return argv;
+}
+
+std::vector<std::string> Alone(const std::vector<std::string>& arguments) {
+  std::vector<std::string> argv = {TSTUNE_BINARY};
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
+  return argv;
+}
+
+// A history's records without their wall-clock field, sorted: the line order follows
+// which island's batch finished first, the records themselves must not differ.
+std::vector<std::string> Records(const fs::path& history) {
+  std::vector<std::string> lines;
+  for (const std::string& line : test::TextLines(ReadFile(history))) {
+    nlohmann::json record = nlohmann::json::parse(line);
+    record.erase("elapsed");
+    lines.push_back(record.dump());
+  }
+  std::sort(lines.begin(), lines.end());
+  return lines;
+}
+
+long Lines(const fs::path& path) {
+  const std::string text = ReadFile(path);
+  return static_cast<long>(std::count(text.begin(), text.end(), '\n'));
+}
+
+std::string Describe(const Result& r) {
+  return "exit " + std::to_string(r.exit_code) + (r.signaled ? " signal " + std::to_string(r.signal) : "") +
+         "\nstdout:\n" + r.out + "\nstderr:\n" + r.err;
+}
+
+// The one-process run every MPI run is compared with, made once.
+struct Reference {
+  test::TempDir dir;
+  std::vector<std::string> records;
+  std::string gains;
+};
+const Reference& OneProcess() {
+  static const Reference* reference = [] {
+    auto* r = new Reference;
+    const std::string out = r->dir / "run";
+    const Result result = RunProcess(Alone(TuneArguments(out)), "", r->dir / "out.txt", r->dir / "err.txt");
+    EXPECT_EQ(result.exit_code, 0) << Describe(result);
+    r->records = Records(fs::path(out) / "history.jsonl");
+    r->gains = ReadFile(fs::path(out) / "gains.json");
+    return r;
+  }();
+  return *reference;
+}
+
+// The pid of rank `rank` of the job whose processes carry marker in their environment.
+pid_t RankPid(const std::string& marker, int rank) {
+  for (const fs::directory_entry& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(entry.path() / "environ");
+    std::string variable;
+    bool marked = false, ranked = false;
+    while (std::getline(in, variable, '\0')) {
+      marked = marked || variable == marker;
+      ranked = ranked || variable == "OMPI_COMM_WORLD_RANK=" + std::to_string(rank);
+    }
+    if (marked && ranked) return static_cast<pid_t>(std::stol(name));
+  }
+  return -1;
+}
+
+// Waits until history has at least `lines` lines (at most 60 s) while pid runs.
+bool WaitForLines(pid_t pid, const fs::path& history, long lines) {
+  for (int poll = 0; poll < 12000; ++poll) {
+    if (fs::exists(history) && Lines(history) >= lines) return true;
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+TEST(MpiTune, ThreeRanksWriteTheRecordsAndGainsOfOneProcess) {
+  const Reference& reference = OneProcess();
+  test::TempDir dir;
+  const std::string out = dir / "run";
+  const Result r = RunProcess(OnRanks(3, TuneArguments(out)), "", dir / "out.txt", dir / "err.txt");
+  ASSERT_EQ(r.exit_code, 0) << Describe(r);
+  EXPECT_THAT(r.out, HasSubstr("3 thread(s) over 3 MPI ranks"));
+  EXPECT_EQ(Records(fs::path(out) / "history.jsonl"), reference.records);
+  EXPECT_EQ(ReadFile(fs::path(out) / "gains.json"), reference.gains);
+  const nlohmann::json summary = nlohmann::json::parse(ReadFile(fs::path(out) / "summary.json"));
+  EXPECT_EQ(summary.at("ranks"), 3);
+  // Only rank 0 printed: its banner once.
+  const std::string banner = "tstune tune: robust";
+  EXPECT_EQ(r.out.find(banner), r.out.rfind(banner)) << r.out;
+}
+
+TEST(MpiTune, AKilledWorkerEndsTheJobNamingItAndTheRunResumesOnOneRank) {
+  const Reference& reference = OneProcess();
+  test::TempDir dir;
+  const std::string out = dir / "run";
+  const std::string marker = "TSTUNE_MPI_TEST_MARK=" + dir.path().filename().string();
+  // Not quiet: mpirun's message names the rank that died.
+  std::vector<std::string> argv = Mpirun(3, false);
+  argv.insert(argv.end(), {"-x", marker.substr(0, marker.find('=')), TSTUNE_BINARY});
+  const std::vector<std::string> tune = TuneArguments(out);
+  argv.insert(argv.end(), tune.begin(), tune.end());
+  // mpirun -x NAME passes NAME from its own environment: set it for the child alone.
+  std::vector<std::string> with_marker = {"/usr/bin/env", marker};
+  with_marker.insert(with_marker.end(), argv.begin(), argv.end());
+  const pid_t job = StartProcess(with_marker, "", dir / "out.txt", dir / "err.txt");
+  ASSERT_GT(job, 0);
+  const fs::path history = fs::path(out) / "history.jsonl";
+  ASSERT_TRUE(WaitForLines(job, history, 15)) << "the run ended before a worker could be killed";
+  const pid_t worker = RankPid(marker, 1);
+  ASSERT_GT(worker, 0) << "rank 1 not found";
+  kill(worker, SIGKILL);
+  const Result killed = WaitProcess(job, dir / "out.txt", dir / "err.txt");
+  EXPECT_NE(killed.exit_code, 0) << Describe(killed);
+  EXPECT_THAT(killed.err, HasSubstr("rank 1")) << Describe(killed);
+  EXPECT_FALSE(fs::exists(fs::path(out) / "gains.json"));
+  const long recorded = Lines(history) - 1;
+  EXPECT_LT(recorded, 60) << "killed too late for this test";
+
+  const Result resumed =
+      RunProcess(Alone({"tune", "--resume", out, "--threads", "1", "--no-report"}), "", dir / "out2.txt", dir / "err2.txt");
+  ASSERT_EQ(resumed.exit_code, 0) << Describe(resumed);
+  EXPECT_THAT(resumed.out, HasSubstr("resuming: "));
+  EXPECT_EQ(Records(history), reference.records);
+  EXPECT_EQ(ReadFile(fs::path(out) / "gains.json"), reference.gains);
+}
+
+TEST(MpiTune, ARunKilledOnOneRankResumesOnThree) {
+  const Reference& reference = OneProcess();
+  test::TempDir dir;
+  const std::string out = dir / "run";
+  const pid_t alone = StartProcess(Alone(TuneArguments(out)), "", dir / "out.txt", dir / "err.txt");
+  ASSERT_GT(alone, 0);
+  const fs::path history = fs::path(out) / "history.jsonl";
+  ASSERT_TRUE(WaitForLines(alone, history, 15)) << "the run ended before it could be killed";
+  kill(alone, SIGKILL);
+  WaitProcess(alone, dir / "out.txt", dir / "err.txt");
+  ASSERT_FALSE(fs::exists(fs::path(out) / "gains.json"));
+
+  const Result resumed = RunProcess(OnRanks(3, {"tune", "--resume", out, "--threads", "1", "--no-report"}), "",
+                                    dir / "out2.txt", dir / "err2.txt");
+  ASSERT_EQ(resumed.exit_code, 0) << Describe(resumed);
+  EXPECT_EQ(Records(history), reference.records);
+  EXPECT_EQ(ReadFile(fs::path(out) / "gains.json"), reference.gains);
+}
+
+TEST(MpiTune, RanksThatReadDifferentConfigsAreRefusedBeforeAnythingIsWritten) {
+  test::TempDir dir;
+  const std::string out = dir / "run";
+  // One rank given another seed: as if its host held another copy of the config.
+  std::vector<std::string> argv = Mpirun(1);
+  argv.push_back(TSTUNE_BINARY);
+  const std::vector<std::string> tune = TuneArguments(out);
+  argv.insert(argv.end(), tune.begin(), tune.end());
+  argv.insert(argv.end(), {":", "-np", "2", TSTUNE_BINARY});
+  argv.insert(argv.end(), tune.begin(), tune.end());
+  argv.insert(argv.end(), {"--seed", "2"});
+  const Result r = RunProcess(argv, "", dir / "out.txt", dir / "err.txt");
+  EXPECT_EQ(r.exit_code, 2) << Describe(r);
+  EXPECT_THAT(r.err, HasSubstr("tstune: error: rank 1 reads another config or runs another build than rank 0"));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(MpiTune, ABadConfigIsOneLineFromRankZeroAndExitCode2) {
+  test::TempDir dir;
+  const std::string out = dir / "run";
+  std::vector<std::string> tune = TuneArguments(out);
+  tune.insert(tune.end(), {"--set", "tuning.global.algorithm=FOO"});
+  const Result r = RunProcess(OnRanks(2, tune), "", dir / "out.txt", dir / "err.txt");
+  EXPECT_EQ(r.exit_code, 2) << Describe(r);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("tuning.global.algorithm"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(MpiCheckAndCompare, PrintWhatOneProcessPrints) {
+  test::TempDir dir;
+  const std::string gains = TSTUNE_SOURCE_DIR "/configs/tuned/robust.json";
+  const std::vector<std::string> check = {"check", kRobust, "--gains", gains, "--max-spread", "0.02",
+                                          "--set", "scenario.duration=3", "--threads", "1"};
+  const std::vector<std::string> compare = {"compare", kRobust, TSTUNE_SOURCE_DIR "/configs/gains/paper.json", gains,
+                                            "--set", "scenario.duration=3", "--threads", "1"};
+  for (const std::vector<std::string>& command : {check, compare}) {
+    const Result alone = RunProcess(Alone(command), "", dir / "a.txt", dir / "a_err.txt");
+    const Result ranks = RunProcess(OnRanks(2, command), "", dir / "b.txt", dir / "b_err.txt");
+    EXPECT_EQ(ranks.exit_code, alone.exit_code) << command[0] << "\n" << Describe(ranks);
+    EXPECT_EQ(ranks.out, alone.out) << command[0];
+    EXPECT_THAT(alone.out, Not(HasSubstr("rank")));
+  }
+}
+
+}  // namespace
+}  // namespace tstune

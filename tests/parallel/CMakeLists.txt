@@ -1,0 +1,2 @@
+tstune_test(metrics_wire_test)
+tstune_test(thread_dispatcher_test)
