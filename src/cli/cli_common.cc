@@ -39,14 +39,15 @@ int ExitCodeOf(const std::function<int()>& body, std::string* error) {
   }
 }
 
+void PrintError(int code, const std::string& error) {
+  // "tstune: internal error: ..." for a bug, "tstune: error: ..." for the user's to fix.
+  std::cerr << "tstune: " << (code == kExitInternal ? "" : "error: ") << error << "\n";
+}
+
 int Guarded(const std::function<int()>& body) {
   std::string error;
   const int code = ExitCodeOf(body, &error);
-  if (!error.empty()) {
-    // "tstune: internal error: ..." for a bug, "tstune: error: ..." for the user's to fix.
-    const bool internal = code == kExitInternal;
-    std::cerr << "tstune: " << (internal ? "" : "error: ") << error << "\n";
-  }
+  if (!error.empty()) PrintError(code, error);
   return code;
 }
 

@@ -34,6 +34,8 @@ enum ExitCode : int {
 int Guarded(const std::function<int()>& body);
 // The same without printing: the exit code, and the one-line error in *error.
 int ExitCodeOf(const std::function<int()>& body, std::string* error);
+// The line Guarded prints for an error ExitCodeOf gave.
+void PrintError(int code, const std::string& error);
 
 // The number of simulations to run at once: requested when > 0, else one per core (under
 // MPI, the host's cores shared by its ranks).

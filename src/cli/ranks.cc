@@ -1,6 +1,5 @@
 #include "cli/ranks.h"
 
-#include <cstdio>
 #include <memory>
 #include <numeric>
 
@@ -35,11 +34,11 @@ int RunOnRanks(int threads, const std::function<RankWork()>& prepare,
     return kExitOk;
   }, &mine.error);
   if (mine.exit_code == kExitOk) mine.fingerprint = work.fingerprint;
-  if (!world->is_lead() && mine.exit_code != kExitOk) mine.error = mine.error.empty() ? "failed" : mine.error;
   const MpiWorld::Agreement agreement = world->Agree(mine);
   if (agreement.exit_code != kExitOk) {
-    if (world->is_lead() && mine.exit_code == kExitOk) std::fprintf(stderr, "tstune: error: %s\n", agreement.message.c_str());
-    if (world->is_lead() && mine.exit_code != kExitOk) std::fprintf(stderr, "tstune: error: %s\n", mine.error.c_str());
+    // Rank 0's own error first; else the first other rank's, or the disagreement.
+    if (world->is_lead()) PrintError(mine.exit_code != kExitOk ? mine.exit_code : agreement.exit_code,
+                                     mine.exit_code != kExitOk ? mine.error : agreement.message);
     return agreement.exit_code;
   }
   if (!world->is_lead()) {

@@ -21,3 +21,10 @@ if(orocos_kdl_FOUND)
 else()
   message(STATUS "orocos KDL not found: dynamics_bench is not built (liborocos-kdl-dev)")
 endif()
+
+# Simulations per second through the job dispatchers, alone or under mpirun:
+# tests/bench/mpi_bench.sh (1x1, 1x2 and 2x1 ranks x threads on the robust set).
+add_executable(dispatch_bench dispatch_bench.cc)
+target_link_libraries(dispatch_bench PRIVATE tstune::io)
+target_include_directories(dispatch_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(dispatch_bench PRIVATE TSTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
