@@ -5,10 +5,13 @@
 //   kTagJobs    0 -> w   per job: batch id, job index, case index, the kNumGains gains
 //   kTagResults w -> 0   per job: batch id, job index, the packed Metrics
 //   kTagStop    0 -> w   empty: return from ServeJobs
-// A worker is given at most as many jobs as it has threads, and one more each time it
-// returns one: the queue stays on rank 0, so the last jobs of a batch go to whichever rank
-// is free. Sends are non-blocking (two ranks each sending a large message to the other
-// must not wait on each other).
+// A worker holds at most two jobs per thread while the queue is long (one running, one
+// waiting, so that it never idles for a round trip) and one per thread near the end of
+// the queue, so that the last jobs of a batch go to whichever rank is free. The threads
+// that poll for messages nap between polls: long naps (2 ms) while their rank's
+// simulation threads have work queued, short ones (0.1 ms) while they wait for it, so a
+// busy core is rarely woken and an idle one answers at once. Sends are non-blocking (two
+// ranks each sending a large message to the other must not wait on each other).
 #include <mpi.h>
 
 #include <algorithm>
@@ -76,19 +79,9 @@ bool Receive(int source, int tag, std::vector<double>* data, int* from) {
   return true;
 }
 
-// Polling without burning a core: short naps while busy, longer ones (up to 200 us)
-// while idle, so a returned job waits at most that long for its successor.
-class Backoff {
- public:
-  void Reset() { nap_ = std::chrono::microseconds(10); }
-  void Nap() {
-    std::this_thread::sleep_for(nap_);
-    nap_ = std::min(nap_ * 2, std::chrono::microseconds(200));
-  }
-
- private:
-  std::chrono::microseconds nap_{10};
-};
+// Naps between polls (see the top of the file).
+constexpr std::chrono::microseconds kBusyNap{2000};
+constexpr std::chrono::microseconds kIdleNap{100};
 
 long WholeNumber(double x) {
   if (!(x >= 0.0) || x != static_cast<double>(static_cast<long>(x))) {
@@ -102,9 +95,9 @@ long WholeNumber(double x) {
 class MpiDispatcher::PostOffice {
  public:
   PostOffice(const MpiWorld& world, int threads, const std::vector<int>& worker_threads, int case_count)
-      : world_(world), case_count_(case_count), credit_(worker_threads) {
-    if (static_cast<int>(credit_.size()) != world.size()) throw std::logic_error("MpiDispatcher: threads per rank");
-    credit_[0] = 0;  // rank 0's jobs are taken by its own threads
+      : world_(world), case_count_(case_count), threads_(worker_threads), in_flight_(worker_threads.size(), 0) {
+    if (static_cast<int>(threads_.size()) != world.size()) throw std::logic_error("MpiDispatcher: threads per rank");
+    for (int t : threads_) total_threads_ += t;
     for (int t = 0; t < std::max(1, threads); ++t) local_.emplace_back([this] { Compute(); });
     post_ = std::thread([this] { Post(); });
   }
@@ -115,6 +108,7 @@ class MpiDispatcher::PostOffice {
       stopping_ = true;
     }
     work_.notify_all();
+    post_wake_.notify_all();
     for (std::thread& t : local_) t.join();
     post_.join();
   }
@@ -133,6 +127,7 @@ class MpiDispatcher::PostOffice {
     batches_[id] = &batch;
     for (long j = 0; j < static_cast<long>(jobs.size()); ++j) queue_.push_back({id, j});
     work_.notify_all();
+    post_wake_.notify_all();
     batch.done.wait(lock, [&] { return batch.finished == static_cast<long>(jobs.size()); });
     batches_.erase(id);
     if (batch.error) std::rethrow_exception(batch.error);
@@ -190,57 +185,56 @@ class MpiDispatcher::PostOffice {
     }
   }
 
+  // Jobs worker w may be sent now: up to two per thread while the queue holds more than
+  // every rank can start at once, one per thread after. Called with mutex_ held.
+  int Room(int w) const {
+    const int limit = static_cast<long>(queue_.size()) > total_threads_ ? 2 * threads_[w] : threads_[w];
+    return std::max(0, limit - in_flight_[w]);
+  }
+
   // The one thread that talks to the workers.
   void Post() {
     try {
       Outbox outbox;
-      Backoff backoff;
       std::vector<double> message;
       while (true) {
-        bool busy = false;
         int from = 0;
         while (Receive(MPI_ANY_SOURCE, kTagResults, &message, &from)) {
-          busy = true;
           std::size_t at = 0;
           std::lock_guard<std::mutex> lock(mutex_);
           while (at < message.size()) {
             const long id = WholeNumber(message[at++]);
             const long job = WholeNumber(message[at++]);
             Deliver(id, job, UnpackMetrics(message, &at), nullptr);
-            ++credit_[from];
+            --in_flight_[from];
           }
         }
-        bool stop = false;
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          for (int w = 1; w < world_.size() && !queue_.empty(); ++w) {
-            if (credit_[w] == 0) continue;
-            message.clear();
-            for (; credit_[w] > 0 && !queue_.empty(); --credit_[w]) {
-              const QueuedJob q = queue_.front();
-              queue_.pop_front();
-              const SimulationJob& job = (*batches_.at(q.batch)->jobs)[q.job];
-              message.push_back(static_cast<double>(q.batch));
-              message.push_back(static_cast<double>(q.job));
-              message.push_back(static_cast<double>(job.case_index));
-              PackGains(job.gains, &message);
-            }
-            outbox.Send(message, w, kTagJobs);
-            busy = true;
+        std::unique_lock<std::mutex> lock(mutex_);
+        for (int w = 1; w < world_.size() && !queue_.empty(); ++w) {
+          int room = Room(w);
+          if (room == 0) continue;
+          message.clear();
+          for (; room > 0 && !queue_.empty(); --room, ++in_flight_[w]) {
+            const QueuedJob q = queue_.front();
+            queue_.pop_front();
+            const SimulationJob& job = (*batches_.at(q.batch)->jobs)[q.job];
+            message.push_back(static_cast<double>(q.batch));
+            message.push_back(static_cast<double>(q.job));
+            message.push_back(static_cast<double>(job.case_index));
+            PackGains(job.gains, &message);
           }
-          stop = stopping_ && batches_.empty();
+          outbox.Send(message, w, kTagJobs);
         }
-        outbox.Reap();
-        if (stop) {
+        if (stopping_ && batches_.empty()) {
+          lock.unlock();
           for (int w = 1; w < world_.size(); ++w) outbox.Send({}, w, kTagStop);
           outbox.Flush();
           return;
         }
-        if (busy) {
-          backoff.Reset();
-        } else {
-          backoff.Nap();
-        }
+        outbox.Reap();
+        // A long queue: every worker holds a job in reserve and rank 0's threads are busy,
+        // a long nap does; near the end a worker may be waiting for its next job.
+        post_wake_.wait_for(lock, static_cast<long>(queue_.size()) > total_threads_ ? kBusyNap : kIdleNap);
       }
     } catch (const std::exception& e) {
       world_.Fatal(std::string("internal error in the job dispatcher: ") + e.what());
@@ -251,12 +245,15 @@ class MpiDispatcher::PostOffice {
   const MpiWorld& world_;
   const int case_count_;
   std::mutex mutex_;
-  std::condition_variable work_;
+  std::condition_variable work_;       // rank 0's simulation threads wait on it
+  std::condition_variable post_wake_;  // the post thread naps on it; a new batch wakes it
   std::deque<QueuedJob> queue_;
   std::map<long, Batch*> batches_;
   long next_batch_ = 0;
   bool stopping_ = false;
-  std::vector<int> credit_;  // per rank: jobs it may be sent now
+  std::vector<int> threads_;    // per rank
+  std::vector<int> in_flight_;  // per rank: jobs sent, not yet returned (rank 0: unused)
+  int total_threads_ = 0;
   std::vector<std::thread> local_;
   std::thread post_;
 };
@@ -279,7 +276,8 @@ void ServeJobs(const MpiWorld& world, const std::vector<SimulationCase>& cases, 
     Gains gains;
   };
   std::mutex mutex;
-  std::condition_variable work;
+  std::condition_variable work;      // the simulation threads wait on it for jobs
+  std::condition_variable finished;  // the main thread naps on it; a finished job wakes it
   std::deque<Job> queue;
   std::vector<double> results;  // finished jobs not yet sent, in the kTagResults layout
   bool stopping = false;
@@ -301,19 +299,17 @@ void ServeJobs(const MpiWorld& world, const std::vector<SimulationCase>& cases, 
       }
       lock.lock();
       results.insert(results.end(), packed.begin(), packed.end());
+      finished.notify_one();
     }
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(compute);
   try {
     Outbox outbox;
-    Backoff backoff;
     std::vector<double> message;
     while (true) {
-      bool busy = false;
       if (Receive(0, kTagStop, &message, nullptr)) break;
       while (Receive(0, kTagJobs, &message, nullptr)) {
-        busy = true;
         constexpr std::size_t kJobSize = 3 + kNumGains;
         if (message.size() % kJobSize != 0) throw std::runtime_error("MPI message: jobs of the wrong size");
         std::lock_guard<std::mutex> lock(mutex);
@@ -329,20 +325,14 @@ void ServeJobs(const MpiWorld& world, const std::vector<SimulationCase>& cases, 
         }
         work.notify_all();
       }
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!results.empty()) {
-          outbox.Send(std::move(results), 0, kTagResults);
-          results.clear();
-          busy = true;
-        }
+      std::unique_lock<std::mutex> lock(mutex);
+      if (!results.empty()) {
+        outbox.Send(std::move(results), 0, kTagResults);
+        results.clear();
       }
       outbox.Reap();
-      if (busy) {
-        backoff.Reset();
-      } else {
-        backoff.Nap();
-      }
+      // Jobs queued here: the next ones are not needed soon, a long nap does.
+      finished.wait_for(lock, queue.empty() ? kIdleNap : kBusyNap, [&] { return !results.empty(); });
     }
     outbox.Flush();
   } catch (const std::exception& e) {

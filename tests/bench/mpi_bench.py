@@ -103,15 +103,16 @@ def main():
     jobs = real[setups[0]][0]["jobs_per_batch"]
     print("robust.json, %d repeats, medians; dispatch batches of %d jobs (%d gain sets x 16 scenarios)\n"
           % (a.repeats, jobs, a.points))
-    print("| ranks x threads | simulations/s (dispatch) | vs 1 x 2 | tune --budget %d wall [s] | simulations/s (tune) |"
+    print("| ranks x threads | simulations/s (dispatch) | vs 1 x 2 | tune --budget %d wall [s] | vs 1 x 2 |"
           % a.budget)
     print("|---|---|---|---|---|")
-    sims = (a.budget + 0) * 16
+    span = lambda xs, f: "%s (%s-%s)" % (f % med(xs), f % min(xs), f % max(xs))
     for s in setups:
-        t = med(wall[s]) if s in wall else None
-        print("| %d x %d | %.2f | %.1f %% | %s | %s |" % (
-            s[0], s[1], rate[s], 100 * rate[s] / rate[(1, 2)],
-            "%.1f" % t if t else "-", "%.2f" % (sims / t) if t else "-"))
+        rates = [x["simulations_per_second"] for x in real[s]]
+        t = wall.get(s)
+        print("| %d x %d | %s | %.1f %% | %s | %s |" % (
+            s[0], s[1], span(rates, "%.2f"), 100 * rate[s] / rate[(1, 2)],
+            span(t, "%.1f") if t else "-", "%.1f %%" % (100 * med(wall[(1, 2)]) / med(t)) if t else "-"))
     n12 = med([x["median_batch_ms"] for x in null[(1, 2)]])
     n21 = med([x["median_batch_ms"] for x in null[(2, 1)]])
     print("\ndispatch of a 192-job batch of two-step simulations: %.3f ms on 1 x 2 threads, %.3f ms on 2 ranks x 1;"
@@ -122,7 +123,27 @@ def main():
     print("messages: %d bytes per job sent, %d bytes per result returned (2 joints)"
           % (x["job_message_bytes"], x["result_message_bytes"]))
     print("histories of 1 x 2 and 2 x 1 hold the same records: %s" % ("yes" if all(same) else "NO"))
+    model(1.0 / rate[(1, 1)], med(serial), max(0.0, n21) / 192e3)
     return 0 if all(same) else 1
+
+
+def model(t_sim, s0, c_job, scenarios=16):
+    """The expected speed-up on P cores of one generation of lam gain sets (docs/scaling.md):
+    T_1 = lam s0 + J t_sim, T_P = lam s0 + max(ceil(J / P) t_sim, J c_job), J = lam S jobs,
+    with t_sim the time of one simulation, s0 rank 0's serial work per evaluation and c_job
+    rank 0's dispatch work per job (both measured above)."""
+    print("\nmodel (t_sim %.1f ms, s0 %.3f ms, c_job %.1f us, S = %d scenarios): speed-up over one core"
+          % (1e3 * t_sim, 1e3 * s0, 1e6 * c_job, scenarios))
+    print("\n| gain sets per batch | jobs | 8 cores | 64 cores | 512 cores |")
+    print("|---|---|---|---|---|")
+    for lam in (11, 22, 44, 176):
+        jobs = lam * scenarios
+        one = lam * s0 + jobs * t_sim
+        cells = []
+        for cores in (8, 64, 512):
+            many = lam * s0 + max(-(-jobs // cores) * t_sim, jobs * c_job)
+            cells.append("%.1f (%.0f %%)" % (one / many, 100 * one / many / cores))
+        print("| %d | %d | %s |" % (lam, jobs, " | ".join(cells)))
 
 
 if __name__ == "__main__":
