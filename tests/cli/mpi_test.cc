@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_fixture.h"
+#include "support/history_records.h"
 #include "support/temp_dir.h"
 
 namespace tstune {
@@ -50,19 +51,6 @@ std::vector<std::string> Alone(const std::vector<std::string>& arguments) {
   return argv;
 }
 
-// A history's records without their wall-clock field, sorted: the line order follows
-// which island's batch finished first, the records themselves must not differ.
-std::vector<std::string> Records(const fs::path& history) {
-  std::vector<std::string> lines;
-  for (const std::string& line : test::TextLines(ReadFile(history))) {
-    nlohmann::json record = nlohmann::json::parse(line);
-    record.erase("elapsed");
-    lines.push_back(record.dump());
-  }
-  std::sort(lines.begin(), lines.end());
-  return lines;
-}
-
 long Lines(const fs::path& path) {
   const std::string text = ReadFile(path);
   return static_cast<long>(std::count(text.begin(), text.end(), '\n'));
@@ -85,7 +73,7 @@ const Reference& OneProcess() {
     const std::string out = r->dir / "run";
     const Result result = RunProcess(Alone(TuneArguments(out)), "", r->dir / "out.txt", r->dir / "err.txt");
     EXPECT_EQ(result.exit_code, 0) << Describe(result);
-    r->records = Records(fs::path(out) / "history.jsonl");
+    r->records = test::HistoryRecords(fs::path(out) / "history.jsonl");
     r->gains = ReadFile(fs::path(out) / "gains.json");
     return r;
   }();
@@ -127,7 +115,7 @@ TEST(MpiTune, ThreeRanksWriteTheRecordsAndGainsOfOneProcess) {
   const Result r = RunProcess(OnRanks(3, TuneArguments(out)), "", dir / "out.txt", dir / "err.txt");
   ASSERT_EQ(r.exit_code, 0) << Describe(r);
   EXPECT_THAT(r.out, HasSubstr("3 thread(s) over 3 MPI ranks"));
-  EXPECT_EQ(Records(fs::path(out) / "history.jsonl"), reference.records);
+  EXPECT_EQ(test::HistoryRecords(fs::path(out) / "history.jsonl"), reference.records);
   EXPECT_EQ(ReadFile(fs::path(out) / "gains.json"), reference.gains);
   const nlohmann::json summary = nlohmann::json::parse(ReadFile(fs::path(out) / "summary.json"));
   EXPECT_EQ(summary.at("ranks"), 3);
@@ -167,7 +155,7 @@ TEST(MpiTune, AKilledWorkerEndsTheJobNamingItAndTheRunResumesOnOneRank) {
       RunProcess(Alone({"tune", "--resume", out, "--threads", "1", "--no-report"}), "", dir / "out2.txt", dir / "err2.txt");
   ASSERT_EQ(resumed.exit_code, 0) << Describe(resumed);
   EXPECT_THAT(resumed.out, HasSubstr("resuming: "));
-  EXPECT_EQ(Records(history), reference.records);
+  EXPECT_EQ(test::HistoryRecords(history), reference.records);
   EXPECT_EQ(ReadFile(fs::path(out) / "gains.json"), reference.gains);
 }
 
@@ -186,7 +174,7 @@ TEST(MpiTune, ARunKilledOnOneRankResumesOnThree) {
   const Result resumed = RunProcess(OnRanks(3, {"tune", "--resume", out, "--threads", "1", "--no-report"}), "",
                                     dir / "out2.txt", dir / "err2.txt");
   ASSERT_EQ(resumed.exit_code, 0) << Describe(resumed);
-  EXPECT_EQ(Records(history), reference.records);
+  EXPECT_EQ(test::HistoryRecords(history), reference.records);
   EXPECT_EQ(ReadFile(fs::path(out) / "gains.json"), reference.gains);
 }
 

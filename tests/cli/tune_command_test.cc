@@ -21,6 +21,7 @@
 #include "io/json_reader.h"
 #include "io/scenario_json.h"
 #include "support/cli_fixture.h"
+#include "support/history_records.h"
 #include "support/temp_dir.h"
 #include "tstune/control/gains.h"
 #include "tstune/io/config.h"
@@ -35,19 +36,6 @@ using test::TempDir;
 const std::string kSampled = TSTUNE_SOURCE_DIR "/configs/paper-sampled.json";
 
 std::vector<std::string> Lines(const std::string& text) { return test::TextLines(text); }
-
-// A history's records, sorted, without their wall-clock field: what must not depend on
-// timing or thread count.
-std::vector<std::string> SortedLines(const fs::path& path) {
-  std::vector<std::string> lines;
-  for (const std::string& line : Lines(ReadFile(path))) {
-    nlohmann::json record = nlohmann::json::parse(line);
-    record.erase("elapsed");
-    lines.push_back(record.dump());
-  }
-  std::sort(lines.begin(), lines.end());
-  return lines;
-}
 
 long CountNewlines(const fs::path& path) {
   const std::string text = ReadFile(path);
@@ -132,9 +120,9 @@ TEST(TuneCommand, SameSeedSameGainsWhateverTheThreads) {
   ExpectSameGains(ga, TunedGains(dir / "c"));
   EXPECT_NE(ga, TunedGains(dir / "d")) << "another seed must search elsewhere";
   // The whole histories agree too, line for line (in any order: islands run in parallel).
-  EXPECT_EQ(SortedLines(dir / "a/history.jsonl"), SortedLines(dir / "b/history.jsonl"));
-  EXPECT_EQ(SortedLines(dir / "a/history.jsonl"), SortedLines(dir / "c/history.jsonl"));
-  EXPECT_NE(SortedLines(dir / "a/history.jsonl"), SortedLines(dir / "d/history.jsonl"));
+  EXPECT_EQ(test::HistoryRecords(dir / "a/history.jsonl"), test::HistoryRecords(dir / "b/history.jsonl"));
+  EXPECT_EQ(test::HistoryRecords(dir / "a/history.jsonl"), test::HistoryRecords(dir / "c/history.jsonl"));
+  EXPECT_NE(test::HistoryRecords(dir / "a/history.jsonl"), test::HistoryRecords(dir / "d/history.jsonl"));
   std::string error;
   EXPECT_TRUE(ValidateGains(GainsFromJson(ga), &error)) << error;
 }
