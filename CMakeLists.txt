@@ -116,7 +116,7 @@ tstune_library(control
 tstune_library(sim
   SOURCES src/sim/waveform.cc src/sim/waveform_sampler.cc src/sim/scenario.cc src/sim/simulator.cc src/sim/simulation_2.cc src/sim/simulation_3.cc
           src/sim/simulation_6.cc src/sim/simulation_7.cc src/sim/simulation_dynamic.cc
-          src/sim/trajectory.cc src/sim/metrics.cc
+          src/sim/trajectory.cc src/sim/metrics.cc src/sim/smooth_metrics.cc
   PUBLIC tstune::control tstune::model)
 tstune_library(optim
   SOURCES src/optim/problem.cc src/optim/algorithms.cc src/optim/history.cc src/optim/evaluator.cc

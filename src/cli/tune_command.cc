@@ -75,6 +75,7 @@ TunerOptions ToTunerOptions(const TuningSettings& settings) {
   options.seed = settings.seed;
   options.local = settings.local;
   options.local_iterations = settings.local_iterations;
+  options.local_smooth = settings.local_smooth;
   options.fd_step = settings.fd_step;
   return options;
 }

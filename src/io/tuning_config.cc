@@ -112,6 +112,9 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
   Require(t.local_iterations >= 1, l.Field("iterations"), t.local_iterations, "be >= 1");
   t.fd_step = l.Number("fd_step", t.fd_step);
   Require(t.fd_step > 0.0 && t.fd_step < 0.25, l.Field("fd_step"), t.fd_step, "satisfy 0 < fd_step < 0.25");
+  const std::string residuals = l.String("residuals", t.local_smooth ? "smooth" : "cost");
+  Require(residuals == "smooth" || residuals == "cost", l.Field("residuals"), residuals, "be \"smooth\" or \"cost\"");
+  t.local_smooth = residuals == "smooth";
   l.Finish();
 
   const long seed = r.Integer("seed", static_cast<long>(t.seed));
@@ -130,6 +133,9 @@ nlohmann::json TuningSettingsToJson(const TuningSettings& t) {
   nlohmann::json weights = nlohmann::json::object();
   for (int k = 0; k < kNumCostTerms; ++k) weights[CostTermNames()[k]] = t.cost.weights[k];
   auto limit = [](double v) { return v > 0.0 ? nlohmann::json(v) : nlohmann::json(); };
+  nlohmann::json local = {{"enabled", t.local}, {"iterations", t.local_iterations}, {"fd_step", t.fd_step}};
+  // Written only when not the default: resolved configs of runs made before it existed stay the same.
+  if (t.local_smooth != TuningSettings().local_smooth) local["residuals"] = t.local_smooth ? "smooth" : "cost";
   return {{"parameters", parameters},
           {"weights", weights},
           {"aggregate", CostAggregateToString(t.cost.aggregate)},
@@ -146,7 +152,7 @@ nlohmann::json TuningSettingsToJson(const TuningSettings& t) {
             {"evaluations", t.evaluations},
             {"time_limit", t.time_limit},
             {"islands", t.islands}}},
-          {"local", {{"enabled", t.local}, {"iterations", t.local_iterations}, {"fd_step", t.fd_step}}},
+          {"local", local},
           {"seed", t.seed}};
 }
 

@@ -7,8 +7,10 @@
 
 namespace tstune {
 
-LocalResiduals::LocalResiduals(const Problem& problem, LocalEvaluations* evaluations, double penalty)
+LocalResiduals::LocalResiduals(const Problem& problem, LocalEvaluations* evaluations, const LocalView* view,
+                               double penalty)
     : evaluations_(evaluations),
+      view_(view),
       dimension_(problem.dimension()),
       problem_residuals_(problem.num_residuals()),
       constraints_(problem.num_constraints()),
@@ -54,13 +56,14 @@ bool LocalResiduals::EvaluateOrThrow(double const* const* parameters, double* re
 }
 
 void LocalResiduals::Fill(const Evaluation& e, double* r) const {
-  assert(static_cast<int>(e.residuals.size()) == problem_residuals_ &&
+  const std::vector<double>& residuals = view_->Residuals(e);
+  assert(static_cast<int>(residuals.size()) == problem_residuals_ &&
          static_cast<int>(e.constraints.size()) == constraints_);
-  std::copy(e.residuals.begin(), e.residuals.end(), r);
+  std::copy(residuals.begin(), residuals.end(), r);
   // Hard constraints enter through the augmented Lagrangian (Ceres has only bounds).
   const double root = std::sqrt(penalty_);
   for (int c = 0; c < constraints_; ++c) {
-    const double shifted = e.constraints[c] + kConstraintMargin + multipliers_[c] / penalty_;
+    const double shifted = view_->Constraint(e, c) + kConstraintMargin + multipliers_[c] / penalty_;
     r[problem_residuals_ + c] = root * std::max(0.0, shifted);
   }
 }

@@ -1,6 +1,7 @@
-// The local stage's residuals for Ceres: the problem's residuals (0.5 |r|^2 = cost)
-// followed by one augmented-Lagrangian hinge per constraint, with a central-difference
-// Jacobian whose probes are evaluated in one parallel batch.
+// The local stage's residuals for Ceres: the problem's residuals (0.5 |r|^2 = cost), or
+// their smooth stand-ins (LocalView), followed by one augmented-Lagrangian hinge per
+// constraint, with a central-difference Jacobian whose probes are evaluated in one
+// parallel batch.
 #pragma once
 
 #include <ceres/ceres.h>
@@ -10,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "optim/local_evaluations.h"
+#include "optim/local_view.h"
 #include "tstune/optim/problem.h"
 
 namespace tstune {
@@ -26,7 +28,8 @@ constexpr double kConstraintMargin = 1e-4;
 // plain penalty cannot offer: along an active limit it made Levenberg-Marquardt crawl.
 class LocalResiduals : public ceres::CostFunction {
  public:
-  LocalResiduals(const Problem& problem, LocalEvaluations* evaluations, double penalty);
+  // view outlives this.
+  LocalResiduals(const Problem& problem, LocalEvaluations* evaluations, const LocalView* view, double penalty);
 
   // The multipliers (one per constraint, >= 0) and the penalty mu > 0.
   void SetLagrangian(const Eigen::VectorXd& multipliers, double penalty);
@@ -43,6 +46,7 @@ class LocalResiduals : public ceres::CostFunction {
   void Fill(const Evaluation& e, double* r) const;
 
   LocalEvaluations* evaluations_;
+  const LocalView* view_;
   int dimension_, problem_residuals_, constraints_;
   Eigen::VectorXd multipliers_;
   double penalty_;

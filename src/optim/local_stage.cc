@@ -1,4 +1,5 @@
-// Local stage: Ceres on the residuals (0.5 |r|^2 = cost), central differences in
+// Local stage: Ceres on the residuals (0.5 |r|^2 = cost, or their smooth stand-ins:
+// local_view.h), central differences in
 // parallel, constraints through an augmented Lagrangian whose multipliers move between
 // rounds of a few Ceres iterations.
 #include <ceres/ceres.h>
@@ -49,11 +50,11 @@ struct Lagrangian {
 
   // lambda <- max(0, lambda + mu (g + margin)) at the round's result; returns the largest
   // relative move of a multiplier, and the largest g + margin in *violation.
-  double MoveMultipliers(const Evaluation& at_result, double* violation) {
+  double MoveMultipliers(const LocalView& view, const Evaluation& at_result, double* violation) {
     double moved = 0.0;
     *violation = 0.0;
     for (int c = 0; c < multipliers.size(); ++c) {
-      const double g = at_result.constraints[c] + kConstraintMargin;
+      const double g = view.Constraint(at_result, c) + kConstraintMargin;
       const double updated = std::max(0.0, multipliers[c] + penalty * g);
       moved = std::max(moved, std::abs(updated - multipliers[c]) / (1.0 + multipliers[c]));
       multipliers[c] = updated;
@@ -73,7 +74,7 @@ struct Lagrangian {
 // The rounds of Ceres solves (one without constraints) within the iteration budget.
 // Returns the number of rounds; *last is the last round's summary.
 int SolveInRounds(const TunerOptions& options, int constraints, Lagrangian* lagrangian, LocalResiduals* residuals,
-                  const LocalEvaluations& evaluations, ceres::Problem* problem, Eigen::VectorXd* z,
+                  const LocalView& view, const LocalEvaluations& evaluations, ceres::Problem* problem, Eigen::VectorXd* z,
                   ceres::Solver::Options* solver, ceres::Solver::Summary* last) {
   int iterations_left = options.local_iterations;
   const double default_radius = solver->initial_trust_region_radius;
@@ -95,7 +96,7 @@ int SolveInRounds(const TunerOptions& options, int constraints, Lagrangian* lagr
     const Evaluation* at_result = evaluations.FindCentre(*z);
     if (!at_result) break;  // not evaluated as a centre: nothing sound to update from
     double violation = 0.0;
-    const double moved = lagrangian->MoveMultipliers(*at_result, &violation);
+    const double moved = lagrangian->MoveMultipliers(view, *at_result, &violation);
     // Converged with multipliers that no longer move: another round would repeat this one.
     if (last->termination_type == ceres::CONVERGENCE && moved < 1e-9) break;
     const bool steeper = lagrangian->UpdatePenalty(violation);
@@ -119,7 +120,8 @@ void RunLocalStage(const TunerOptions& options, const Problem& problem, long bud
   const Eigen::VectorXd lo = problem.LowerBounds(), hi = problem.UpperBounds();
   Eigen::VectorXd z = best->z().cwiseMax(lo).cwiseMin(hi);  // a start Ceres accepts as feasible
   LocalEvaluations evaluations(problem, evaluator, &summary->local, options.fd_step, std::max(1, options.threads), budget);
-  auto* residuals = new LocalResiduals(problem, &evaluations, kInitialPenalty);
+  LocalView view(problem, options.local_smooth);
+  auto* residuals = new LocalResiduals(problem, &evaluations, &view, kInitialPenalty);
   ceres::Problem ceres_problem;  // owns residuals
   ceres_problem.AddResidualBlock(residuals, nullptr, z.data());
   for (int i = 0; i < d; ++i) {
@@ -134,12 +136,15 @@ void RunLocalStage(const TunerOptions& options, const Problem& problem, long bud
   ceres::Solver::Summary last;
   int rounds = 0;
   try {
-    // At most a 5 % shift of the hinge (lambda / mu): an estimate, not a certainty.
-    lagrangian.multipliers = constraints > 0 ? FirstOrderMultipliers(evaluations.Evaluate(z, /*with_probes=*/true),
-                                                                     0.05 * kInitialPenalty)
-                                             : Eigen::VectorXd::Zero(0);
+    lagrangian.multipliers = Eigen::VectorXd::Zero(0);
+    if (constraints > 0) {
+      const ProbedEvaluations start = evaluations.Evaluate(z, /*with_probes=*/true);
+      view.AnchorAt(start.centre());
+      // At most a 5 % shift of the hinge (lambda / mu): an estimate, not a certainty.
+      lagrangian.multipliers = FirstOrderMultipliers(start, view, 0.05 * kInitialPenalty);
+    }
     rounds =
-        SolveInRounds(options, constraints, &lagrangian, residuals, evaluations, &ceres_problem, &z, &solver, &last);
+        SolveInRounds(options, constraints, &lagrangian, residuals, view, evaluations, &ceres_problem, &z, &solver, &last);
   } catch (const LocalBudgetSpent&) {
     // The multiplier sweep alone did not fit: nothing left to refine with.
   }

@@ -23,31 +23,32 @@ Eigen::VectorXd NonNegativeLeastSquares(const Eigen::MatrixXd& g, const Eigen::V
   return lambda;
 }
 
-Eigen::VectorXd Residuals(const Evaluation& e) {
-  return Eigen::Map<const Eigen::VectorXd>(e.residuals.data(), static_cast<Eigen::Index>(e.residuals.size()));
+Eigen::VectorXd Residuals(const LocalView& view, const Evaluation& e) {
+  const std::vector<double>& r = view.Residuals(e);
+  return Eigen::Map<const Eigen::VectorXd>(r.data(), static_cast<Eigen::Index>(r.size()));
 }
 
 }  // namespace
 
-Eigen::VectorXd FirstOrderMultipliers(const ProbedEvaluations& sweep, double cap) {
+Eigen::VectorXd FirstOrderMultipliers(const ProbedEvaluations& sweep, const LocalView& view, double cap) {
   const ProbeSet& probes = sweep.probes;
   const int d = probes.dimension();
   const int constraints = static_cast<int>(sweep.centre().constraints.size());
-  const Eigen::VectorXd r0 = Residuals(sweep.centre());
+  const Eigen::VectorXd r0 = Residuals(view, sweep.centre());
   Eigen::VectorXd grad_f(d);
   Eigen::MatrixXd grad_g(constraints, d);
   for (int i = 0; i < d; ++i) {
-    const Eigen::VectorXd rp = Residuals(sweep.plus(i)), rm = Residuals(sweep.minus(i));
+    const Eigen::VectorXd rp = Residuals(view, sweep.plus(i)), rm = Residuals(view, sweep.minus(i));
     grad_f[i] = probes.Slope(i, r0.dot(rp - rm));  // d (|r|^2 / 2) / dz_i
     for (int c = 0; c < constraints; ++c) {
-      grad_g(c, i) = probes.Slope(i, sweep.plus(i).constraints[c] - sweep.minus(i).constraints[c]);
+      grad_g(c, i) = probes.Slope(i, view.Constraint(sweep.plus(i), c) - view.Constraint(sweep.minus(i), c));
     }
   }
   // Constraints far from their limit, or whose gradient is lost in the difference noise,
   // keep lambda = 0.
   std::vector<int> near;
   for (int c = 0; c < constraints; ++c) {
-    if (sweep.centre().constraints[c] >= -0.05 && grad_g.row(c).norm() > 1e-8 && grad_g.row(c).allFinite()) {
+    if (view.Constraint(sweep.centre(), c) >= -0.05 && grad_g.row(c).norm() > 1e-8 && grad_g.row(c).allFinite()) {
       near.push_back(c);
     }
   }

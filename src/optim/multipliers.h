@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include "optim/local_view.h"
 #include "optim/probe_set.h"
 
 namespace tstune {
@@ -12,7 +13,7 @@ namespace tstune {
 // |grad f + G^T lambda| (grad f of 0.5 |r|^2), each at most `cap`. A first round with
 // lambda = 0 would leave the limit out of the Gauss-Newton model wherever the hinge is
 // off, and Levenberg-Marquardt would waste its iterations on steps across the limit that
-// it then rejects.
-Eigen::VectorXd FirstOrderMultipliers(const ProbedEvaluations& sweep, double cap);
+// it then rejects. f and g are what the view shows of the evaluations.
+Eigen::VectorXd FirstOrderMultipliers(const ProbedEvaluations& sweep, const LocalView& view, double cap);
 
 }  // namespace tstune

@@ -17,7 +17,12 @@ bool IsBetter(const Evaluation& a, const Evaluation& b) {
 }
 
 nlohmann::json Problem::Describe(const Eigen::VectorXd& /*z*/, const Evaluation& e) const {
-  return {{"cost", e.cost}, {"constraints", e.constraints}, {"residuals", e.residuals}};
+  nlohmann::json j = {{"cost", e.cost}, {"constraints", e.constraints}, {"residuals", e.residuals}};
+  if (!e.smooth_residuals.empty()) {
+    j["smooth_residuals"] = e.smooth_residuals;
+    j["smooth_constraints"] = e.smooth_constraints;
+  }
+  return j;
 }
 
 Evaluation Problem::Restore(const nlohmann::json& record) const {
@@ -25,6 +30,10 @@ Evaluation Problem::Restore(const nlohmann::json& record) const {
   e.cost = record.at("cost").get<double>();
   e.constraints = record.at("constraints").get<std::vector<double>>();
   e.residuals = record.at("residuals").get<std::vector<double>>();
+  if (record.contains("smooth_residuals")) {
+    e.smooth_residuals = record.at("smooth_residuals").get<std::vector<double>>();
+    e.smooth_constraints = record.at("smooth_constraints").get<std::vector<double>>();
+  }
   return e;
 }
 

@@ -81,8 +81,7 @@ Metrics Evaluate(const Trajectory& tr, const MetricOptions& options) {
   }
 
   // Convergence on the window [0, window_end]; a run that failed inside it never converged.
-  long last = -1;
-  while (last + 1 < size && tr.time[last + 1] <= options.window_end + 1e-12) ++last;
+  const long last = LastSampleInWindow(tr, options.window_end);
   const bool failed_in_window =
       tr.status != SimulationStatus::kCompleted && tr.failure_time <= options.window_end;
   m.convergence_time = Eigen::VectorXd::Constant(n, kNaN);
@@ -135,7 +134,14 @@ Metrics Evaluate(const Trajectory& tr, const MetricOptions& options) {
     m.post_fault_max_error = p.max_error.hasNaN() ? kNaN : std::max(m.post_fault_max_error, p.max_error.maxCoeff());
     m.post_fault.push_back(p);
   }
+  m.smooth = EvaluateSmooth(tr, options, m);
   return m;
+}
+
+long LastSampleInWindow(const Trajectory& tr, double window_end) {
+  long last = -1;
+  while (last + 1 < tr.size() && tr.time[last + 1] <= window_end + 1e-12) ++last;
+  return last;
 }
 
 nlohmann::json MetricsToJson(const Metrics& m) {

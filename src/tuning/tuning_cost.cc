@@ -87,6 +87,7 @@ CostEvaluation TuningCost::Combine(const Gains& gains, const std::vector<Metrics
   e.scenario_terms.assign(count, {});
   e.scenario_costs.assign(count, 0.0);
   double worst_peak = 0.0, worst_peak_ratio = 0.0, worst_spread = 0.0;
+  std::vector<bool> failed_scenarios(count, false);
   for (int s = 0; s < count; ++s) {
     const Metrics& m = metrics[s];
     const Metrics& b = baseline_[s];
@@ -119,6 +120,7 @@ CostEvaluation TuningCost::Combine(const Gains& gains, const std::vector<Metrics
       e.scenario_terms[s][0] = cost;
       normalised.fill(0.0);
       ++e.failures;
+      failed_scenarios[s] = true;
     }
     e.scenario_costs[s] = cost;
     for (int k = 0; k < kNumCostTerms; ++k) e.terms[k] += normalised[k] / count;
@@ -140,7 +142,44 @@ CostEvaluation TuningCost::Combine(const Gains& gains, const std::vector<Metrics
   add(constraints_.torque_peak_max, worst_peak);
   add(constraints_.torque_peak_max_relative, worst_peak_ratio);
   add(constraints_.sync_spread_max, worst_spread);
+  CombineSmooth(gains, metrics, failed_scenarios, &e);
   return e;
+}
+
+// Combine's terms and constraints with the smooth metrics in place of the exact ones
+// where those are not smooth: the spread and the post-fault error, normalised by the same
+// baseline values; the maxima over joints and scenarios as p-norms. A failed scenario
+// keeps Combine's penalty (no smooth stand-in exists for a run that did not finish).
+void TuningCost::CombineSmooth(const Gains& gains, const std::vector<Metrics>& metrics, const std::vector<bool>& failed,
+                               CostEvaluation* e) const {
+  const int count = static_cast<int>(scenarios_.size());
+  const double p = metric_options_.front().smooth.peak_order;
+  e->smooth_scenario_terms = e->scenario_terms;
+  Eigen::ArrayXd peak(count), peak_ratio(count), spread(count);
+  for (int s = 0; s < count; ++s) {
+    const SmoothMetrics& m = metrics[s].smooth;
+    const Metrics& b = baseline_[s];
+    std::array<double, kNumCostTerms>& terms = e->smooth_scenario_terms[s];
+    if (!failed[s]) {
+      const double spread_term = std::isinf(m.sync_spread) ? options_.nonconvergence_penalty
+                                                           : Ratio(m.sync_spread, b.sync_spread, options_.spread_floor);
+      const double fault_term =
+          std::isnan(m.post_fault_max_error) ? 0.0 : Ratio(m.post_fault_max_error, b.post_fault_max_error, 1e-12);
+      if (options_.weights[1] != 0.0) terms[1] = options_.weights[1] * spread_term;
+      if (options_.weights[4] != 0.0) terms[4] = options_.weights[4] * fault_term;
+    }
+    peak[s] = failed[s] ? 1e6 : SoftPeak(m.torque_peak.array(), p);
+    peak_ratio[s] = peak[s] / std::max(b.torque_peak.maxCoeff(), 1e-12);
+    spread[s] = failed[s] || std::isinf(m.sync_spread) ? 1e6 : m.sync_spread;
+  }
+  e->smooth_constraints.clear();
+  auto add = [&](double limit, double value) {
+    if (limit > 0.0) e->smooth_constraints.push_back(std::min(value / limit - 1.0, 1e6));
+  };
+  add(constraints_.settling_bound_max, ComputeSettlingBounds(gains).total());
+  add(constraints_.torque_peak_max, SoftPeak(peak, p));
+  add(constraints_.torque_peak_max_relative, SoftPeak(peak_ratio, p));
+  add(constraints_.sync_spread_max, SoftPeak(spread, p));
 }
 
 std::vector<CostEvaluation> TuningCost::EvaluateCosts(const std::vector<Eigen::VectorXd>& points,
@@ -171,6 +210,11 @@ Evaluation TuningCost::ToEvaluation(CostEvaluation cost) const {
   e.constraints = cost.constraints;
   e.residuals.resize(num_residuals());
   Residuals(cost, e.residuals.data());
+  if (!cost.smooth_scenario_terms.empty()) {
+    e.smooth_residuals.resize(num_residuals());
+    SmoothResiduals(cost, e.smooth_residuals.data());
+    e.smooth_constraints = cost.smooth_constraints;
+  }
   e.detail = std::move(cost);
   return e;
 }
@@ -190,14 +234,19 @@ nlohmann::json TuningCost::Describe(const Eigen::VectorXd& z, const Evaluation& 
   const CostEvaluation& e = CostDetail(evaluation);
   nlohmann::json terms = nlohmann::json::object();
   for (int k = 0; k < kNumCostTerms; ++k) terms[CostTermNames()[k]] = e.terms[k];
-  return {{"gains", GainsToJson(space_.ToGains(z))},
-          {"cost", e.cost},
-          {"terms", terms},
-          {"constraints", e.constraints},
-          {"failures", e.failures},
-          {"nonconverged", e.nonconverged},
-          {"scenario_costs", e.scenario_costs},
-          {"scenario_terms", e.scenario_terms}};
+  nlohmann::json record = {{"gains", GainsToJson(space_.ToGains(z))},
+                           {"cost", e.cost},
+                           {"terms", terms},
+                           {"constraints", e.constraints},
+                           {"failures", e.failures},
+                           {"nonconverged", e.nonconverged},
+                           {"scenario_costs", e.scenario_costs},
+                           {"scenario_terms", e.scenario_terms}};
+  if (!e.smooth_scenario_terms.empty()) {
+    record["smooth_scenario_terms"] = e.smooth_scenario_terms;
+    record["smooth_constraints"] = e.smooth_constraints;
+  }
+  return record;
 }
 
 Evaluation TuningCost::Restore(const nlohmann::json& j) const {
@@ -209,6 +258,13 @@ Evaluation TuningCost::Restore(const nlohmann::json& j) const {
   e.nonconverged = j.at("nonconverged").get<int>();
   e.scenario_costs = j.at("scenario_costs").get<std::vector<double>>();
   e.scenario_terms = j.at("scenario_terms").get<std::vector<std::array<double, kNumCostTerms>>>();
+  if (j.contains("smooth_scenario_terms")) {
+    e.smooth_scenario_terms = j.at("smooth_scenario_terms").get<std::vector<std::array<double, kNumCostTerms>>>();
+    e.smooth_constraints = j.at("smooth_constraints").get<std::vector<double>>();
+    if (e.smooth_scenario_terms.size() != scenarios_.size() || e.smooth_constraints.size() != e.constraints.size()) {
+      throw HistoryMismatch("its smooth terms are not of this config's scenarios and constraints");
+    }
+  }
   if (e.scenario_terms.size() != scenarios_.size()) {
     // Residuals would read past them: the record is of another scenario set.
     throw HistoryMismatch("it has " + std::to_string(e.scenario_terms.size()) + " scenarios; this config has " +
@@ -223,17 +279,38 @@ int TuningCost::num_residuals() const {
              : 1;
 }
 
+namespace {
+
+// One residual per scenario and term, sqrt(2 term / scenarios): 0.5 |r|^2 is the mean cost.
+void MeanResiduals(const std::vector<std::array<double, kNumCostTerms>>& scenario_terms, double* r) {
+  const double count = static_cast<double>(scenario_terms.size());
+  for (size_t s = 0; s < scenario_terms.size(); ++s) {
+    for (int k = 0; k < kNumCostTerms; ++k) {
+      r[s * kNumCostTerms + k] = std::sqrt(2.0 * std::max(0.0, scenario_terms[s][k]) / count);
+    }
+  }
+}
+
+}  // namespace
+
 void TuningCost::Residuals(const CostEvaluation& e, double* r) const {
   if (options_.aggregate == CostAggregate::kWorst) {
     r[0] = std::sqrt(2.0 * e.cost);
     return;
   }
-  const double count = static_cast<double>(scenarios_.size());
-  for (size_t s = 0; s < scenarios_.size(); ++s) {
-    for (int k = 0; k < kNumCostTerms; ++k) {
-      r[s * kNumCostTerms + k] = std::sqrt(2.0 * std::max(0.0, e.scenario_terms[s][k]) / count);
+  MeanResiduals(e.scenario_terms, r);
+}
+
+void TuningCost::SmoothResiduals(const CostEvaluation& e, double* r) const {
+  if (options_.aggregate == CostAggregate::kWorst) {
+    Eigen::ArrayXd costs = Eigen::ArrayXd::Zero(static_cast<Eigen::Index>(scenarios_.size()));
+    for (size_t s = 0; s < scenarios_.size(); ++s) {
+      for (double term : e.smooth_scenario_terms[s]) costs[static_cast<Eigen::Index>(s)] += term;
     }
+    r[0] = std::sqrt(2.0 * SoftPeak(costs, metric_options_.front().smooth.peak_order));
+    return;
   }
+  MeanResiduals(e.smooth_scenario_terms, r);
 }
 
 }  // namespace tstune

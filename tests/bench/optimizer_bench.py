@@ -9,7 +9,9 @@ needed to come within 2 % of the best cost any run of that config found.
 An entry is an algorithm name as tuning.global.algorithm takes it, run ALONE (one
 island, no local stage), or "auto" (the default tuner: its islands and local stage), or
 a name with options after colons: "GN_CRS2_LM:islands=2:local" (the old default:
-AUGLAG(CRS2) on 2 islands, then Ceres), "PAGMO_CMAES:local".
+AUGLAG(CRS2) on 2 islands, then Ceres), "PAGMO_CMAES:local", "auto:nolocal" (the
+default's islands with no local stage: its evaluations go to the global stage),
+"auto:smooth" (the local stage on the smooth stand-ins of the residuals).
 
 Evaluations needed: every history record gets a place on one clock. The islands are taken
 to advance in lockstep, one evaluation each in island order, so island i's k-th record
@@ -54,6 +56,10 @@ def parse_entry(entry):
     for option in options:
         if option == "local":
             settings["tuning.local.enabled"] = "true"
+        elif option == "nolocal":
+            settings["tuning.local.enabled"] = "false"
+        elif option == "smooth":
+            settings["tuning.local.residuals"] = "smooth"
         elif option.startswith("islands="):
             settings["tuning.global.islands"] = option.split("=", 1)[1]
         else:

@@ -22,6 +22,8 @@ mutations=(
   "observer|include/tstune/control/observer.h|s/x_tilde_rate = -coefficient \* x_tilde;/x_tilde_rate = coefficient * x_tilde;/|sign of the observer's error dynamics (x~' = +k x~)"
   "band|src/sim/metrics.cc|s/std::abs(tr.e(joint, k)) <= band) --k;/std::abs(tr.e(joint, k)) >= band) --k;/|metrics: the band test reversed (inside <-> outside eps_rel * peak)"
   "interpolation|src/sim/metrics.cc|s/const double fraction = (a - band) \/ (a - b);/const double fraction = (band - b) \/ (a - b);/|metrics: the band crossing interpolated from the wrong end"
+  "smooth-band|src/sim/smooth_metrics.cc|s/const double scale = 1.0 \/ (edge_width \* band);/const double scale = 2.0 \/ (edge_width * band);/|smooth metrics: the band's logistic edge twice as steep as its definition"
+  "soft-spread|src/sim/smooth_metrics.cc|s/SoftMax(times, o.spread_temperature) + SoftMax(-times, o.spread_temperature)/SoftMax(times, o.spread_temperature) - SoftMax(-times, o.spread_temperature)/|smooth metrics: soft max plus soft min instead of their difference"
   "rk4|src/sim/simulator.cc|s/x_ += (h \/ 6.0) \* (k1_ + 2.0 \* k2_ + 2.0 \* k3_ + k4_);/x_ += (h \/ 6.0) * (k1_ + 3.0 * k2_ + k3_ + k4_);/|RK4 weights (1,3,1,1)/6 instead of (1,2,2,1)/6"
 )
 

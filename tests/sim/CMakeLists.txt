@@ -1,6 +1,8 @@
 tstune_test(waveform_test LAYER sim)
 tstune_test(small_ldlt_test LAYER sim)
 tstune_test(metrics_test LAYER sim)
+# The smooth stand-ins of the metrics: definitions, derivatives against finite differences.
+tstune_test(smooth_metrics_test LAYER sim)
 tstune_test(simulator_test)
 tstune_test(rk4_order_test LAYER sim)
 tstune_test(preconditions_test LAYER sim)

@@ -216,13 +216,15 @@ TEST(TuningCost, HistoryRecordsRoundTrip) {
   for (const auto& item : line.items()) keys.push_back(item.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"constraints", "cost", "elapsed", "failures", "gains", "index",
                                             "island", "nonconverged", "scenario_costs", "scenario_terms",
-                                            "stage", "terms", "z"}));
+                                            "smooth_constraints", "smooth_scenario_terms", "stage", "terms", "z"}));
   EXPECT_EQ(line.at("gains"), GainsToJson(cost.space().ToGains(z)));
   const EvaluationRecord record = EvaluationRecordFromJson(nlohmann::json::parse(line.dump()));
   const Evaluation back = cost.Restore(record.fields);
   EXPECT_EQ(back.cost, e.cost);
   EXPECT_EQ(back.constraints, e.constraints);
   EXPECT_EQ(back.residuals, e.residuals);
+  EXPECT_EQ(back.smooth_residuals, e.smooth_residuals);
+  EXPECT_EQ(back.smooth_constraints, e.smooth_constraints);
   const CostEvaluation& a = CostDetail(e);
   const CostEvaluation& b = CostDetail(back);
   EXPECT_EQ(a.terms, b.terms);
@@ -235,10 +237,120 @@ TEST(TuningCost, HistoryRecordsRoundTrip) {
   for (double r : e.residuals) half_square += 0.5 * r * r;
   EXPECT_NEAR(half_square, e.cost, 1e-12 * e.cost);
 
+  // A record of a build before the smooth terms reads back without them.
+  nlohmann::json older = record.fields;
+  older.erase("smooth_scenario_terms");
+  older.erase("smooth_constraints");
+  const Evaluation old_back = cost.Restore(older);
+  EXPECT_EQ(old_back.residuals, e.residuals);
+  EXPECT_TRUE(old_back.smooth_residuals.empty());
+
   // A record of another scenario set is refused.
   nlohmann::json other = record.fields;
   other["scenario_terms"].push_back(other["scenario_terms"][0]);
   EXPECT_THROW(cost.Restore(other), HistoryMismatch);
+}
+
+// The local stage's smooth residuals: the terms that are smooth already (IAE, effort,
+// variation) are the exact ones; the spread and the post-fault error are their smooth
+// stand-ins, normalised alike; the soft torque peak lies at or above the exact one.
+TEST(TuningCost, SmoothResidualsKeepTheSmoothTermsAndStandInForTheOthers) {
+  const Config config = SampledConfig({});
+  TuningSettings settings = ParseTuningSettings(config.tuning);
+  const TuningCost cost = MakeCost(config, settings);
+  const Gains tuned = GainsFromJson(LoadJsonFile(TSTUNE_SOURCE_DIR "/configs/tuned/paper-sampled.json").at("gains"));
+  for (const Eigen::VectorXd& z : {cost.StartPoint(), cost.space().FromGains(tuned)}) {
+    const Evaluation e = cost.EvaluateBatch({z}, 2).front();
+    ASSERT_EQ(e.smooth_residuals.size(), e.residuals.size());
+    ASSERT_EQ(e.smooth_constraints.size(), e.constraints.size());
+    for (int k : {0, 2, 3}) EXPECT_EQ(e.smooth_residuals[k], e.residuals[k]) << k;
+    // Post-fault error: a p-norm over the samples after the fault, within (samples near the peak)^(1/p).
+    EXPECT_GE(e.smooth_residuals[4], e.residuals[4]);
+    EXPECT_LE(e.smooth_residuals[4], std::sqrt(1.1) * e.residuals[4]);
+    EXPECT_GT(e.smooth_residuals[1], 0.0);
+    // The relative torque peak: g = peak ratio / 1.2 - 1, the soft ratio a few per cent above at most.
+    EXPECT_GE(e.smooth_constraints[0], e.constraints[0]);
+    EXPECT_LE(e.smooth_constraints[0], e.constraints[0] + 0.05);
+  }
+}
+
+// The smooth residuals as functions of the gains, on the same simulations as the cost:
+// central differences at the local stage's step halved (0.25 % of each box width) and
+// quartered agree, at the paper's gains and at the tuned ones, for the spread, the
+// post-fault error and the torque constraint; the exact spread residual, sqrt of |T1 - T2|
+// at a point where the tuner drove T1 - T2 to ~1e-5 s, does not.
+//
+// Tolerance: a central difference errs by O(h^2), so for a slope smooth on the scale of
+// the step two estimates at h and h/2 differ by 3/4 of the coarser one's error; 5 % of the
+// slope allows a curvature scale of a few steps. Plus 1 % of the largest slope of that
+// quantity over the coordinates: slopes near zero are lost in the simulations' own noise
+// (1 kHz samples of a run whose switching instants move with the gains).
+struct SlopeCheck {
+  int failures = 0;
+  std::string worst;
+};
+template <typename Quantity>
+SlopeCheck CheckSlopes(const std::vector<Evaluation>& e, const std::vector<int>& coordinates, double h,
+                       const char* name, Quantity quantity) {
+  // e holds, per coordinate, its +h/2, -h/2, +h/4, -h/4 evaluations.
+  std::vector<double> half, quarter;
+  for (size_t c = 0; c < coordinates.size(); ++c) {
+    half.push_back((quantity(e[4 * c]) - quantity(e[4 * c + 1])) / h);
+    quarter.push_back((quantity(e[4 * c + 2]) - quantity(e[4 * c + 3])) / (h / 2));
+  }
+  double largest = 0.0;
+  for (double q : quarter) largest = std::max(largest, std::abs(q));
+  SlopeCheck out;
+  for (size_t c = 0; c < coordinates.size(); ++c) {
+    if (std::abs(half[c] - quarter[c]) > 0.05 * std::abs(quarter[c]) + 0.01 * largest) {
+      ++out.failures;
+      out.worst += std::string(name) + " along " + std::to_string(coordinates[c]) + ": " + std::to_string(half[c]) +
+                   " vs " + std::to_string(quarter[c]) + "; ";
+    }
+  }
+  return out;
+}
+
+TEST(TuningCost, SmoothResidualsHaveConsistentSlopesInTheGains) {
+  const Config config = SampledConfig({});
+  TuningSettings settings = ParseTuningSettings(config.tuning);
+  const TuningCost cost = MakeCost(config, settings);
+  const Gains tuned = GainsFromJson(LoadJsonFile(TSTUNE_SOURCE_DIR "/configs/tuned/paper-sampled.json").at("gains"));
+  const Eigen::VectorXd width = cost.UpperBounds() - cost.LowerBounds();
+  // zeta1, zeta2, p1, p2, gamma1: the gains the spread and the torque peak move most with.
+  const std::vector<int> all_coordinates = {0, 1, 4, 5, 9};
+  const double step = 0.5 * settings.fd_step;  // in units of the box width
+  bool exact_spread_kinked = false;
+  for (const Eigen::VectorXd& z : {cost.StartPoint(), cost.space().FromGains(tuned)}) {
+    // The coordinates whose probes stay inside the box (the tuned p1 sits on its bound).
+    std::vector<int> inside;
+    std::vector<Eigen::VectorXd> points;
+    for (int i : all_coordinates) {
+      if (z[i] - step * width[i] < cost.LowerBounds()[i] || z[i] + step * width[i] > cost.UpperBounds()[i]) continue;
+      inside.push_back(i);
+      for (double f : {0.5, -0.5, 0.25, -0.25}) {
+        Eigen::VectorXd p = z;
+        p[i] += f * 2.0 * step * width[i];
+        points.push_back(p);
+      }
+    }
+    ASSERT_GE(inside.size(), 4u);
+    const std::vector<int>& coordinates = inside;
+    const std::vector<Evaluation> e = cost.EvaluateBatch(points, 2);
+    // Slopes per unit of box width: h = step.
+    const SlopeCheck spread =
+        CheckSlopes(e, coordinates, step, "spread", [](const Evaluation& x) { return x.smooth_residuals[1]; });
+    const SlopeCheck fault =
+        CheckSlopes(e, coordinates, step, "post-fault", [](const Evaluation& x) { return x.smooth_residuals[4]; });
+    const SlopeCheck torque =
+        CheckSlopes(e, coordinates, step, "torque", [](const Evaluation& x) { return x.smooth_constraints[0]; });
+    EXPECT_EQ(spread.failures + fault.failures + torque.failures, 0) << spread.worst << fault.worst << torque.worst;
+    const SlopeCheck exact =
+        CheckSlopes(e, coordinates, step, "exact spread", [](const Evaluation& x) { return x.residuals[1]; });
+    exact_spread_kinked = exact_spread_kinked || exact.failures > 0;
+  }
+  // The check can tell: the exact spread residual fails it (at the tuned point).
+  EXPECT_TRUE(exact_spread_kinked);
 }
 
 }  // namespace

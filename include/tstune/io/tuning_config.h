@@ -8,7 +8,7 @@
 //     "constraints": {"settling_bound_max": 60, "torque_peak_max": 30,
 //                     "torque_peak_max_relative": 1.2, "sync_spread_max": 0.02},
 //     "global": {"algorithm": "auto", "evaluations": 1200, "time_limit": 0, "islands": 2},
-//     "local": {"enabled": true, "iterations": 15, "fd_step": 0.005},
+//     "local": {"enabled": true, "iterations": 15, "fd_step": 0.005, "residuals": "cost" | "smooth"},
 //     "seed": 1
 //   }
 // Every key is optional; unknown keys are errors. global.evaluations is the TOTAL budget
@@ -42,6 +42,10 @@ struct TuningSettings {
   bool local = true;
   int local_iterations = 15;       // Ceres trust-region iterations
   double fd_step = 0.005;          // central-difference step, as a fraction of each box width
+  // The local stage fits the problem's smooth stand-ins for its residuals and constraints
+  // ("smooth"), or the cost's own ("cost", the default: measured better, docs/tuner.md);
+  // it ranks points by the exact cost either way.
+  bool local_smooth = false;
 };
 
 // Throws ConfigError naming "tuning.<field>".

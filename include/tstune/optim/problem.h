@@ -18,6 +18,11 @@ struct Evaluation {
   double cost = 0.0;               // finite
   std::vector<double> constraints;  // g_i <= 0 is satisfied; num_constraints() of them
   std::vector<double> residuals;    // 0.5 |r|^2 = cost; num_residuals() of them
+  // Smooth stand-ins for residuals and constraints, as many of each, for the local stage's
+  // model (Problem::has_smooth_residuals); empty when the problem has none. They
+  // approximate, not equal, the exact ones: no point is ranked by them.
+  std::vector<double> smooth_residuals;
+  std::vector<double> smooth_constraints;
   // Problem-specific, opaque to the optimizers (the tuning cost keeps its CostEvaluation
   // here: terms, per-scenario terms, failures), carried through to the caller.
   std::any detail;
@@ -41,6 +46,8 @@ class Problem {
   virtual Eigen::VectorXd StartPoint() const = 0;
   virtual int num_constraints() const = 0;
   virtual int num_residuals() const = 0;
+  // True when every evaluation carries smooth_residuals and smooth_constraints.
+  virtual bool has_smooth_residuals() const { return false; }
 
   // The evaluation of each point; `threads` may work at once. Never returns a NaN cost.
   virtual std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
@@ -49,7 +56,8 @@ class Problem {
   // The history's hooks. Describe gives the fields of a point's history record besides
   // the ones the history writes itself (stage, island, index, z, elapsed); Restore reads
   // an evaluation back from such a record (throwing nlohmann::json::exception when a
-  // field is missing). The defaults write and read "cost", "constraints" and "residuals".
+  // field is missing). The defaults write and read "cost", "constraints" and "residuals"
+  // (and "smooth_residuals", "smooth_constraints" where an evaluation has them).
   virtual nlohmann::json Describe(const Eigen::VectorXd& z, const Evaluation& evaluation) const;
   virtual Evaluation Restore(const nlohmann::json& record) const;
 };

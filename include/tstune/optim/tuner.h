@@ -38,6 +38,11 @@ struct TunerOptions {
   bool local = true;
   int local_iterations = 15;  // Ceres trust-region iterations
   double fd_step = 0.005;     // central-difference step, as a fraction of each box width
+  // Ceres fits the problem's smooth stand-ins (Evaluation::smooth_residuals and
+  // smooth_constraints) where it has them; false (the default, measured better on the
+  // tuning cost: docs/tuner.md): the exact residuals and constraints. Points are ranked
+  // by the exact cost either way.
+  bool local_smooth = false;
   // Running.
   int threads = 2;                                     // evaluations at once
   EvaluationLog* log = nullptr;                        // records, and replays on resume

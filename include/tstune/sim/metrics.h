@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tstune/sim/scenario.h"
+#include "tstune/sim/smooth_metrics.h"
 #include "tstune/sim/trajectory.h"
 
 namespace tstune {
@@ -17,6 +18,7 @@ struct MetricOptions {
   double eps_rel = 1e-2;            // convergence band, relative to the joint's peak error
   double eps_abs = 1e-9;            // joints whose peak error is below it are left out [rad]
   double sliding_tolerance = 1e-6;  // ||s|| at or below it: the sliding surface is reached [rad/s]
+  SmoothMetricOptions smooth;       // how the smooth stand-ins are smoothed
   // Filled from the scenario by ForScenario():
   double window_end = 0.0;           // convergence window [0, window_end] [s]
   std::vector<double> fault_times;   // distinct fault onsets before the end, ascending [s]
@@ -48,11 +50,19 @@ struct Metrics {
   std::vector<PostFaultError> post_fault;
   double post_fault_max_error = 0.0;  // max over joints from the first fault to the end [rad]; NaN without faults
   double window_end = 0.0;           // [s]
+  SmoothMetrics smooth;              // smooth stand-ins for the local stage (smooth_metrics.h)
 
   double TotalIae() const { return iae.sum(); }
 };
 
 Metrics Evaluate(const Trajectory& trajectory, const MetricOptions& options);
+
+// The last recorded sample at or before window_end, or -1 when there is none.
+long LastSampleInWindow(const Trajectory& trajectory, double window_end);
+
+// The smooth stand-ins of a run whose exact metrics (all but .smooth) are `exact`
+// (src/sim/smooth_metrics.cc); Evaluate fills Metrics::smooth with it.
+SmoothMetrics EvaluateSmooth(const Trajectory& trajectory, const MetricOptions& options, const Metrics& exact);
 
 // metrics.json's body: numbers, with null for infinity and NaN (the *_status keys say which).
 nlohmann::json MetricsToJson(const Metrics& metrics);

@@ -56,6 +56,12 @@ struct CostEvaluation {
   std::vector<std::array<double, kNumCostTerms>> scenario_terms;  // weighted, per scenario
   std::vector<double> scenario_costs;               // J_s (failures: the penalty)
   std::vector<double> constraints;                  // g_i <= 0 is satisfied, one per set constraint
+  // The local stage's smooth stand-ins (docs/tuner.md#smooth-residuals): the weighted
+  // terms per scenario with the spread and the post-fault error from SmoothMetrics, and
+  // the constraints with soft peaks (p-norms over samples, joints and scenarios) for the
+  // maxima. Empty in records of builds before them.
+  std::vector<std::array<double, kNumCostTerms>> smooth_scenario_terms;
+  std::vector<double> smooth_constraints;
   int failures = 0;                                 // scenarios that diverged
   int nonconverged = 0;                             // scenarios with a joint that never converged
   bool feasible() const;
@@ -79,6 +85,7 @@ class TuningCost final : public Problem {
   int num_constraints() const override { return constraints_.count(); }
   // One residual per scenario and term for the mean, one in all for the worst case.
   int num_residuals() const override;
+  bool has_smooth_residuals() const override { return true; }
   // EvaluateCosts, each with its residuals, the CostEvaluation in its detail.
   std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
                                         int threads) const override;
@@ -92,6 +99,8 @@ class TuningCost final : public Problem {
   const std::vector<Metrics>& baseline() const { return baseline_; }
   const CostConstraints& constraints() const { return constraints_; }
   void Residuals(const CostEvaluation& evaluation, double* residuals) const;
+  // The same from the smooth terms (a soft peak of the scenario costs for the worst case).
+  void SmoothResiduals(const CostEvaluation& evaluation, double* residuals) const;
   // The Evaluation of a cost evaluation: its cost, constraints and residuals, and itself as detail.
   Evaluation ToEvaluation(CostEvaluation evaluation) const;
 
@@ -104,6 +113,10 @@ class TuningCost final : public Problem {
  private:
   Metrics Run(const Gains& gains, int scenario) const;
   CostEvaluation Combine(const Gains& gains, const std::vector<Metrics>& metrics) const;
+  // Fills e->smooth_scenario_terms and e->smooth_constraints from Combine's exact ones
+  // (failed: the scenarios Combine gave the failure penalty).
+  void CombineSmooth(const Gains& gains, const std::vector<Metrics>& metrics, const std::vector<bool>& failed,
+                     CostEvaluation* e) const;
 
   std::shared_ptr<const ArmModel> arm_;
   ControllerSettings base_;
