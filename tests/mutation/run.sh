@@ -24,6 +24,7 @@ mutations=(
   "interpolation|src/sim/metrics.cc|s/const double fraction = (a - band) \/ (a - b);/const double fraction = (band - b) \/ (a - b);/|metrics: the band crossing interpolated from the wrong end"
   "smooth-band|src/sim/smooth_metrics.cc|s/const double scale = 1.0 \/ (edge_width \* band);/const double scale = 2.0 \/ (edge_width * band);/|smooth metrics: the band's logistic edge twice as steep as its definition"
   "soft-spread|src/sim/smooth_metrics.cc|s/SoftMax(times, o.spread_temperature) + SoftMax(-times, o.spread_temperature)/SoftMax(times, o.spread_temperature) - SoftMax(-times, o.spread_temperature)/|smooth metrics: soft max plus soft min instead of their difference"
+  "anchor|src/optim/local_view.h|s/offsets_\[c\] = start.constraints\[c\] - start.smooth_constraints\[c\];/offsets_[c] = 0.0;/|local stage: the smooth constraints not shifted onto the exact ones at its start"
   "rk4|src/sim/simulator.cc|s/x_ += (h \/ 6.0) \* (k1_ + 2.0 \* k2_ + 2.0 \* k3_ + k4_);/x_ += (h \/ 6.0) * (k1_ + 3.0 * k2_ + k3_ + k4_);/|RK4 weights (1,3,1,1)/6 instead of (1,2,2,1)/6"
 )
 

@@ -1,6 +1,7 @@
 // A synthetic generic problem for the optimizer tests: cost = |z - c|^2 over the box
 // [0.5, 5] x [0.5, 5] x [0.52, 0.98], optionally subject to g(z) = z0 + z1 - 3 <= 0,
-// with residuals sqrt(2) (z - c); it records every point it is asked for.
+// with residuals sqrt(2) (z - c); it records every point it is asked for. And a kinked
+// variant with smooth stand-ins for the local stage.
 #pragma once
 
 #include <cmath>
@@ -41,6 +42,7 @@ class QuadraticProblem final : public Problem {
     return e;
   }
 
+  const Eigen::Vector3d& target() const { return target_; }
   std::vector<Eigen::VectorXd> evaluated() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return evaluated_;
@@ -51,6 +53,45 @@ class QuadraticProblem final : public Problem {
   bool constrained_;
   mutable std::mutex mutex_;
   mutable std::vector<Eigen::VectorXd> evaluated_;
+};
+
+// cost = sum_i |z_i - c_i| on QuadraticProblem's box and constraint: a kink at the
+// optimum, where the residuals sqrt(2 |z_i - c_i|) have infinite slope. Its smooth
+// stand-ins: the signed residuals sign(x) sqrt(2 (sqrt(x^2 + d^2) - d)), x = z_i - c_i,
+// d = 0.01 (half their squares are the pseudo-Huber cost), and the constraint shifted by
+// +0.05, a bias like a soft peak's, which the local stage's anchoring must remove.
+class KinkedProblem final : public Problem {
+ public:
+  KinkedProblem(const Eigen::Vector3d& target, bool constrained) : shape_(target, constrained) {}
+
+  Eigen::VectorXd LowerBounds() const override { return shape_.LowerBounds(); }
+  Eigen::VectorXd UpperBounds() const override { return shape_.UpperBounds(); }
+  Eigen::VectorXd StartPoint() const override { return shape_.StartPoint(); }
+  int num_constraints() const override { return shape_.num_constraints(); }
+  int num_residuals() const override { return 3; }
+  bool has_smooth_residuals() const override { return true; }
+  std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points, int /*threads*/) const override {
+    std::vector<Evaluation> out;
+    for (const Eigen::VectorXd& z : points) out.push_back(At(z));
+    return out;
+  }
+  Evaluation At(const Eigen::VectorXd& z) const {
+    constexpr double kWidth = 0.01;
+    Evaluation e = shape_.At(z);  // its constraint
+    e.cost = 0.0;
+    e.residuals.clear();
+    for (int i = 0; i < 3; ++i) {
+      const double x = z[i] - shape_.target()[i];
+      e.cost += std::abs(x);
+      e.residuals.push_back(std::sqrt(2.0 * std::abs(x)));
+      e.smooth_residuals.push_back(std::copysign(std::sqrt(2.0 * (std::hypot(x, kWidth) - kWidth)), x));
+    }
+    for (double g : e.constraints) e.smooth_constraints.push_back(g + 0.05);
+    return e;
+  }
+
+ private:
+  QuadraticProblem shape_;
 };
 
 inline TunerOptions SyntheticOptions() {

@@ -95,6 +95,30 @@ TEST(Tuner, LocalStageRefinesWhenTheConstraintIsInactive) {
   ExpectEveryPointInsideTheBox(problem);
 }
 
+// The local stage on smooth stand-ins (local_view.h): on a cost with a kink at its
+// optimum, Levenberg-Marquardt on the smooth residuals gets closer than on the exact
+// ones (from AUGLAG(CRS2)'s 2.01349: 2.00041 against 2.00673), the constraint's stand-in
+// (biased by +0.05) is anchored to the exact constraint, and the result is ranked by the
+// exact cost.
+TEST(Tuner, LocalStageFitsSmoothStandInsAndRanksByTheExactCost) {
+  // Optimum: anywhere on z0 + z1 = 3 with z0, z1 <= 2.5, z2 = 0.8; cost 5 - 3 = 2.
+  TunerSummary smooth, exact;
+  for (bool use_smooth : {true, false}) {
+    const test::KinkedProblem problem(kBeyondTheConstraint, /*constrained=*/true);
+    TunerOptions options = SyntheticOptions();
+    options.algorithm = "GN_CRS2_LM";
+    options.local_smooth = use_smooth;
+    TunerSummary& summary = use_smooth ? smooth : exact;
+    Tune(options, problem, &summary);
+    ASSERT_EQ(summary.best_z.size(), 3);
+    EXPECT_TRUE(summary.best.feasible()) << summary.BriefReport();
+    EXPECT_EQ(summary.best.cost, problem.At(summary.best_z).cost);  // the exact cost, not the stand-in's
+  }
+  EXPECT_LT(smooth.best.cost, smooth.global.best_cost) << smooth.BriefReport();
+  EXPECT_NEAR(smooth.best.cost, 2.0, 1e-3) << smooth.BriefReport();
+  EXPECT_LT(smooth.best.cost, exact.best.cost) << smooth.BriefReport() << "\n" << exact.BriefReport();
+}
+
 // The budget is the total, never passed, whatever the algorithm (NLopt's AUGLAG used to
 // overrun maxeval: its inner searches each got the limit) and with or without the local stage.
 TEST(Tuner, TotalBudgetIsNeverPassed) {

@@ -103,6 +103,39 @@ TEST(TunerOnTheRealCost, EveryEvaluatedGainSetIsAdmissible) {
 
 }
 
+// The local stage on the smooth stand-ins, on the real cost: its records carry them, so a
+// resume answers it from the history and ends where the run did (a kill anywhere replays
+// the same way: the searches are deterministic for a seed).
+TEST(TunerOnTheRealCost, SmoothLocalStageReplaysFromItsHistory) {
+  const Config config = SampledConfig({"scenario.duration=3"});
+  const TuningSettings settings = ParseTuningSettings(config.tuning);
+  const TuningCost cost = MakeCost(config, settings);
+  TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  TunerOptions options;
+  options.evaluations = 300;  // a tenth, 29, for the local stage: one Jacobian
+  options.local_iterations = 2;
+  options.local_smooth = true;
+  options.threads = 2;
+  TunerSummary first, again;
+  {
+    EvaluationLog log(dir / "history.jsonl", /*resume=*/false);
+    options.log = &log;
+    Tune(options, cost, &first);
+  }
+  EXPECT_GT(first.local.evaluations, 0);
+  EXPECT_LE(first.best.cost, first.global.best_cost);
+  {
+    EvaluationLog log(dir / "history.jsonl", /*resume=*/true);
+    options.log = &log;
+    Tune(options, cost, &again);
+  }
+  EXPECT_EQ(again.local.replayed, first.local.evaluations);
+  EXPECT_EQ(again.global.replayed, first.global.evaluations);
+  EXPECT_EQ(again.best_z, first.best_z);
+  EXPECT_EQ(again.best.cost, first.best.cost);
+}
+
 // The gains of the box corner gamma2 = gamma3 = 100: the forward-Euler observer step
 // Ts gamma2 gamma3 = 10 > 2 is unstable, so the sampled loop blows up.
 Eigen::VectorXd DivergentPoint(const ParameterSpace& space) {
