@@ -47,7 +47,8 @@ TuningCost::TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings b
       scenarios_(std::move(scenarios)),
       options_(options),
       constraints_(constraints),
-      space_(std::move(space)) {
+      space_(std::move(space)),
+      smooth_peak_order_(metrics.smooth.peak_order) {
   for (const Scenario& s : scenarios_) metric_options_.push_back(metrics.ForScenario(s));
   baseline_ = MetricsFor(base_.gains, threads);
 }
@@ -153,7 +154,7 @@ CostEvaluation TuningCost::Combine(const Gains& gains, const std::vector<Metrics
 void TuningCost::CombineSmooth(const Gains& gains, const std::vector<Metrics>& metrics, const std::vector<bool>& failed,
                                CostEvaluation* e) const {
   const int count = static_cast<int>(scenarios_.size());
-  const double p = metric_options_.front().smooth.peak_order;
+  const double p = smooth_peak_order_;
   e->smooth_scenario_terms = e->scenario_terms;
   Eigen::ArrayXd peak(count), peak_ratio(count), spread(count);
   for (int s = 0; s < count; ++s) {
@@ -307,7 +308,7 @@ void TuningCost::SmoothResiduals(const CostEvaluation& e, double* r) const {
     for (size_t s = 0; s < scenarios_.size(); ++s) {
       for (double term : e.smooth_scenario_terms[s]) costs[static_cast<Eigen::Index>(s)] += term;
     }
-    r[0] = std::sqrt(2.0 * SoftPeak(costs, metric_options_.front().smooth.peak_order));
+    r[0] = std::sqrt(2.0 * SoftPeak(costs, smooth_peak_order_));
     return;
   }
   MeanResiduals(e.smooth_scenario_terms, r);

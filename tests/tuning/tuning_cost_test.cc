@@ -305,6 +305,15 @@ TEST(TuningCost, SmoothResidualsKeepTheSmoothTermsAndStandInForTheOthers) {
     EXPECT_GE(e.smooth_constraints[0], e.constraints[0]);
     EXPECT_LE(e.smooth_constraints[0], e.constraints[0] + 0.05);
   }
+  // The worst case: one residual, sqrt(2 x the soft peak of the smooth scenario costs),
+  // which for one scenario is its smooth cost.
+  settings.cost.aggregate = CostAggregate::kWorst;
+  const TuningCost worst = MakeCost(config, settings);
+  const Evaluation w = worst.EvaluateBatch({worst.StartPoint()}, 2).front();
+  ASSERT_EQ(w.smooth_residuals.size(), 1u);
+  double smooth_cost = 0.0;
+  for (double term : CostDetail(w).smooth_scenario_terms[0]) smooth_cost += term;
+  EXPECT_NEAR(0.5 * w.smooth_residuals[0] * w.smooth_residuals[0], smooth_cost, 1e-12 * smooth_cost);
 }
 
 // The smooth residuals as functions of the gains, on the same simulations as the cost:

@@ -126,6 +126,7 @@ class TuningCost final : public Problem {
   CostConstraints constraints_;
   ParameterSpace space_;
   std::vector<Metrics> baseline_;
+  double smooth_peak_order_;  // p of the p-norms over joints and scenarios (MetricOptions::smooth)
 };
 
 }  // namespace tstune
