@@ -117,7 +117,7 @@ tstune_library(control
 tstune_library(sim
   SOURCES src/sim/waveform.cc src/sim/waveform_sampler.cc src/sim/scenario.cc src/sim/simulator.cc src/sim/simulation_2.cc src/sim/simulation_3.cc
           src/sim/simulation_6.cc src/sim/simulation_7.cc src/sim/simulation_dynamic.cc
-          src/sim/trajectory.cc src/sim/metrics.cc src/sim/simulation_case.cc
+          src/sim/trajectory.cc src/sim/metrics.cc src/sim/smooth_metrics.cc src/sim/simulation_case.cc
   PUBLIC tstune::control tstune::model)
 # MPI (docs/scaling.md): on when an MPI library is found, unless switched off.
 find_package(MPI COMPONENTS CXX QUIET)

@@ -73,6 +73,10 @@ void PackMetrics(const Metrics& m, std::vector<double>* out) {
   }
   out->push_back(m.post_fault_max_error);
   out->push_back(m.window_end);
+  PackVector(m.smooth.convergence_time, out);
+  out->push_back(m.smooth.sync_spread);
+  PackVector(m.smooth.torque_peak, out);
+  out->push_back(m.smooth.post_fault_max_error);
 }
 
 Metrics UnpackMetrics(const std::vector<double>& data, std::size_t* at) {
@@ -99,6 +103,10 @@ Metrics UnpackMetrics(const std::vector<double>& data, std::size_t* at) {
   }
   m.post_fault_max_error = in.Next();
   m.window_end = in.Next();
+  m.smooth.convergence_time = in.Vector();
+  m.smooth.sync_spread = in.Next();
+  m.smooth.torque_peak = in.Vector();
+  m.smooth.post_fault_max_error = in.Next();
   return m;
 }
 

@@ -51,6 +51,10 @@ void ExpectSame(const Metrics& a, const Metrics& b) {
   }
   EXPECT_TRUE(SameBits(a.post_fault_max_error, b.post_fault_max_error));
   EXPECT_TRUE(SameBits(a.window_end, b.window_end));
+  ExpectSameBits(a.smooth.convergence_time, b.smooth.convergence_time, "smooth.convergence_time");
+  EXPECT_TRUE(SameBits(a.smooth.sync_spread, b.smooth.sync_spread));
+  ExpectSameBits(a.smooth.torque_peak, b.smooth.torque_peak, "smooth.torque_peak");
+  EXPECT_TRUE(SameBits(a.smooth.post_fault_max_error, b.smooth.post_fault_max_error));
   // Every field MetricsToJson knows, should one be added above and not here.
   EXPECT_EQ(MetricsToJson(a).dump(), MetricsToJson(b).dump());
 }
