@@ -122,6 +122,13 @@ TEST(MpiTune, ThreeRanksWriteTheRecordsAndGainsOfOneProcess) {
   // Only rank 0 printed: its banner once.
   const std::string banner = "tstune tune: robust";
   EXPECT_EQ(r.out.find(banner), r.out.rfind(banner)) << r.out;
+  // Again into the same directory: every rank reads that it holds this run (the workers
+  // too, before they know they are workers); the notice is printed once.
+  const Result again = RunProcess(OnRanks(3, TuneArguments(out)), "", dir / "out2.txt", dir / "err2.txt");
+  ASSERT_EQ(again.exit_code, 0) << Describe(again);
+  const std::string notice = "holds a run of this same config and seed: replaying it";
+  ASSERT_NE(again.out.find(notice), std::string::npos) << again.out;
+  EXPECT_EQ(again.out.find(notice), again.out.rfind(notice)) << again.out;
 }
 
 TEST(MpiTune, AKilledWorkerEndsTheJobNamingItAndTheRunResumesOnOneRank) {
