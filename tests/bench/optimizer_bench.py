@@ -21,13 +21,14 @@ island j); local records follow the global ones. Only feasible records count.
 Runs are kept under --out (one tstune run directory each) and reused: a finished run is
 read back, an interrupted one resumed, so the benchmark can be run partially and
 completed later. Measure with --threads 1 (the default): the counts and costs do not
-depend on it, and sharing a machine does not spoil them.
+depend on it, and sharing a machine does not spoil them; --jobs N runs N at once.
 
   tests/bench/optimizer_bench.py                       # everything: slow (hours)
   tests/bench/optimizer_bench.py --configs paper-sampled --seeds 1 2 --budget 600 \
       --entries auto PAGMO_CMAES GN_ISRES
 """
 import argparse
+import concurrent.futures
 import json
 import os
 import statistics
@@ -135,6 +136,8 @@ def main():
     parser.add_argument("--seeds", nargs="+", type=int, default=[1, 2, 3, 4, 5])
     parser.add_argument("--budget", type=int, help="total evaluations (default: each config's own)")
     parser.add_argument("--threads", type=int, default=1)
+    parser.add_argument("--jobs", type=int, default=1,
+                        help="runs at once (each on --threads threads); costs and counts do not depend on it")
     parser.add_argument("--within", type=float, default=0.02, help="the 'evaluations needed' tolerance")
     parser.add_argument("--out", default=os.path.join(ROOT, "build", "optimizer_bench"))
     args = parser.parse_args()
@@ -142,8 +145,10 @@ def main():
     for name in args.configs:
         config = name if os.path.exists(name) else os.path.join(ROOT, "configs", name + ".json")
         entries = args.entries or ["auto"] + all_algorithms(args.tstune, config)
-        results = {e: [run(args.tstune, config, e, s, args.budget, args.threads, args.out) for s in args.seeds]
-                   for e in entries}
+        with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+            futures = {e: [pool.submit(run, args.tstune, config, e, s, args.budget, args.threads, args.out)
+                           for s in args.seeds] for e in entries}
+            results = {e: [f.result() for f in fs] for e, fs in futures.items()}
         best = min(r["final"] for rs in results.values() for r in rs)
         best = min([best] + [c for rs in results.values() for r in rs for _, c in r["curve"]])
         print("\n%s, budget %s, seeds %s; best cost of any run %.6g" %
