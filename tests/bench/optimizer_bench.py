@@ -68,11 +68,19 @@ def parse_entry(entry):
     return settings
 
 
+def finished(summary):
+    """A run is finished when its summary exists and does not say it was interrupted."""
+    if not os.path.exists(summary):
+        return False
+    with open(summary) as f:
+        return not json.load(f).get("interrupted", False)
+
+
 def run(tstune, config, entry, seed, budget, threads, out):
     directory = os.path.join(out, os.path.splitext(os.path.basename(config))[0], entry.replace(":", "+"),
                              "budget%s-seed%d" % (budget or "default", seed))
     summary = os.path.join(directory, "summary.json")
-    if not os.path.exists(summary):
+    if not finished(summary):
         if os.path.exists(os.path.join(directory, "history.jsonl")):
             command = [tstune, "tune", "--resume", directory, "--threads", str(threads), "--no-report"]
         else:
