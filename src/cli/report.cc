@@ -192,8 +192,8 @@ void AddConvergencePlot(const std::string& dir, const std::string& run_dir, Plot
      << "set title 'best cost against evaluations'\nset xlabel 'evaluation'\nset ylabel 'best cost'\n"
      << "set logscale y\nset grid\nplot ";
   bool first = true;
-  size_t offset = 0;  // the local stage continues where the global one ended
-  for (const std::string stage : {"global", "local"}) {
+  size_t offset = 0;  // each stage continues where the one before it ended
+  for (const std::string stage : {"global", "polish", "local"}) {
     if (!costs.count(stage)) continue;
     std::ostringstream d;
     for (size_t k = 0; k < costs[stage].size(); ++k) d << offset + k + 1 << ' ' << costs[stage][k] << '\n';
@@ -215,7 +215,8 @@ std::string ReportMarkdown(const Config& config, const Config& tuned, const nloh
      << "tstune " << TSTUNE_VERSION << ", seed " << summary.value("seed", 0) << ", "
      << config.scenarios.size() << " scenario(s), " << SimulationModeToString(scenario.mode) << " mode.\n\n";
   md << "| stage | evaluations | best cost | wall time [s] | termination |\n|---|---|---|---|---|\n";
-  for (const std::string stage : {"global", "local"}) {
+  for (const std::string stage : {"global", "polish", "local"}) {
+    if (!summary.contains(stage)) continue;  // runs made before the polish stage existed
     const nlohmann::json& s = summary.at(stage);
     md << "| " << stage << " | " << s.value("evaluations", 0) << " | "
        << (s.at("best_cost").is_null() ? "-" : FormatNumber(s.at("best_cost").get<double>())) << " | "

@@ -1,5 +1,6 @@
 // tstune tune CONFIG [--budget N] [--seed S] [--threads T] [--out DIR] [--set P=V]...
 // tstune tune --resume DIR [--threads T]
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -74,6 +75,9 @@ TunerOptions ToTunerOptions(const TuningSettings& settings) {
   options.time_limit = settings.time_limit;
   options.islands = settings.islands;
   options.seed = settings.seed;
+  options.polish_share = settings.polish_share;
+  options.polish_after_per_gain = settings.polish_after_per_gain;
+  options.polish_step = settings.polish_step;
   options.local = settings.local;
   options.local_iterations = settings.local_iterations;
   options.local_smooth = settings.local_smooth;
@@ -158,6 +162,12 @@ void WarnAboutBaseline(const Config& config, const TuningCost& cost) {
   }
 }
 
+// The best cost the local stage started from: the global stage's, or the polish stage's after it.
+double LocalStart(const TunerSummary& summary) {
+  return summary.polish.termination == "not run" ? summary.global.best_cost
+                                                 : std::min(summary.global.best_cost, summary.polish.best_cost);
+}
+
 nlohmann::json SummaryToJson(const TuningSettings& settings, const RankContext& ranks, const TunerSummary& summary) {
   nlohmann::json json = {
       {"seed", settings.seed},
@@ -170,7 +180,9 @@ nlohmann::json SummaryToJson(const TuningSettings& settings, const RankContext& 
       {"result", EvaluationToJson(summary.best)},
       {"local_improvement", summary.local.termination == "not run"
                                 ? nlohmann::json()
-                                : nlohmann::json(summary.global.best_cost - summary.best.cost)}};
+                                : nlohmann::json(LocalStart(summary) - summary.best.cost)}};
+  // Only when it ran: a run too small for it writes the summary it wrote before it existed.
+  if (summary.polish.termination != "not run") json["polish"] = StageToJson(summary.polish);
   json.update(BuildStamp());
   return json;
 }
@@ -202,6 +214,7 @@ nlohmann::json GainsFileToJson(const ResolvedRun& run, const TuningCost& cost, c
 // (a committed run must replay without changing a tracked file).
 bool NothingNew(const std::string& dir, const TunerSummary& summary) {
   const bool all_replayed = summary.global.replayed == summary.global.evaluations &&
+                            summary.polish.replayed == summary.polish.evaluations &&
                             summary.local.replayed == summary.local.evaluations && !summary.interrupted;
   return all_replayed && std::filesystem::exists(dir + "/summary.json") && std::filesystem::exists(dir + "/gains.json") &&
          std::filesystem::exists(dir + "/report.md");

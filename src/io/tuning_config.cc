@@ -106,6 +106,18 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
           "be >= tuning.global.islands " + std::to_string(t.islands));
   g.Finish();
 
+  JsonReader p = r.Object("polish");
+  t.polish_share = p.Number("share", t.polish_share);
+  Require(t.polish_share >= 0.0 && t.polish_share <= 0.9, p.Field("share"), t.polish_share,
+          "satisfy 0 <= share <= 0.9");
+  t.polish_after_per_gain = static_cast<int>(p.Integer("after_per_gain", t.polish_after_per_gain));
+  Require(t.polish_after_per_gain >= 0 && t.polish_after_per_gain <= 100000, p.Field("after_per_gain"),
+          t.polish_after_per_gain, "satisfy 0 <= after_per_gain <= 100000");
+  t.polish_step = p.Number("step", t.polish_step);
+  Require(t.polish_step >= 0.0 && t.polish_step <= 0.5, p.Field("step"), t.polish_step,
+          "satisfy 0 <= step <= 0.5 (0: NLopt's default)");
+  p.Finish();
+
   JsonReader l = r.Object("local");
   t.local = l.Boolean("enabled", t.local);
   t.local_iterations = static_cast<int>(l.Integer("iterations", t.local_iterations));
@@ -135,8 +147,9 @@ nlohmann::json TuningSettingsToJson(const TuningSettings& t) {
   auto limit = [](double v) { return v > 0.0 ? nlohmann::json(v) : nlohmann::json(); };
   nlohmann::json local = {{"enabled", t.local}, {"iterations", t.local_iterations}, {"fd_step", t.fd_step}};
   // Written only when not the default: resolved configs of runs made before it existed stay the same.
-  if (t.local_smooth != TuningSettings().local_smooth) local["residuals"] = t.local_smooth ? "smooth" : "cost";
-  return {{"parameters", parameters},
+  const TuningSettings defaults;
+  if (t.local_smooth != defaults.local_smooth) local["residuals"] = t.local_smooth ? "smooth" : "cost";
+  nlohmann::json json = {{"parameters", parameters},
           {"weights", weights},
           {"aggregate", CostAggregateToString(t.cost.aggregate)},
           {"spread_floor", t.cost.spread_floor},
@@ -154,6 +167,13 @@ nlohmann::json TuningSettingsToJson(const TuningSettings& t) {
             {"islands", t.islands}}},
           {"local", local},
           {"seed", t.seed}};
+  // The same for the polish stage: a run made before it existed, or at a budget too small
+  // for it, keeps its resolved config (the history's identity) and replays unchanged.
+  if (t.polish_share != defaults.polish_share || t.polish_after_per_gain != defaults.polish_after_per_gain ||
+      t.polish_step != defaults.polish_step) {
+    json["polish"] = {{"share", t.polish_share}, {"after_per_gain", t.polish_after_per_gain}, {"step", t.polish_step}};
+  }
+  return json;
 }
 
 }  // namespace tstune

@@ -19,6 +19,7 @@
 namespace tstune {
 
 struct Island {
+  std::string stage = "global";  // the history key's stage
   int index = 0;
   int threads = 1;       // evaluations at once within this island
   long budget = 0;       // evaluations this island may make; never exceeded
@@ -27,6 +28,10 @@ struct Island {
   Evaluator* evaluator = nullptr;
   StageSummary* summary = nullptr;
   const std::atomic<bool>* interrupt = nullptr;
+  // NLopt: where the search starts (empty: IslandStart) and its initial step, as a
+  // fraction of each box width (0: NLopt's default).
+  Eigen::VectorXd start;
+  double initial_step = 0.0;
   // Filled by the run:
   long count = 0;  // evaluations so far: the next history index
   Incumbent best;

@@ -36,6 +36,10 @@ class NloptHandle {
   void SetMaxEval(long evaluations) {
     CheckNlopt(nlopt_set_maxeval(opt_, static_cast<int>(evaluations)), "nlopt_set_maxeval");
   }
+  // The initial step of derivative-free local algorithms, per coordinate.
+  void SetInitialStep(const Eigen::VectorXd& step) {
+    CheckNlopt(nlopt_set_initial_step(opt_, step.data()), "nlopt_set_initial_step");
+  }
   void SetMaxTime(double seconds) { CheckNlopt(nlopt_set_maxtime(opt_, seconds), "nlopt_set_maxtime"); }
   void SetFtolRel(double tolerance) { CheckNlopt(nlopt_set_ftol_rel(opt_, tolerance), "nlopt_set_ftol_rel"); }
   // NLopt copies the local optimizer: `local` may go after this call.

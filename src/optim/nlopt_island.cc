@@ -33,7 +33,7 @@ struct NloptIsland {
       Stop();
       return nullptr;
     }
-    last = island->evaluator->Run("global", island->index, island->count, {z}, island->threads, island->summary)
+    last = island->evaluator->Run(island->stage, island->index, island->count, {z}, island->threads, island->summary)
                .front();
     ++island->count;
     last_z = z;
@@ -117,11 +117,13 @@ void RunNloptIsland(const GlobalAlgorithm& algorithm, const Problem& problem, Is
     // as none: bound the inner one itself.
     inner.SetMaxEval(budget);
     inner.SetBounds(lo, hi);
+    if (island->initial_step > 0.0) inner.SetInitialStep(island->initial_step * (hi - lo));
     opt.SetBounds(lo, hi);
     opt.SetLocalOptimizer(inner);
   } else {
     opt.SetBounds(lo, hi);
   }
+  if (island->initial_step > 0.0) opt.SetInitialStep(island->initial_step * (hi - lo));
   opt.SetMaxEval(budget);
   if (island->time_limit > 0.0) opt.SetMaxTime(island->time_limit);
   NloptIsland s;
@@ -133,7 +135,7 @@ void RunNloptIsland(const GlobalAlgorithm& algorithm, const Problem& problem, Is
     queries[c] = {&s, c};
     opt.AddInequalityConstraint(Callback<ConstraintQuery>, &queries[c]);
   }
-  Eigen::VectorXd x = IslandStart(island->seed, problem, island->index);
+  Eigen::VectorXd x = island->start.size() ? island->start : IslandStart(island->seed, problem, island->index);
   nlopt_srand(island->seed * 7919ULL + static_cast<std::uint64_t>(island->index));  // thread-local in NLopt
   s.opt = &opt;
   nlopt_result result = NLOPT_MAXEVAL_REACHED;

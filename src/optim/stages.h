@@ -14,6 +14,11 @@ namespace tstune {
 void RunGlobalStage(const TunerOptions& options, const Problem& problem, long budget, Evaluator* evaluator,
                     TunerSummary* summary, Incumbent* best);
 
+// BOBYQA (AUGLAG around it) from best->z(), making at most `budget` evaluations; offers
+// the stage's best to *best and fills summary->polish.
+void RunPolishStage(const TunerOptions& options, const Problem& problem, long budget, Evaluator* evaluator,
+                    TunerSummary* summary, Incumbent* best);
+
 // Ceres from best->z(), making at most `budget` evaluations; offers the stage's best to
 // *best and fills summary->local.
 void RunLocalStage(const TunerOptions& options, const Problem& problem, long budget, Evaluator* evaluator,
@@ -23,6 +28,7 @@ void RunLocalStage(const TunerOptions& options, const Problem& problem, long bud
 // local stage's share, and the rest for the global stage.
 struct BudgetSplit {
   long global = 0;
+  long polish = 0;
   long local = 0;
 };
 BudgetSplit SplitBudget(const TunerOptions& options, int dimension);

@@ -25,7 +25,11 @@ BudgetSplit SplitBudget(const TunerOptions& options, int dimension) {
     split.local = std::min(wanted, static_cast<long>(kLocalShareMax * static_cast<double>(after_start)));
     if (split.local < 2 * dimension + 1) split.local = 0;  // not even one Jacobian
   }
-  split.global = after_start - split.local;
+  // The global stage first gets its minimum; the polish stage what is beyond it, up to its share.
+  const long beyond_global = after_start - split.local - static_cast<long>(options.polish_after_per_gain) * dimension;
+  split.polish = std::max(0L, std::min(beyond_global, static_cast<long>(options.polish_share *
+                                                                        static_cast<double>(after_start) + 1e-9)));
+  split.global = after_start - split.local - split.polish;
   return split;
 }
 
@@ -50,6 +54,10 @@ void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* sum
   summary->global.best_cost = best.evaluation().cost;
   summary->global.wall_time = evaluator.StageElapsed();
 
+  if (budget.polish > 0 && !summary->interrupted) {
+    RunPolishStage(options, problem, budget.polish, &evaluator, summary, &best);
+    summary->interrupted = options.interrupt && options.interrupt->load();
+  }
   if (budget.local > 0 && !summary->interrupted) {
     RunLocalStage(options, problem, budget.local, &evaluator, summary, &best);
   }
@@ -61,6 +69,10 @@ std::string TunerSummary::BriefReport() const {
   std::ostringstream out;
   out << "baseline cost " << initial.cost << "; global: " << global.evaluations << " evaluations, best "
       << global.best_cost << " (" << global.termination << ")";
+  if (polish.termination != "not run") {
+    out << "; polish: " << polish.evaluations << " evaluations, best " << polish.best_cost << " ("
+        << polish.termination << ")";
+  }
   if (local.termination != "not run") {
     out << "; local: " << local.evaluations << " evaluations, best " << local.best_cost << " ("
         << local.termination << ")";

@@ -7,16 +7,18 @@ the final costs (max - min, relative to the median) and the median number of eva
 needed to come within 2 % of the best cost any run of that config found.
 
 An entry is an algorithm name as tuning.global.algorithm takes it, run ALONE (one
-island, no local stage), or "auto" (the default tuner: its islands and local stage), or
-a name with options after colons: "GN_CRS2_LM:islands=2:local" (the old default:
-AUGLAG(CRS2) on 2 islands, then Ceres), "PAGMO_CMAES:local", "auto:nolocal" (the
-default's islands with no local stage: its evaluations go to the global stage),
+island, no polish or local stage), or "auto" (the default tuner: its islands, polish and
+local stages), or a name with options after colons: "GN_CRS2_LM:islands=2:local" (an
+old default: AUGLAG(CRS2) on 2 islands, then Ceres), "PAGMO_CMAES:polish:local",
+"auto:nolocal" (the default with no local stage: its evaluations go to the global
+stage), "auto:nopolish" (the same for the polish stage: the default before it existed),
 "auto:smooth" (the local stage on the smooth stand-ins of the residuals).
 
 Evaluations needed: every history record gets a place on one clock. The islands are taken
 to advance in lockstep, one evaluation each in island order, so island i's k-th record
 comes at 1 + sum_j min(k + 1, n_j) (the start point is evaluation 1, n_j the records of
-island j); local records follow the global ones. Only feasible records count.
+island j); the polish stage's records follow the global ones, the local stage's follow
+those. Only feasible records count.
 
 Runs are kept under --out (one tstune run directory each) and reused: a finished run is
 read back, an interrupted one resumed, so the benchmark can be run partially and
@@ -53,12 +55,17 @@ def parse_entry(entry):
     name, *options = entry.split(":")
     settings = {}
     if name != "auto":
-        settings = {"tuning.global.algorithm": name, "tuning.global.islands": "1", "tuning.local.enabled": "false"}
+        settings = {"tuning.global.algorithm": name, "tuning.global.islands": "1", "tuning.local.enabled": "false",
+                    "tuning.polish.share": "0"}
     for option in options:
         if option == "local":
             settings["tuning.local.enabled"] = "true"
         elif option == "nolocal":
             settings["tuning.local.enabled"] = "false"
+        elif option == "nopolish":
+            settings["tuning.polish.share"] = "0"
+        elif option == "polish":
+            settings.pop("tuning.polish.share", None)
         elif option == "smooth":
             settings["tuning.local.residuals"] = "smooth"
         elif option.startswith("islands="):
@@ -113,6 +120,7 @@ def feasible_curve(directory):
         if r["stage"] == "global":
             sizes[r["island"]] = max(sizes.get(r["island"], 0), r["index"] + 1)
     global_total = sum(sizes.values())
+    polish_total = sum(1 for r in records if r["stage"] == "polish")
     curve = []
     for r in records:
         if r["stage"] == "initial":
@@ -120,8 +128,10 @@ def feasible_curve(directory):
         elif r["stage"] == "global":
             k, i = r["index"], r["island"]
             clock = 1 + sum(min(k + (1 if j <= i else 0), n) for j, n in sizes.items())
-        else:
+        elif r["stage"] == "polish":
             clock = 1 + global_total + r["index"] + 1
+        else:
+            clock = 1 + global_total + polish_total + r["index"] + 1
         if all(g <= 0.0 for g in r.get("constraints", [])):
             curve.append((clock, r["cost"]))
     curve.sort()

@@ -128,21 +128,29 @@ TEST(TuneCommand, SameSeedSameGainsWhateverTheThreads) {
 }
 
 // Interrupted runs: a total budget of 401 leaves time to stop the run after a few
-// evaluations, and gives the local stage its tenth, 40: time to stop it there too (its
-// first Jacobian appends 29 lines at once, then each trial step one).
+// evaluations, gives the local stage its tenth, 40: time to stop it there too (its first
+// Jacobian appends 29 lines at once, then each trial step one), and with the polish stage
+// after 10 global evaluations per gain (140), the polish stage 160 of them.
 constexpr long kResumeBudget = 401;
 constexpr long kResumeSeed = 11;
 constexpr int kResumeIterations = 8;
-constexpr long kLocalBudget = 40;  // SplitBudget: min(9 * 30, 0.1 * 400)
-constexpr long kGlobalBudget = kResumeBudget - 1 - kLocalBudget;
+constexpr long kLocalBudget = 40;    // SplitBudget: min(9 * 30, 0.1 * 400)
+constexpr long kPolishBudget = 160;  // SplitBudget: min(0.4 * 400, 400 - 40 - 10 * 14)
+constexpr long kGlobalBudget = kResumeBudget - 1 - kLocalBudget - kPolishBudget;
 // Lines of history.jsonl once the global stage is over: the initial point and the global budget.
 constexpr long kGlobalLines = 1 + kGlobalBudget;
+
+std::vector<std::string> ResumeArguments(const std::string& out) {
+  std::vector<std::string> arguments = TuneArguments(kResumeBudget, kResumeSeed, 2, out, kResumeIterations);
+  arguments.insert(arguments.end(), {"--set", "tuning.polish.after_per_gain=10"});
+  return arguments;
+}
 
 // The gains of the uninterrupted run, computed once for all tests that compare with it.
 const nlohmann::json& UninterruptedGains() {
   static const nlohmann::json gains = [] {
     TempDir dir;
-    const Result r = RunTstune(TuneArguments(kResumeBudget, kResumeSeed, 2, dir / "run", kResumeIterations), dir);
+    const Result r = RunTstune(ResumeArguments(dir / "run"), dir);
     if (r.exit_code != 0) {
       ADD_FAILURE() << "uninterrupted run: " << Describe(r);
       return nlohmann::json();
@@ -155,7 +163,7 @@ const nlohmann::json& UninterruptedGains() {
 // Starts the resume-test command into out and stops it with sig once history.jsonl has
 // at least min_lines lines. Returns the stopped process's result.
 Result StartAndStop(const TempDir& dir, const std::string& out, int sig, long min_lines) {
-  const pid_t pid = Start(TuneArguments(kResumeBudget, kResumeSeed, 2, out, kResumeIterations), dir / "bg_stdout.txt",
+  const pid_t pid = Start(ResumeArguments(out), dir / "bg_stdout.txt",
                           dir / "bg_stderr.txt");
   if (pid < 0) {
     ADD_FAILURE() << "cannot start " << TSTUNE_BINARY;
@@ -201,7 +209,8 @@ nlohmann::json KillAndResume(long min_lines) {
   ExpectSameGains(TunedGains(out), reference);
   nlohmann::json summary = nlohmann::json::parse(ReadFile(fs::path(out) / "summary.json"));
   // Every recorded evaluation was replayed, none simulated again.
-  EXPECT_EQ(1 + summary.at("global").at("replayed").get<long>() + summary.at("local").at("replayed").get<long>(),
+  EXPECT_EQ(1 + summary.at("global").at("replayed").get<long>() + summary.at("polish").at("replayed").get<long>() +
+                summary.at("local").at("replayed").get<long>(),
             recorded);
   summary["recorded"] = recorded;
   return summary;
@@ -211,15 +220,29 @@ TEST(TuneCommand, KilledInTheGlobalStageAndResumedEqualsUninterrupted) {
   const nlohmann::json summary = KillAndResume(8);
   ASSERT_TRUE(summary.is_object());
   EXPECT_LT(summary.at("recorded").get<long>(), kGlobalLines) << "killed too late for this test";
+  EXPECT_EQ(summary.at("polish").at("replayed").get<long>(), 0);
   EXPECT_EQ(summary.at("local").at("replayed").get<long>(), 0);
 }
 
-TEST(TuneCommand, KilledInTheLocalStageAndResumedEqualsUninterrupted) {
-  const nlohmann::json summary = KillAndResume(kGlobalLines + 3);
+TEST(TuneCommand, KilledInThePolishStageAndResumedEqualsUninterrupted) {
+  const nlohmann::json summary = KillAndResume(kGlobalLines + 40);
   ASSERT_TRUE(summary.is_object());
   // The whole global stage (an NLopt island may end a little short of its share).
   EXPECT_EQ(summary.at("global").at("replayed").get<long>(), summary.at("global").at("evaluations").get<long>());
   EXPECT_GT(summary.at("global").at("replayed").get<long>(), kGlobalBudget - 5);
+  EXPECT_GT(summary.at("polish").at("replayed").get<long>(), 0);
+  EXPECT_LT(summary.at("polish").at("replayed").get<long>(), summary.at("polish").at("evaluations").get<long>());
+  EXPECT_EQ(summary.at("local").at("replayed").get<long>(), 0);
+}
+
+TEST(TuneCommand, KilledInTheLocalStageAndResumedEqualsUninterrupted) {
+  const nlohmann::json summary = KillAndResume(kGlobalLines + kPolishBudget + 3);
+  ASSERT_TRUE(summary.is_object());
+  // The whole global and polish stages (an NLopt search may end a little short of its share).
+  EXPECT_EQ(summary.at("global").at("replayed").get<long>(), summary.at("global").at("evaluations").get<long>());
+  EXPECT_GT(summary.at("global").at("replayed").get<long>(), kGlobalBudget - 5);
+  EXPECT_EQ(summary.at("polish").at("replayed").get<long>(), summary.at("polish").at("evaluations").get<long>());
+  EXPECT_GT(summary.at("polish").at("replayed").get<long>(), kPolishBudget - 10);
   EXPECT_GT(summary.at("local").at("replayed").get<long>(), 0);
 }
 

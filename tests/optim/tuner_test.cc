@@ -58,9 +58,10 @@ TEST(Tuner, FindsTheConstrainedOptimumOfASyntheticProblem) {
   EXPECT_NE(summary.local.termination, "not run");
   EXPECT_GT(summary.local.evaluations, 0);
   // The budget is the total: the start point, the islands and the local stage.
-  EXPECT_LE(1 + summary.global.evaluations + summary.local.evaluations, options.evaluations);
+  EXPECT_LE(1 + summary.global.evaluations + summary.polish.evaluations + summary.local.evaluations,
+            options.evaluations);
   EXPECT_EQ(static_cast<long>(problem.evaluated().size()),
-            1 + summary.global.evaluations + summary.local.evaluations);
+            1 + summary.global.evaluations + summary.polish.evaluations + summary.local.evaluations);
   EXPECT_GT(summary.global.evaluations, options.evaluations / 2);
   ExpectEveryPointInsideTheBox(problem);
 }
@@ -72,6 +73,7 @@ TEST(Tuner, LocalStageRefinesOntoAnActiveConstraint) {
   const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
   TunerOptions options = SyntheticOptions();
   options.algorithm = "GN_CRS2_LM";  // AUGLAG(CRS2) ends 0.04 short along the limit
+  options.polish_share = 0.0;        // the local stage from the global stage's point
   TunerSummary summary;
   Tune(options, problem, &summary);
   ASSERT_EQ(summary.best_z.size(), 3);
@@ -107,6 +109,7 @@ TEST(Tuner, LocalStageFitsSmoothStandInsAndRanksByTheExactCost) {
     const test::KinkedProblem problem(kBeyondTheConstraint, /*constrained=*/true);
     TunerOptions options = SyntheticOptions();
     options.algorithm = "GN_CRS2_LM";
+    options.polish_share = 0.0;  // the local stage from the global stage's point
     options.local_smooth = use_smooth;
     TunerSummary& summary = use_smooth ? smooth : exact;
     Tune(options, problem, &summary);
@@ -119,28 +122,59 @@ TEST(Tuner, LocalStageFitsSmoothStandInsAndRanksByTheExactCost) {
   EXPECT_LT(smooth.best.cost, exact.best.cost) << smooth.BriefReport() << "\n" << exact.BriefReport();
 }
 
+// The polish stage (BOBYQA from the global best) descends from where a short global
+// stage left off, onto the active constraint, and keeps within its share.
+TEST(Tuner, PolishStageDescendsFromTheGlobalBest) {
+  const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
+  TunerOptions options = SyntheticOptions();
+  options.algorithm = "GN_ISRES";  // ends well short of the optimum on 60 evaluations
+  options.evaluations = 200;
+  options.polish_share = 0.7;
+  options.polish_after_per_gain = 20;  // 60 for the global stage, then the polish stage 139
+  options.local = false;
+  TunerSummary summary;
+  Tune(options, problem, &summary);
+  EXPECT_GT(summary.global.best_cost, 2.01) << summary.BriefReport();
+  EXPECT_NE(summary.polish.termination, "not run");
+  EXPECT_LE(summary.polish.evaluations, 139);  // 0.7 * 199
+  EXPECT_GT(summary.polish.evaluations, 0);
+  ASSERT_EQ(summary.best_z.size(), 3);
+  EXPECT_TRUE(summary.best.feasible());
+  // From ISRES's 2.17 to within 0.5 % of the optimum (2.005 with the default first step).
+  EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << summary.BriefReport();
+  EXPECT_EQ(summary.best.cost, summary.polish.best_cost);
+  EXPECT_EQ(static_cast<long>(problem.evaluated().size()), 1 + summary.global.evaluations + summary.polish.evaluations);
+  ExpectEveryPointInsideTheBox(problem);
+}
+
 // The budget is the total, never passed, whatever the algorithm (NLopt's AUGLAG used to
 // overrun maxeval: its inner searches each got the limit) and with or without the local stage.
 TEST(Tuner, TotalBudgetIsNeverPassed) {
   for (const char* algorithm : {"auto", "GN_CRS2_LM", "GN_ISRES", "PAGMO_CMAES", "PAGMO_SADE"}) {
     for (const bool constrained : {false, true}) {
       for (const bool local : {false, true}) {
-        for (const long budget : {2L, 3L, 4L, 7L, 40L, 400L}) {
-          const QuadraticProblem problem(kBeyondTheConstraint, constrained);
-          TunerOptions options = SyntheticOptions();
-          options.algorithm = algorithm;
-          options.evaluations = budget;
-          options.local = local;
-          TunerSummary summary;
-          Tune(options, problem, &summary);
-          const std::string what = std::string(algorithm) + ", budget " + std::to_string(budget) +
-                                   (constrained ? ", constrained" : "") + (local ? ", local" : "");
-          const long total = static_cast<long>(problem.evaluated().size());
-          EXPECT_EQ(total, 1 + summary.global.evaluations + summary.local.evaluations) << what;
-          EXPECT_LE(total, budget) << what;
-          // The global stage spends its share (none of these converges that early).
-          if (budget >= 40) EXPECT_GE(total, budget / 2) << what;
-          if (!local) EXPECT_EQ(summary.local.termination, "not run") << what;
+        for (const double polish : {0.0, 0.4}) {
+          for (const long budget : {2L, 3L, 4L, 7L, 40L, 400L}) {
+            const QuadraticProblem problem(kBeyondTheConstraint, constrained);
+            TunerOptions options = SyntheticOptions();
+            options.algorithm = algorithm;
+            options.evaluations = budget;
+            options.local = local;
+            options.polish_share = polish;
+            TunerSummary summary;
+            Tune(options, problem, &summary);
+            const std::string what = std::string(algorithm) + ", budget " + std::to_string(budget) +
+                                     (constrained ? ", constrained" : "") + (local ? ", local" : "") +
+                                     ", polish " + std::to_string(polish);
+            const long total = static_cast<long>(problem.evaluated().size());
+            EXPECT_EQ(total, 1 + summary.global.evaluations + summary.polish.evaluations + summary.local.evaluations)
+                << what;
+            EXPECT_LE(total, budget) << what;
+            // The global stage spends its share (none of these converges that early).
+            if (budget >= 40) EXPECT_GE(total, budget / 2) << what;
+            if (!local) EXPECT_EQ(summary.local.termination, "not run") << what;
+            if (polish == 0.0) EXPECT_EQ(summary.polish.termination, "not run") << what;
+          }
         }
       }
     }

@@ -71,8 +71,9 @@ TEST(TunerOnTheRealCost, EveryEvaluatedGainSetIsAdmissible) {
   }
   const Eigen::VectorXd lo = space.LowerBounds(), hi = space.UpperBounds();
   const std::vector<std::string> lines = test::TextLines(test::FileText(dir / "history.jsonl"));
-  // Every evaluation is on record: the initial point, the global and the local stage.
-  EXPECT_EQ(static_cast<long>(lines.size()), 1 + summary.global.evaluations + summary.local.evaluations);
+  // Every evaluation is on record: the initial point, the global, polish and local stages.
+  EXPECT_EQ(static_cast<long>(lines.size()),
+            1 + summary.global.evaluations + summary.polish.evaluations + summary.local.evaluations);
   EXPECT_GT(summary.local.evaluations, 0);
   std::map<std::string, int> stages;
   double best_feasible = std::numeric_limits<double>::infinity();

@@ -8,11 +8,12 @@
 //     "constraints": {"settling_bound_max": 60, "torque_peak_max": 30,
 //                     "torque_peak_max_relative": 1.2, "sync_spread_max": 0.02},
 //     "global": {"algorithm": "auto", "evaluations": 1200, "time_limit": 0, "islands": 2},
+//     "polish": {"share": 0.4, "after_per_gain": 40, "step": 0.1},
 //     "local": {"enabled": true, "iterations": 15, "fd_step": 0.005, "residuals": "cost" | "smooth"},
 //     "seed": 1
 //   }
 // Every key is optional; unknown keys are errors. global.evaluations is the TOTAL budget
-// (start point, global and local stages together; TunerOptions::evaluations).
+// (start point, global, polish and local stages together; TunerOptions::evaluations).
 #pragma once
 
 #include <cstdint>
@@ -39,6 +40,9 @@ struct TuningSettings {
   double time_limit = 0.0;         // global-stage wall-time limit [s]; 0: none (a limit breaks reproducibility)
   int islands = 2;                 // independent seeded searches, run in parallel
   std::uint64_t seed = 1;
+  double polish_share = 0.4;       // the polish stage's largest fraction of the budget (TunerOptions)
+  int polish_after_per_gain = 40;  // global evaluations per tuned gain before the polish stage gets any
+  double polish_step = 0.1;        // its initial step, as a fraction of each box width; 0: NLopt's default
   bool local = true;
   int local_iterations = 15;       // Ceres trust-region iterations
   double fd_step = 0.005;          // central-difference step, as a fraction of each box width

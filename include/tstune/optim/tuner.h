@@ -1,7 +1,8 @@
 // The tuner: a global stage (independent seeded islands in parallel: NLopt searches and
-// pagmo2 population searches, see algorithms.h), then a Ceres trust-region refinement
-// from the global best with a parallel central-difference Jacobian. Options, then Tune,
-// then a Summary (Ceres's shape). It minimises any Problem.
+// pagmo2 population searches, see algorithms.h), a polish stage (BOBYQA from the global
+// best, when the budget is large enough), then a Ceres trust-region refinement with a
+// parallel central-difference Jacobian. Options, then Tune, then a Summary (Ceres's
+// shape). It minimises any Problem.
 #pragma once
 
 #include <atomic>
@@ -28,12 +29,19 @@ struct TunerProgress {
 struct TunerOptions {
   // Global stage.
   std::string algorithm = "auto";  // a GlobalAlgorithms() name or "auto" (PlanIslands)
-  // The TOTAL budget: the start point, every island and the local stage together never
-  // make more evaluations. The local stage takes at most a tenth of it (SplitBudget).
+  // The TOTAL budget: the start point, every island, the polish and the local stage
+  // together never make more evaluations. The local stage takes at most a tenth of it
+  // (SplitBudget).
   long evaluations = 1200;
   double time_limit = 0.0;         // wall-time limit [s]; 0: none (a limit breaks reproducibility)
   int islands = 2;                 // independent seeded searches, run in parallel
   std::uint64_t seed = 1;
+  // Polish stage: NLopt BOBYQA (in AUGLAG for the constraints) from the global best. It
+  // gets what the budget holds beyond polish_after_per_gain evaluations per tuned gain for
+  // the global stage, at most polish_share of it (SplitBudget); polish_share 0: none.
+  double polish_share = 0.4;
+  int polish_after_per_gain = 40;
+  double polish_step = 0.1;  // BOBYQA's first radius, a fraction of each box width; 0: NLopt's (a quarter)
   // Local stage.
   bool local = true;
   int local_iterations = 15;  // Ceres trust-region iterations
@@ -59,7 +67,7 @@ struct StageSummary {
 };
 
 struct TunerSummary {
-  StageSummary global, local;
+  StageSummary global, polish, local;
   Eigen::VectorXd initial_z, best_z;
   Evaluation initial, best;  // at the problem's start point and at the result
   bool interrupted = false;
