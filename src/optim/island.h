@@ -32,6 +32,10 @@ struct Island {
   // fraction of each box width (0: NLopt's default).
   Eigen::VectorXd start;
   double initial_step = 0.0;
+  // NLopt: stop only on this island's own count. NLopt's maxeval also counts the repeated
+  // points the cache answers (AUGLAG starts each inner search at its last point), so it
+  // ends a search short of the budget; the global islands keep it, as measured.
+  bool own_count_only = false;
   // Filled by the run:
   long count = 0;  // evaluations so far: the next history index
   Incumbent best;

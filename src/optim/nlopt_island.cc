@@ -108,6 +108,8 @@ void RunNloptIsland(const GlobalAlgorithm& algorithm, const Problem& problem, Is
   const long budget = island->budget;
   const Eigen::VectorXd lo = problem.LowerBounds(), hi = problem.UpperBounds();
   const bool wrap = constraints > 0 && !algorithm.takes_constraints;
+  // The callback refuses the evaluation past the budget; NLopt's own limit above it.
+  const long nlopt_limit = island->own_count_only ? 4 * budget + 16 : budget;
   NloptHandle opt(wrap ? NLOPT_AUGLAG : static_cast<nlopt_algorithm>(algorithm.nlopt), d);
   if (wrap) {
     // AUGLAG around the chosen algorithm (always with a local optimizer: 2.7.1 crashes without).
@@ -115,7 +117,7 @@ void RunNloptIsland(const GlobalAlgorithm& algorithm, const Problem& problem, Is
     inner.SetFtolRel(1e-6);
     // AUGLAG hands its inner optimizer what is left after x0, and NLopt reads a limit of 0
     // as none: bound the inner one itself.
-    inner.SetMaxEval(budget);
+    inner.SetMaxEval(nlopt_limit);
     inner.SetBounds(lo, hi);
     if (island->initial_step > 0.0) inner.SetInitialStep(island->initial_step * (hi - lo));
     opt.SetBounds(lo, hi);
@@ -124,7 +126,7 @@ void RunNloptIsland(const GlobalAlgorithm& algorithm, const Problem& problem, Is
     opt.SetBounds(lo, hi);
   }
   if (island->initial_step > 0.0) opt.SetInitialStep(island->initial_step * (hi - lo));
-  opt.SetMaxEval(budget);
+  opt.SetMaxEval(nlopt_limit);
   if (island->time_limit > 0.0) opt.SetMaxTime(island->time_limit);
   NloptIsland s;
   s.island = island;

@@ -1,7 +1,13 @@
 // Polish stage: a derivative-free trust-region search (NLopt BOBYQA, in AUGLAG for the
 // constraints) from the global best. The global stage's population searches locate a
 // basin; BOBYQA's quadratic models descend it at a rate CMA-ES's sampling does not
-// (docs/tuner.md, "the polish stage").
+// (docs/tuner.md, "the polish stage"). A search that ends before the budget (converged,
+// or NLopt's round-off limit) and improved on its start is started again from its best,
+// with a fresh trust region and multipliers, until the budget is spent.
+#include <algorithm>
+#include <exception>
+#include <string>
+
 #include "optim/island.h"
 #include "optim/stages.h"
 
@@ -18,12 +24,24 @@ void RunPolishStage(const TunerOptions& options, const Problem& problem, long bu
   s.evaluator = evaluator;
   s.summary = &summary->polish;
   s.interrupt = options.interrupt;
-  s.start = best->z();
   s.initial_step = options.polish_step;
-  RunNloptIsland(*FindGlobalAlgorithm("LN_BOBYQA"), problem, &s);
-  if (s.error) std::rethrow_exception(s.error);
-  if (s.Interrupted()) s.termination = "interrupted";
-  summary->polish.termination = s.termination;
+  s.own_count_only = true;
+  s.best.Offer(*best);  // a restart must beat the global best, not only its own start
+  int searches = 0;
+  while (true) {
+    const Evaluation before = s.best.evaluation();
+    s.start = s.best.z();
+    RunNloptIsland(*FindGlobalAlgorithm("LN_BOBYQA"), problem, &s);
+    ++searches;
+    if (s.error) std::rethrow_exception(s.error);
+    if (s.Interrupted()) {
+      s.termination = "interrupted";
+      break;
+    }
+    if (s.count >= s.budget || !IsBetter(s.best.evaluation(), before)) break;
+  }
+  summary->polish.termination =
+      searches == 1 ? s.termination : s.termination + " (" + std::to_string(searches) + " searches)";
   if (!s.best.empty()) summary->polish.best_cost = s.best.evaluation().cost;
   summary->polish.wall_time = evaluator->StageElapsed();
   best->Offer(s.best);

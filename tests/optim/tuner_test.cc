@@ -147,6 +147,24 @@ TEST(Tuner, PolishStageDescendsFromTheGlobalBest) {
   ExpectEveryPointInsideTheBox(problem);
 }
 
+// A polish search that converges before its budget starts again from its best, and the
+// stage stops at the first search that gains nothing: it never loops on a converged point.
+TEST(Tuner, PolishStageRestartsWhileItGains) {
+  const QuadraticProblem problem(Eigen::Vector3d(1.0, 1.2, 0.8), /*constrained=*/false);
+  TunerOptions options = SyntheticOptions();
+  options.algorithm = "GN_ISRES";
+  options.evaluations = 2000;
+  options.polish_share = 0.9;
+  options.polish_after_per_gain = 20;
+  options.local = false;
+  TunerSummary summary;
+  Tune(options, problem, &summary);
+  EXPECT_NE(summary.polish.termination.find("searches)"), std::string::npos) << summary.BriefReport();
+  EXPECT_LT(summary.polish.evaluations, 1799) << summary.BriefReport();  // stopped before its budget
+  EXPECT_LT(summary.best.cost, 1e-8) << summary.BriefReport();
+  EXPECT_EQ(static_cast<long>(problem.evaluated().size()), 1 + summary.global.evaluations + summary.polish.evaluations);
+}
+
 // The budget is the total, never passed, whatever the algorithm (NLopt's AUGLAG used to
 // overrun maxeval: its inner searches each got the limit) and with or without the local stage.
 TEST(Tuner, TotalBudgetIsNeverPassed) {
