@@ -322,6 +322,11 @@ TEST(TuneCommand, BadTuningConfigsNameTheField) {
   ExpectBadTune({"--set", "tuning.bogus=1"}, {"tuning.bogus", "unknown key"});
   ExpectBadTune({"--set", "scenario_set.generate.count=0"}, {"scenario_set.generate.count"});
   ExpectBadTune({"--set", "tuning.local.fd_step=0.5"}, {"tuning.local.fd_step"});
+  ExpectBadTune({"--set", "tuning.polish.share=0.95"}, {"tuning.polish.share", "0.9"});
+  ExpectBadTune({"--set", "tuning.polish.share=-0.1"}, {"tuning.polish.share"});
+  ExpectBadTune({"--set", "tuning.polish.after_per_gain=-1"}, {"tuning.polish.after_per_gain"});
+  ExpectBadTune({"--set", "tuning.polish.step=0.6"}, {"tuning.polish.step"});
+  ExpectBadTune({"--set", "tuning.polish.bogus=1"}, {"tuning.polish.bogus", "unknown key"});
   // Algorithms that would crash (MLSL, AUGLAG without a local optimizer) or leave the box
   // (NEWUOA) are not accepted.
   ExpectBadTune({"--set", "tuning.global.algorithm=GN_MLSL"}, {"tuning.global.algorithm", "GN_CRS2_LM"});
