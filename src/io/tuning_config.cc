@@ -149,24 +149,25 @@ nlohmann::json TuningSettingsToJson(const TuningSettings& t) {
   // Written only when not the default: resolved configs of runs made before it existed stay the same.
   const TuningSettings defaults;
   if (t.local_smooth != defaults.local_smooth) local["residuals"] = t.local_smooth ? "smooth" : "cost";
-  nlohmann::json json = {{"parameters", parameters},
-          {"weights", weights},
-          {"aggregate", CostAggregateToString(t.cost.aggregate)},
-          {"spread_floor", t.cost.spread_floor},
-          {"failure_penalty", t.cost.failure_penalty},
-          {"nonconvergence_penalty", t.cost.nonconvergence_penalty},
-          {"constraints",
-           {{"settling_bound_max", limit(t.constraints.settling_bound_max)},
-            {"torque_peak_max", limit(t.constraints.torque_peak_max)},
-            {"torque_peak_max_relative", limit(t.constraints.torque_peak_max_relative)},
-            {"sync_spread_max", limit(t.constraints.sync_spread_max)}}},
-          {"global",
-           {{"algorithm", t.algorithm},
-            {"evaluations", t.evaluations},
-            {"time_limit", t.time_limit},
-            {"islands", t.islands}}},
-          {"local", local},
-          {"seed", t.seed}};
+  nlohmann::json json = {
+      {"parameters", parameters},
+      {"weights", weights},
+      {"aggregate", CostAggregateToString(t.cost.aggregate)},
+      {"spread_floor", t.cost.spread_floor},
+      {"failure_penalty", t.cost.failure_penalty},
+      {"nonconvergence_penalty", t.cost.nonconvergence_penalty},
+      {"constraints",
+       {{"settling_bound_max", limit(t.constraints.settling_bound_max)},
+        {"torque_peak_max", limit(t.constraints.torque_peak_max)},
+        {"torque_peak_max_relative", limit(t.constraints.torque_peak_max_relative)},
+        {"sync_spread_max", limit(t.constraints.sync_spread_max)}}},
+      {"global",
+       {{"algorithm", t.algorithm},
+        {"evaluations", t.evaluations},
+        {"time_limit", t.time_limit},
+        {"islands", t.islands}}},
+      {"local", local},
+      {"seed", t.seed}};
   // The same for the polish stage: a run made before it existed, or at a budget too small
   // for it, keeps its resolved config (the history's identity) and replays unchanged.
   if (t.polish_share != defaults.polish_share || t.polish_after_per_gain != defaults.polish_after_per_gain ||
