@@ -1,6 +1,5 @@
 // tstune tune CONFIG [--budget N] [--seed S] [--threads T] [--out DIR] [--set P=V]...
 // tstune tune --resume DIR [--threads T]
-#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -162,12 +161,6 @@ void WarnAboutBaseline(const Config& config, const TuningCost& cost) {
   }
 }
 
-// The best cost the local stage started from: the global stage's, or the polish stage's after it.
-double LocalStart(const TunerSummary& summary) {
-  return summary.polish.termination == "not run" ? summary.global.best_cost
-                                                 : std::min(summary.global.best_cost, summary.polish.best_cost);
-}
-
 nlohmann::json SummaryToJson(const TuningSettings& settings, const RankContext& ranks, const TunerSummary& summary) {
   nlohmann::json json = {
       {"seed", settings.seed},
@@ -178,11 +171,14 @@ nlohmann::json SummaryToJson(const TuningSettings& settings, const RankContext& 
       {"local", StageToJson(summary.local)},
       {"baseline", EvaluationToJson(summary.initial)},
       {"result", EvaluationToJson(summary.best)},
-      {"local_improvement", summary.local.termination == "not run"
-                                ? nlohmann::json()
-                                : nlohmann::json(LocalStart(summary) - summary.best.cost)}};
+      // From where the local stage started: the polish stage's best (which holds the
+      // global best it started from), or the global stage's.
+      {"local_improvement",
+       summary.local.ran() ? nlohmann::json((summary.polish.ran() ? summary.polish : summary.global).best_cost -
+                                            summary.best.cost)
+                           : nlohmann::json()}};
   // Only when it ran: a run too small for it writes the summary it wrote before it existed.
-  if (summary.polish.termination != "not run") json["polish"] = StageToJson(summary.polish);
+  if (summary.polish.ran()) json["polish"] = StageToJson(summary.polish);
   json.update(BuildStamp());
   return json;
 }
@@ -335,7 +331,7 @@ std::function<int()> AddTuneCommand(CLI::App* app) {
       "tune", "Tune the gains: global search (CMA-ES and NLopt islands), BOBYQA polish, then Ceres refinement");
   cmd->add_option("config", args->config, "Config file (JSON) with an optional \"tuning\" section");
   AddOverridesOption(cmd, &args->overrides);
-  cmd->add_option("--budget", args->budget, "Total evaluations, global and local stages together (tuning.global.evaluations)");
+  cmd->add_option("--budget", args->budget, "Total evaluations, all stages together (tuning.global.evaluations)");
   cmd->add_option("--seed", args->seed, "Seed of every random choice (tuning.seed)");
   AddThreadsOption(cmd, &args->threads);
   cmd->add_option("--out", args->out, "Run directory (default tuning_runs/<config name>)");

@@ -27,11 +27,12 @@ void RunPolishStage(const TunerOptions& options, const Problem& problem, long bu
   s.initial_step = options.polish_step;
   s.own_count_only = true;
   s.best.Offer(*best);  // a restart must beat the global best, not only its own start
+  const GlobalAlgorithm& bobyqa = *FindGlobalAlgorithm("LN_BOBYQA");
   int searches = 0;
   while (true) {
     const Evaluation before = s.best.evaluation();
     s.start = s.best.z();
-    RunNloptIsland(*FindGlobalAlgorithm("LN_BOBYQA"), problem, &s);
+    RunNloptIsland(bobyqa, problem, &s);
     ++searches;
     if (s.error) std::rethrow_exception(s.error);
     if (s.Interrupted()) {

@@ -14,8 +14,9 @@ namespace tstune {
 void RunGlobalStage(const TunerOptions& options, const Problem& problem, long budget, Evaluator* evaluator,
                     TunerSummary* summary, Incumbent* best);
 
-// BOBYQA (AUGLAG around it) from best->z(), making at most `budget` evaluations; offers
-// the stage's best to *best and fills summary->polish.
+// BOBYQA (AUGLAG around it) from best->z(), restarted from its best while a search ends
+// early and gains, making at most `budget` evaluations; offers the stage's best to *best
+// and fills summary->polish.
 void RunPolishStage(const TunerOptions& options, const Problem& problem, long budget, Evaluator* evaluator,
                     TunerSummary* summary, Incumbent* best);
 
@@ -25,7 +26,8 @@ void RunLocalStage(const TunerOptions& options, const Problem& problem, long bud
                    TunerSummary* summary, Incumbent* best);
 
 // How the total budget (TunerOptions::evaluations) splits: 1 for the start point, the
-// local stage's share, and the rest for the global stage.
+// local stage's share, the polish stage's (what lies beyond the global stage's minimum,
+// up to its share), and the rest for the global stage.
 struct BudgetSplit {
   long global = 0;
   long polish = 0;

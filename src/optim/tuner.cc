@@ -69,11 +69,11 @@ std::string TunerSummary::BriefReport() const {
   std::ostringstream out;
   out << "baseline cost " << initial.cost << "; global: " << global.evaluations << " evaluations, best "
       << global.best_cost << " (" << global.termination << ")";
-  if (polish.termination != "not run") {
+  if (polish.ran()) {
     out << "; polish: " << polish.evaluations << " evaluations, best " << polish.best_cost << " ("
         << polish.termination << ")";
   }
-  if (local.termination != "not run") {
+  if (local.ran()) {
     out << "; local: " << local.evaluations << " evaluations, best " << local.best_cost << " ("
         << local.termination << ")";
   }

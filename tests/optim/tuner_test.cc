@@ -57,7 +57,7 @@ TEST(Tuner, FindsTheConstrainedOptimumOfASyntheticProblem) {
       << summary.global.termination;
   EXPECT_NE(summary.local.termination, "not run");
   EXPECT_GT(summary.local.evaluations, 0);
-  // The budget is the total: the start point, the islands and the local stage.
+  // The budget is the total: the start point, the islands, the polish and the local stage.
   EXPECT_LE(1 + summary.global.evaluations + summary.polish.evaluations + summary.local.evaluations,
             options.evaluations);
   EXPECT_EQ(static_cast<long>(problem.evaluated().size()),
@@ -140,7 +140,7 @@ TEST(Tuner, PolishStageDescendsFromTheGlobalBest) {
   EXPECT_GT(summary.polish.evaluations, 0);
   ASSERT_EQ(summary.best_z.size(), 3);
   EXPECT_TRUE(summary.best.feasible());
-  // From ISRES's 2.17 to within 0.5 % of the optimum (2.005 with the default first step).
+  // From ISRES's 2.17 to within 0.5 % of the optimum (2.00509 with the default first step).
   EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << summary.BriefReport();
   EXPECT_EQ(summary.best.cost, summary.polish.best_cost);
   EXPECT_EQ(static_cast<long>(problem.evaluated().size()), 1 + summary.global.evaluations + summary.polish.evaluations);

@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tstune/optim/tuner.h"
 #include "tstune/tuning/tuning_cost.h"
 #include "tstune/tuning/parameter_space.h"
 
@@ -40,9 +41,11 @@ struct TuningSettings {
   double time_limit = 0.0;         // global-stage wall-time limit [s]; 0: none (a limit breaks reproducibility)
   int islands = 2;                 // independent seeded searches, run in parallel
   std::uint64_t seed = 1;
-  double polish_share = 0.4;       // the polish stage's largest fraction of the budget (TunerOptions)
-  int polish_after_per_gain = 40;  // global evaluations per tuned gain before the polish stage gets any
-  double polish_step = 0.1;        // its initial step, as a fraction of each box width; 0: NLopt's default
+  // The polish stage (TunerOptions, whose defaults these are): its largest fraction of the
+  // budget, the global evaluations per tuned gain before it gets any, BOBYQA's first step.
+  double polish_share = TunerOptions().polish_share;
+  int polish_after_per_gain = TunerOptions().polish_after_per_gain;
+  double polish_step = TunerOptions().polish_step;
   bool local = true;
   int local_iterations = 15;       // Ceres trust-region iterations
   double fd_step = 0.005;          // central-difference step, as a fraction of each box width

@@ -64,6 +64,7 @@ struct StageSummary {
   long replayed = 0;     // answered from the history
   double best_cost = std::numeric_limits<double>::infinity();
   double wall_time = 0.0;  // [s]
+  bool ran() const { return termination != "not run"; }
 };
 
 struct TunerSummary {
