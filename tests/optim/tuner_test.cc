@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -163,6 +164,63 @@ TEST(Tuner, PolishStageRestartsWhileItGains) {
   EXPECT_LT(summary.polish.evaluations, 1799) << summary.BriefReport();  // stopped before its budget
   EXPECT_LT(summary.best.cost, 1e-8) << summary.BriefReport();
   EXPECT_EQ(static_cast<long>(problem.evaluated().size()), 1 + summary.global.evaluations + summary.polish.evaluations);
+}
+
+// The polish stage's first trust region is tuning.polish.step of each box width: BOBYQA's
+// first points step from the stage's start along one coordinate by exactly that much.
+TEST(Tuner, PolishStageStepsFirstByItsShareOfTheBox) {
+  for (const double step : {0.02, 0.04}) {
+    const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
+    TunerOptions options = SyntheticOptions();
+    options.algorithm = "GN_ISRES";
+    options.evaluations = 100;
+    options.polish_share = 0.5;
+    options.polish_after_per_gain = 10;  // 50 for the global stage, 49 for the polish stage
+    options.polish_step = step;
+    options.local = false;
+    TunerSummary summary;
+    Tune(options, problem, &summary);
+    ASSERT_GT(summary.polish.evaluations, 3) << summary.BriefReport();
+    const std::vector<Eigen::VectorXd> points = problem.evaluated();
+    const Eigen::VectorXd width = problem.UpperBounds() - problem.LowerBounds();
+    const size_t first = 1 + static_cast<size_t>(summary.global.evaluations);
+    // Among the stage's first points, one lies a step from an earlier point along one
+    // coordinate (its start is the global best; NLopt's rescaling may ask it again, a
+    // rounding away).
+    int matches = 0;
+    for (size_t k = first; k < first + 4; ++k) {
+      for (size_t j = 0; j < k; ++j) {
+        const Eigen::VectorXd delta = (points[k] - points[j]).cwiseAbs();
+        int still = 0, by_step = 0;
+        for (int i = 0; i < 3; ++i) {
+          if (delta[i] < 1e-9 * width[i]) ++still;
+          if (std::abs(delta[i] - step * width[i]) < 1e-9 * width[i]) ++by_step;
+        }
+        if (still == 2 && by_step == 1) ++matches;
+      }
+    }
+    EXPECT_GE(matches, 1) << "step " << step << ": none of the first polish points is one step of " << step
+                          << " box from an earlier point";
+  }
+}
+
+// The polish stage counts only new evaluations: the points AUGLAG asks again (each outer
+// iteration starts its inner search at the last point; the cache answers) do not end a
+// search before its budget. Here one search spends all 99; counting the repeats as NLopt
+// does, it stopped short and needed a second.
+TEST(Tuner, PolishStageSpendsItsBudgetOnNewPointsInOneSearch) {
+  const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
+  TunerOptions options = SyntheticOptions();
+  options.algorithm = "GN_ISRES";
+  options.evaluations = 200;
+  options.polish_share = 0.5;
+  options.polish_after_per_gain = 10;  // 100 for the global stage, 99 for the polish stage
+  options.local = false;
+  TunerSummary summary;
+  Tune(options, problem, &summary);
+  EXPECT_EQ(summary.polish.evaluations, 99) << summary.BriefReport();
+  EXPECT_EQ(summary.polish.termination, "evaluation budget reached") << summary.BriefReport();
+  EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << summary.BriefReport();
 }
 
 // The budget is the total, never passed, whatever the algorithm (NLopt's AUGLAG used to
