@@ -59,6 +59,9 @@ const std::vector<GlobalAlgorithm>& GlobalAlgorithms() {
       // The same with an augmented Lagrangian for the constraints instead of Deb's rules.
       Pagmo("PAGMO_CMAES_IPOP_AL", PagmoAlgorithm::kCmaes, 0, true, 0.3, true),
       Pagmo("PAGMO_SADE", PagmoAlgorithm::kSade, 20, false),
+      // Cubic RBF surrogates of the cost and constraints, DYCORS candidates, restarts
+      // (surrogate_island.cc).
+      GlobalAlgorithm{"RBF_DYCORS", AlgorithmLibrary::kSurrogate},
   };
   return table;
 }

@@ -68,8 +68,10 @@ void RunGlobalStage(const TunerOptions& options, const Problem& problem, long bu
       try {
         if (plan[i].algorithm->library == AlgorithmLibrary::kNlopt) {
           RunNloptIsland(*plan[i].algorithm, problem, &s);
-        } else {
+        } else if (plan[i].algorithm->library == AlgorithmLibrary::kPagmo) {
           RunPagmoIsland(*plan[i].algorithm, problem, &s);
+        } else {
+          RunSurrogateIsland(problem, &s);
         }
       } catch (...) {
         if (!s.error) s.error = std::current_exception();

@@ -1,6 +1,7 @@
 // One island of the global stage: an independent seeded search with its own budget and
 // history keys (global/<index>/0, 1, 2, ...). The NLopt islands (nlopt_island.cc) and
-// the pagmo2 population islands (pagmo_island.cc) fill the same record.
+// the pagmo2 population islands (pagmo_island.cc) and the surrogate island
+// (surrogate_island.cc) fill the same record.
 #pragma once
 
 #include <atomic>
@@ -51,5 +52,7 @@ Eigen::VectorXd IslandStart(std::uint64_t seed, const Problem& problem, int isla
 
 void RunNloptIsland(const GlobalAlgorithm& algorithm, const Problem& problem, Island* island);
 void RunPagmoIsland(const GlobalAlgorithm& algorithm, const Problem& problem, Island* island);
+// The surrogate island (surrogate_island.cc): DYCORS with constraint surrogates.
+void RunSurrogateIsland(const Problem& problem, Island* island);
 
 }  // namespace tstune

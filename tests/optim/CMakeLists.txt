@@ -4,3 +4,5 @@ tstune_test(tuner_test LAYER optim)
 tstune_test(history_test LAYER optim)
 # The central-difference probe set.
 tstune_test(probe_set_test LAYER optim)
+# The cubic RBF interpolant of the surrogate island.
+tstune_test(cubic_rbf_test LAYER optim)

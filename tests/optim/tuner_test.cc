@@ -408,15 +408,17 @@ TEST(Tuner, EveryAlgorithmSolvesTheConstrainedProblem) {
   }
 }
 
-// The global stage alone: every pagmo algorithm gets within 2 % of the constrained
-// optimum's cost on its own, feasible (Deb's rules keep it on the feasible side).
-TEST(Tuner, EveryPagmoAlgorithmSolvesTheConstrainedProblemAlone) {
+// The global stage alone: every pagmo algorithm and the surrogate island get within 2 %
+// of the constrained optimum's cost on their own, feasible (Deb's rules, or the
+// constraint surrogates, keep them on the feasible side).
+TEST(Tuner, EveryPagmoAndSurrogateAlgorithmSolvesTheConstrainedProblemAlone) {
   for (const GlobalAlgorithm& algorithm : GlobalAlgorithms()) {
-    if (algorithm.library != AlgorithmLibrary::kPagmo) continue;
+    if (algorithm.library == AlgorithmLibrary::kNlopt) continue;
     const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
     TunerOptions options = SyntheticOptions();
     options.algorithm = algorithm.name;
     options.local = false;
+    options.polish_share = 0.0;
     TunerSummary summary;
     Tune(options, problem, &summary);
     EXPECT_TRUE(summary.best.feasible()) << algorithm.name;
@@ -425,9 +427,11 @@ TEST(Tuner, EveryPagmoAlgorithmSolvesTheConstrainedProblemAlone) {
   }
 }
 
-// Same seed, same result, for every pagmo algorithm and auto, on 1 or 2 threads.
-TEST(Tuner, PagmoIslandsAreReproducibleWhateverTheThreads) {
-  for (const char* name : {"auto", "PAGMO_CMAES", "PAGMO_CMAES_IPOP", "PAGMO_CMAES_IPOP_AL", "PAGMO_SADE"}) {
+// Same seed, same result, for every pagmo algorithm, the surrogate island and auto, on 1
+// or 2 threads.
+TEST(Tuner, PagmoAndSurrogateIslandsAreReproducibleWhateverTheThreads) {
+  for (const char* name :
+       {"auto", "PAGMO_CMAES", "PAGMO_CMAES_IPOP", "PAGMO_CMAES_IPOP_AL", "PAGMO_SADE", "RBF_DYCORS"}) {
     const QuadraticProblem a(kBeyondTheConstraint, true), b(kBeyondTheConstraint, true);
     TunerOptions options = SyntheticOptions();
     options.algorithm = name;

@@ -11,7 +11,7 @@
 
 namespace tstune {
 
-enum class AlgorithmLibrary { kNlopt, kPagmo };
+enum class AlgorithmLibrary { kNlopt, kPagmo, kSurrogate };  // kSurrogate: our own (surrogate_island.cc)
 enum class PagmoAlgorithm { kNone, kCmaes, kSade };
 
 struct GlobalAlgorithm {

@@ -1,0 +1,284 @@
+// A surrogate island: DYCORS (Regis & Shoemaker 2013, "Combining radial basis function
+// surrogates and dynamic coordinate search in high-dimensional expensive black-box
+// optimization") with the constraints modelled as in ConstrLMSRBF (Regis 2011). Each
+// iteration fits cubic RBFs (cubic_rbf.h) to the cost and every constraint, scatters
+// candidates around the best point (a few coordinates perturbed, fewer as the budget
+// goes), and evaluates the candidates that the surrogates predict feasible and best,
+// balanced against distance from what was evaluated. Built for budgets of a few hundred
+// evaluations of a dear simulation: the models use every evaluation, where a population
+// method uses each once.
+//
+// Everything happens in the unit cube u = (z - lo) / (hi - lo). Seeded; a batch of
+// kBatch points per iteration whatever the thread count, so the result does not depend
+// on it.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "optim/cubic_rbf.h"
+#include "optim/island.h"
+
+namespace tstune {
+namespace {
+
+constexpr int kBatch = 2;               // points an iteration: one batch of evaluations
+constexpr int kFitCenters = 240;        // the model fits at most the nearest this many to the best
+constexpr int kCandidatesPerGain = 100;  // candidates an iteration: 100 d, at most kMaxCandidates
+constexpr int kMaxCandidates = 2000;
+constexpr double kStepStart = 0.2;      // perturbation sigma, of the unit box
+constexpr double kStepMin = 0.2 / 64.0;  // below it the run has converged: a new one starts
+constexpr int kSuccessesToGrow = 3;
+constexpr double kImprovement = 1e-3;   // a success: the best cost lowered by this fraction
+const double kWeights[] = {0.3, 0.5, 0.8, 0.95};  // on the surrogate value against distance
+
+// A symmetric Latin hypercube of `count` points in the unit cube.
+std::vector<Eigen::VectorXd> LatinHypercube(int count, int d, std::mt19937_64& rng) {
+  std::vector<Eigen::VectorXd> points(count, Eigen::VectorXd(d));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<int> order(count);
+  for (int k = 0; k < d; ++k) {
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (int p = 0; p < count; ++p) points[p][k] = (order[p] + unit(rng)) / count;
+  }
+  return points;
+}
+
+// Values above the median are replaced by the median (Regis & Shoemaker): the failure
+// penalty of a diverged simulation would otherwise make the interpolant oscillate.
+Eigen::VectorXd ClipAtMedian(Eigen::VectorXd v) {
+  std::vector<double> sorted(v.data(), v.data() + v.size());
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  return v.cwiseMin(median);
+}
+
+double Reflect(double x) {
+  x = std::fmod(std::abs(x), 2.0);
+  return x > 1.0 ? 2.0 - x : x;
+}
+
+struct SurrogateIsland {
+  const Problem& problem;
+  Island* island;
+  Eigen::VectorXd lo, hi;
+  int d;
+  std::mt19937_64 rng;
+  std::vector<Eigen::VectorXd> u;  // every point evaluated, unit cube
+  std::vector<Evaluation> e;
+  int best = -1;  // index into u and e
+
+  SurrogateIsland(const Problem& p, Island* s)
+      : problem(p),
+        island(s),
+        lo(p.LowerBounds()),
+        hi(p.UpperBounds()),
+        d(p.dimension()),
+        rng(s->seed * 1000003ULL + static_cast<std::uint64_t>(s->index) * 7919ULL + 17ULL) {}
+
+  Eigen::VectorXd ToBox(const Eigen::VectorXd& unit) const {
+    return (lo.array() + unit.array() * (hi - lo).array()).cwiseMax(lo.array()).cwiseMin(hi.array()).matrix();
+  }
+
+  void Evaluate(const std::vector<Eigen::VectorXd>& unit_points) {
+    std::vector<Eigen::VectorXd> points;
+    for (const Eigen::VectorXd& p : unit_points) points.push_back(ToBox(p));
+    const std::vector<Evaluation> out =
+        island->evaluator->Run("global", island->index, island->count, points, island->threads, island->summary);
+    island->count += static_cast<long>(points.size());
+    for (size_t p = 0; p < points.size(); ++p) {
+      island->best.Offer(points[p], out[p]);
+      u.push_back(unit_points[p]);
+      e.push_back(out[p]);
+      if (best < 0 || IsBetter(out[p], e[best])) best = static_cast<int>(e.size()) - 1;
+    }
+  }
+
+  // The model of the cost (column 0) and the constraints, fitted on the points nearest
+  // the best; false when it cannot be fitted.
+  bool FitModel(CubicRbf* model) const {
+    std::vector<int> order(u.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::vector<double> distance(u.size());
+    for (size_t i = 0; i < u.size(); ++i) distance[i] = (u[i] - u[best]).squaredNorm();
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return distance[a] < distance[b]; });
+    std::vector<Eigen::VectorXd> centers;
+    std::vector<int> used;
+    for (int i : order) {
+      if (static_cast<int>(centers.size()) >= kFitCenters) break;
+      bool duplicate = false;
+      for (const Eigen::VectorXd& c : centers) duplicate = duplicate || (c - u[i]).squaredNorm() < 1e-20;
+      if (duplicate) continue;
+      centers.push_back(u[i]);
+      used.push_back(i);
+    }
+    const int m = 1 + problem.num_constraints();
+    Eigen::MatrixXd values(used.size(), m);
+    for (size_t r = 0; r < used.size(); ++r) {
+      values(r, 0) = e[used[r]].cost;
+      for (int c = 1; c < m; ++c) values(r, c) = e[used[r]].constraints[c - 1];
+    }
+    for (int c = 0; c < m; ++c) values.col(c) = ClipAtMedian(values.col(c));
+    return model->Fit(centers, values);
+  }
+
+  // Candidates around the best: each coordinate perturbed with probability p (at least
+  // one), by N(0, step^2), reflected into the cube.
+  std::vector<Eigen::VectorXd> Candidates(double p, double step) {
+    const int count = std::min(kMaxCandidates, kCandidatesPerGain * d);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::normal_distribution<double> normal(0.0, step);
+    std::uniform_int_distribution<int> any(0, d - 1);
+    std::vector<Eigen::VectorXd> candidates;
+    for (int k = 0; k < count; ++k) {
+      Eigen::VectorXd c = u[best];
+      bool moved = false;
+      for (int i = 0; i < d; ++i) {
+        if (unit(rng) < p) {
+          c[i] = Reflect(c[i] + normal(rng));
+          moved = true;
+        }
+      }
+      if (!moved) {
+        const int i = any(rng);
+        c[i] = Reflect(c[i] + normal(rng));
+      }
+      candidates.push_back(c);
+    }
+    return candidates;
+  }
+
+  // Picks kBatch of the candidates: predicted feasible first (else the least predicted
+  // violation), then the weighted score of surrogate value and closeness to evaluated or
+  // already picked points, one weight of the cycle per pick.
+  std::vector<Eigen::VectorXd> Select(const std::vector<Eigen::VectorXd>& candidates, const CubicRbf& model,
+                                      int* cycle, int batch) const {
+    const int n = static_cast<int>(candidates.size());
+    Eigen::VectorXd value(n), violation(n), nearest(n);
+    for (int k = 0; k < n; ++k) {
+      const Eigen::VectorXd s = model.Predict(candidates[k]);
+      value[k] = s[0];
+      violation[k] = 0.0;
+      for (int c = 1; c < s.size(); ++c) violation[k] += std::max(0.0, s[c]);
+      double closest = std::numeric_limits<double>::infinity();
+      for (const Eigen::VectorXd& x : u) closest = std::min(closest, (candidates[k] - x).squaredNorm());
+      nearest[k] = std::sqrt(closest);
+    }
+    std::vector<Eigen::VectorXd> picked;
+    std::vector<bool> taken(n, false);
+    for (int b = 0; b < batch; ++b) {
+      const double least = violation.minCoeff();
+      const bool any_feasible = least == 0.0;
+      double vmin = std::numeric_limits<double>::infinity(), vmax = -vmin, dmin = vmin, dmax = -vmin;
+      for (int k = 0; k < n; ++k) {
+        if (taken[k] || (any_feasible && violation[k] > 0.0)) continue;
+        vmin = std::min(vmin, value[k]), vmax = std::max(vmax, value[k]);
+        dmin = std::min(dmin, nearest[k]), dmax = std::max(dmax, nearest[k]);
+      }
+      const double w = kWeights[(*cycle)++ % 4];
+      int choice = -1;
+      double score_best = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < n; ++k) {
+        if (taken[k] || nearest[k] < 1e-9) continue;
+        double score;
+        if (any_feasible) {
+          if (violation[k] > 0.0) continue;
+          const double vs = vmax > vmin ? (value[k] - vmin) / (vmax - vmin) : 1.0;
+          const double vd = dmax > dmin ? (dmax - nearest[k]) / (dmax - dmin) : 1.0;
+          score = w * vs + (1.0 - w) * vd;
+        } else {
+          score = violation[k];
+        }
+        if (score < score_best) score_best = score, choice = k;
+      }
+      if (choice < 0) break;
+      taken[choice] = true;
+      picked.push_back(candidates[choice]);
+      for (int k = 0; k < n; ++k) nearest[k] = std::min(nearest[k], (candidates[k] - candidates[choice]).norm());
+    }
+    return picked;
+  }
+
+  // The initial design of a run: a Latin hypercube of 2 (d + 1) points (the first run's
+  // first point the problem's start point, on island 0), as far as the budget goes.
+  void Design(int run) {
+    const int design = static_cast<int>(std::min<long>(island->budget - island->count, 2 * (d + 1)));
+    if (design <= 0) return;
+    std::vector<Eigen::VectorXd> first = LatinHypercube(design, d, rng);
+    if (island->index == 0 && run == 0) first[0] = ((problem.StartPoint() - lo).array() / (hi - lo).array()).matrix();
+    Evaluate(first);
+  }
+
+  void Run() {
+    const long budget = island->budget;
+    int run = 0;
+    Design(run);
+    long run_start = 0;  // island->count when the run began
+    double step = kStepStart;
+    int successes = 0, failures = 0, cycle = 0;
+    const int failures_to_shrink = static_cast<int>(std::ceil(std::max(d, 5) / static_cast<double>(kBatch)));
+    while (island->count < budget) {
+      if (island->Interrupted()) {
+        island->termination = "interrupted";
+        return;
+      }
+      if (island->OutOfTime()) {
+        island->termination = "time limit reached";
+        return;
+      }
+      const int batch = static_cast<int>(std::min<long>(kBatch, budget - island->count));
+      // DYCORS's probability of perturbing a coordinate, falling with the evaluations made.
+      const double made = static_cast<double>(island->count - run_start - 2 * (d + 1) + 1);
+      const double span = std::max(2.0, static_cast<double>(budget - run_start - 2 * (d + 1)));
+      const double p =
+          std::max(1.0 / d, std::min(20.0 / d, 1.0) * (1.0 - std::log(std::max(1.0, made)) / std::log(span)));
+      CubicRbf model;
+      std::vector<Eigen::VectorXd> next;
+      if (FitModel(&model)) next = Select(Candidates(p, step), model, &cycle, batch);
+      // No model (too few distinct points) or no candidate: random points instead.
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      while (static_cast<int>(next.size()) < batch) {
+        Eigen::VectorXd r(d);
+        for (int i = 0; i < d; ++i) r[i] = unit(rng);
+        next.push_back(r);
+      }
+      const Evaluation before = e[best];
+      Evaluate(next);
+      const bool gained = IsBetter(e[best], before) &&
+                          (!before.feasible() || e[best].cost < before.cost - kImprovement * std::abs(before.cost));
+      if (gained) {
+        ++successes, failures = 0;
+      } else {
+        ++failures, successes = 0;
+      }
+      if (successes >= kSuccessesToGrow) step = std::min(2.0 * step, kStepStart), successes = 0;
+      if (failures >= failures_to_shrink) step /= 2.0, failures = 0;
+      if (step < kStepMin) {
+        // Converged: a fresh run elsewhere, its models free of this one's points (the
+        // island keeps its best), as restarted DYCORS does.
+        u.clear(), e.clear(), best = -1;
+        run_start = island->count;
+        Design(++run);
+        step = kStepStart, successes = 0, failures = 0;
+      }
+    }
+    island->termination =
+        run == 0 ? "evaluation budget reached" : "evaluation budget reached (" + std::to_string(run + 1) + " runs)";
+  }
+};
+
+}  // namespace
+
+void RunSurrogateIsland(const Problem& problem, Island* island) {
+  if (island->budget <= 0) {
+    island->termination = "evaluation budget reached";
+    return;
+  }
+  SurrogateIsland(problem, island).Run();
+}
+
+}  // namespace tstune
