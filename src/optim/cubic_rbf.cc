@@ -41,4 +41,19 @@ Eigen::VectorXd CubicRbf::Predict(const Eigen::VectorXd& u) const {
   return s;
 }
 
+Eigen::MatrixXd CubicRbf::PredictMany(const Eigen::MatrixXd& points) const {
+  const Eigen::MatrixXd r = PairwiseDistances(centers_, points);  // n x k
+  Eigen::MatrixXd s = lambda_.transpose() * r.array().cube().matrix();
+  s += tail_.bottomRows(tail_.rows() - 1).transpose() * points;
+  s.colwise() += tail_.row(0).transpose();
+  return s;
+}
+
+Eigen::MatrixXd PairwiseDistances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  Eigen::MatrixXd d2 = -2.0 * a.transpose() * b;
+  d2.colwise() += a.colwise().squaredNorm().transpose();
+  d2.rowwise() += b.colwise().squaredNorm();
+  return d2.cwiseMax(0.0).cwiseSqrt();
+}
+
 }  // namespace tstune

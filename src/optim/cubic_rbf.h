@@ -24,11 +24,19 @@ class CubicRbf {
   bool empty() const { return centers_.cols() == 0; }
   // The interpolants' values at u: one per column of the fitted values.
   Eigen::VectorXd Predict(const Eigen::VectorXd& u) const;
+  // The same at every column of points (d x k): m x k, through matrix products (the
+  // distances from |a|^2 + |b|^2 - 2 a.b, good to about 1e-8 of the box where Predict's
+  // are exact).
+  Eigen::MatrixXd PredictMany(const Eigen::MatrixXd& points) const;
 
  private:
   Eigen::MatrixXd centers_;  // d x n
   Eigen::MatrixXd lambda_;   // n x m
   Eigen::MatrixXd tail_;     // (d + 1) x m: c_0 in row 0, c in rows 1..d
 };
+
+// |a_i - b_j| for the columns of a (d x p) and b (d x q), as a p x q matrix, from matrix
+// products: fast, and exact to about 1e-8 of the scale of the coordinates.
+Eigen::MatrixXd PairwiseDistances(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
 
 }  // namespace tstune

@@ -158,16 +158,13 @@ struct SurrogateIsland {
   std::vector<Eigen::VectorXd> Select(const std::vector<Eigen::VectorXd>& candidates, const CubicRbf& model,
                                       int* cycle, int batch) const {
     const int n = static_cast<int>(candidates.size());
-    Eigen::VectorXd value(n), violation(n), nearest(n);
-    for (int k = 0; k < n; ++k) {
-      const Eigen::VectorXd s = model.Predict(candidates[k]);
-      value[k] = s[0];
-      violation[k] = 0.0;
-      for (int c = 1; c < s.size(); ++c) violation[k] += std::max(0.0, s[c]);
-      double closest = std::numeric_limits<double>::infinity();
-      for (const Eigen::VectorXd& x : u) closest = std::min(closest, (candidates[k] - x).squaredNorm());
-      nearest[k] = std::sqrt(closest);
-    }
+    Eigen::MatrixXd at(d, n), evaluated(d, static_cast<int>(u.size()));
+    for (int k = 0; k < n; ++k) at.col(k) = candidates[k];
+    for (size_t i = 0; i < u.size(); ++i) evaluated.col(static_cast<int>(i)) = u[i];
+    const Eigen::MatrixXd s = model.PredictMany(at);  // (1 + constraints) x n
+    const Eigen::VectorXd value = s.row(0).transpose();
+    const Eigen::VectorXd violation = s.bottomRows(s.rows() - 1).cwiseMax(0.0).colwise().sum().transpose();
+    Eigen::VectorXd nearest = PairwiseDistances(evaluated, at).colwise().minCoeff().transpose();
     std::vector<Eigen::VectorXd> picked;
     std::vector<bool> taken(n, false);
     for (int b = 0; b < batch; ++b) {
@@ -183,7 +180,7 @@ struct SurrogateIsland {
       int choice = -1;
       double score_best = std::numeric_limits<double>::infinity();
       for (int k = 0; k < n; ++k) {
-        if (taken[k] || nearest[k] < 1e-9) continue;
+        if (taken[k] || nearest[k] < 1e-6) continue;  // already evaluated (to round-off)
         double score;
         if (any_feasible) {
           if (violation[k] > 0.0) continue;
@@ -198,7 +195,7 @@ struct SurrogateIsland {
       if (choice < 0) break;
       taken[choice] = true;
       picked.push_back(candidates[choice]);
-      for (int k = 0; k < n; ++k) nearest[k] = std::min(nearest[k], (candidates[k] - candidates[choice]).norm());
+      nearest = nearest.cwiseMin((at.colwise() - at.col(choice)).colwise().norm().transpose());
     }
     return picked;
   }

@@ -65,6 +65,29 @@ TEST(CubicRbf, ErrorFallsWithMoreCenters) {
   EXPECT_LT(errors[1], 0.4 * errors[0]) << errors[0] << " -> " << errors[1];
 }
 
+// The batch prediction the island uses is the pointwise one (to round-off of the
+// distances through matrix products).
+TEST(CubicRbf, PredictManyIsPredictAtEveryPoint) {
+  const int d = 5, n = 40;
+  const std::vector<Eigen::VectorXd> centers = RandomCenters(n, d, 17);
+  Eigen::MatrixXd values(n, 3);
+  for (int i = 0; i < n; ++i) values.row(i) << centers[i].sum(), std::cos(centers[i][1]), centers[i].squaredNorm();
+  CubicRbf model;
+  ASSERT_TRUE(model.Fit(centers, values));
+  const std::vector<Eigen::VectorXd> probes = RandomCenters(25, d, 19);
+  Eigen::MatrixXd at(d, 25);
+  for (int k = 0; k < 25; ++k) at.col(k) = probes[k];
+  const Eigen::MatrixXd many = model.PredictMany(at);
+  ASSERT_EQ(many.rows(), 3);
+  ASSERT_EQ(many.cols(), 25);
+  for (int k = 0; k < 25; ++k) EXPECT_LT((many.col(k) - model.Predict(probes[k])).norm(), 1e-7) << k;
+  const Eigen::MatrixXd r = PairwiseDistances(at, at);
+  for (int k = 0; k < 25; ++k) {
+    EXPECT_NEAR(r(k, k), 0.0, 1e-7);
+    EXPECT_NEAR(r(k, (k + 1) % 25), (probes[k] - probes[(k + 1) % 25]).norm(), 1e-9);
+  }
+}
+
 TEST(CubicRbf, RefusesCentersThatLeaveTheTailUndetermined) {
   // Three centers on a line in 2-d: the linear tail's plane is not determined.
   const std::vector<Eigen::VectorXd> line = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.5, 0.5),

@@ -148,7 +148,8 @@ TEST(EvaluationLog, TornLastLineIsCutAndEvaluatedAgain) {
 // last line torn), a resumed search with any algorithm, batch ones included, replays what
 // is on record, evaluates the rest, and ends where the uninterrupted one did.
 TEST(EvaluationLog, KilledMidBatchEveryAlgorithmResumesToTheSameResult) {
-  for (const char* algorithm : {"auto", "PAGMO_CMAES", "PAGMO_CMAES_IPOP", "PAGMO_CMAES_IPOP_AL", "PAGMO_SADE", "GN_CRS2_LM"}) {
+  for (const char* algorithm :
+       {"auto", "PAGMO_CMAES", "PAGMO_CMAES_IPOP", "PAGMO_CMAES_IPOP_AL", "PAGMO_SADE", "GN_CRS2_LM", "RBF_DYCORS"}) {
     TempDir dir;
     const std::string path = dir / "history.jsonl";
     TunerOptions options = test::SyntheticOptions();
@@ -162,7 +163,8 @@ TEST(EvaluationLog, KilledMidBatchEveryAlgorithmResumesToTheSameResult) {
       Tune(options, a, &first);
     }
     const std::vector<std::string> lines = TextLines(FileText(path));
-    // 1 start point + 8 (island 0's first population) + 5: five points into a generation.
+    // 1 start point + 8 (island 0's first population) + 5: five points into a generation
+    // (RBF_DYCORS: into its initial design of 8).
     const size_t kept = 14;
     ASSERT_GT(lines.size(), kept + 1) << algorithm;
     {
