@@ -328,7 +328,7 @@ int RunTune(const TuneArgs& args) {
 std::function<int()> AddTuneCommand(CLI::App* app) {
   auto args = std::make_shared<TuneArgs>();
   CLI::App* cmd = app->add_subcommand(
-      "tune", "Tune the gains: global search (CMA-ES and NLopt islands), BOBYQA polish, then Ceres refinement");
+      "tune", "Tune the gains: global search (RBF surrogate and NLopt islands), then Ceres refinement");
   cmd->add_option("config", args->config, "Config file (JSON) with an optional \"tuning\" section");
   AddOverridesOption(cmd, &args->overrides);
   cmd->add_option("--budget", args->budget, "Total evaluations, all stages together (tuning.global.evaluations)");

@@ -26,7 +26,7 @@ GlobalAlgorithm Pagmo(const char* name, PagmoAlgorithm algorithm, int population
   return a;
 }
 
-constexpr const char* kAutoCmaes = "PAGMO_CMAES_IPOP";
+constexpr const char* kAutoGlobal = "RBF_DYCORS";
 constexpr const char* kAutoNlopt = "GN_CRS2_LM";
 constexpr double kAutoNloptShare = 0.1;
 
@@ -67,7 +67,7 @@ const std::vector<GlobalAlgorithm>& GlobalAlgorithms() {
 }
 
 const GlobalAlgorithm* FindGlobalAlgorithm(const std::string& name) {
-  const std::string wanted = name == "auto" ? kAutoCmaes : name;
+  const std::string wanted = name == "auto" ? kAutoGlobal : name;
   for (const GlobalAlgorithm& a : GlobalAlgorithms()) {
     if (wanted == a.name) return &a;
   }
@@ -89,10 +89,10 @@ std::vector<IslandPlan> PlanIslands(const std::string& name, int islands) {
     for (int i = 0; i < islands; ++i) plan.push_back({named, 1.0 / islands});
     return plan;
   }
-  const double cmaes_share = (1.0 - kAutoNloptShare) / (islands - 1);
+  const double surrogate_share = (1.0 - kAutoNloptShare) / (islands - 1);
   for (int i = 0; i < islands; ++i) {
     plan.push_back(i == 1 ? IslandPlan{FindGlobalAlgorithm(kAutoNlopt), kAutoNloptShare}
-                          : IslandPlan{named, cmaes_share});
+                          : IslandPlan{named, surrogate_share});
   }
   return plan;
 }

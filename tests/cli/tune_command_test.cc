@@ -130,7 +130,7 @@ TEST(TuneCommand, SameSeedSameGainsWhateverTheThreads) {
 // Interrupted runs: a total budget of 401 leaves time to stop the run after a few
 // evaluations, gives the local stage its tenth, 40: time to stop it there too (its first
 // Jacobian appends 29 lines at once, then each trial step one), and with the polish stage
-// after 10 global evaluations per gain (140), the polish stage 160 of them.
+// on (off by default) after 10 global evaluations per gain (140), the polish stage 160 of them.
 constexpr long kResumeBudget = 401;
 constexpr long kResumeSeed = 11;
 constexpr int kResumeIterations = 8;
@@ -142,7 +142,7 @@ constexpr long kGlobalLines = 1 + kGlobalBudget;
 
 std::vector<std::string> ResumeArguments(const std::string& out) {
   std::vector<std::string> arguments = TuneArguments(kResumeBudget, kResumeSeed, 2, out, kResumeIterations);
-  arguments.insert(arguments.end(), {"--set", "tuning.polish.after_per_gain=10"});
+  arguments.insert(arguments.end(), {"--set", "tuning.polish.share=0.4", "--set", "tuning.polish.after_per_gain=10"});
   return arguments;
 }
 

@@ -456,7 +456,7 @@ TEST(Tuner, UnknownAlgorithmIsAProgrammersError) {
 
 TEST(GlobalAlgorithms, OneTableForNamesAndAuto) {
   ASSERT_NE(FindGlobalAlgorithm("auto"), nullptr);
-  EXPECT_STREQ(FindGlobalAlgorithm("auto")->name, "PAGMO_CMAES_IPOP");
+  EXPECT_STREQ(FindGlobalAlgorithm("auto")->name, "RBF_DYCORS");
   ASSERT_NE(FindGlobalAlgorithm("PAGMO_CMAES"), nullptr);
   EXPECT_EQ(FindGlobalAlgorithm("PAGMO_CMAES")->library, AlgorithmLibrary::kPagmo);
   EXPECT_EQ(FindGlobalAlgorithm("PAGMO_CMAES")->population, 20);
@@ -475,18 +475,18 @@ TEST(GlobalAlgorithms, OneTableForNamesAndAuto) {
 }
 
 // auto keeps an NLopt island beside CMA-ES; a named algorithm runs on every island.
-TEST(GlobalAlgorithms, AutoPlansCmaesBesideAnNloptIsland) {
+TEST(GlobalAlgorithms, AutoPlansTheSurrogateBesideAnNloptIsland) {
   const std::vector<IslandPlan> plan = PlanIslands("auto", 2);
   ASSERT_EQ(plan.size(), 2u);
-  EXPECT_STREQ(plan[0].algorithm->name, "PAGMO_CMAES_IPOP");
+  EXPECT_STREQ(plan[0].algorithm->name, "RBF_DYCORS");
   EXPECT_STREQ(plan[1].algorithm->name, "GN_CRS2_LM");
   EXPECT_DOUBLE_EQ(plan[0].share + plan[1].share, 1.0);
   EXPECT_GT(plan[0].share, plan[1].share);
   const std::vector<IslandPlan> three = PlanIslands("auto", 3);
   ASSERT_EQ(three.size(), 3u);
-  EXPECT_STREQ(three[2].algorithm->name, "PAGMO_CMAES_IPOP");
+  EXPECT_STREQ(three[2].algorithm->name, "RBF_DYCORS");
   EXPECT_DOUBLE_EQ(three[0].share + three[1].share + three[2].share, 1.0);
-  EXPECT_STREQ(PlanIslands("auto", 1).at(0).algorithm->name, "PAGMO_CMAES_IPOP");
+  EXPECT_STREQ(PlanIslands("auto", 1).at(0).algorithm->name, "RBF_DYCORS");
   for (const IslandPlan& p : PlanIslands("GN_ESCH", 3)) {
     EXPECT_STREQ(p.algorithm->name, "GN_ESCH");
     EXPECT_DOUBLE_EQ(p.share, 1.0 / 3.0);

@@ -38,8 +38,9 @@ struct TunerOptions {
   std::uint64_t seed = 1;
   // Polish stage: NLopt BOBYQA (in AUGLAG for the constraints) from the global best. It
   // gets what the budget holds beyond polish_after_per_gain evaluations per tuned gain for
-  // the global stage, at most polish_share of it (SplitBudget); polish_share 0: none.
-  double polish_share = 0.4;
+  // the global stage, at most polish_share of it (SplitBudget); polish_share 0 (the
+  // default: after the surrogate search of auto it found nothing, docs/tuner.md): none.
+  double polish_share = 0.0;
   int polish_after_per_gain = 40;
   double polish_step = 0.1;  // BOBYQA's first radius, a fraction of each box width; 0: NLopt's (a quarter)
   // Local stage.
