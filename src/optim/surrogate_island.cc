@@ -57,6 +57,21 @@ Eigen::VectorXd ClipAtMedian(Eigen::VectorXd v) {
   return v.cwiseMin(median);
 }
 
+// A constraint keeps its sign and its shape near the limit, where the points that matter
+// lie (clipped at a median it would lose the limit when most points are feasible); only
+// values beyond the median magnitude m are compressed, logarithmically: m (1 + ln(|g| / m)).
+Eigen::VectorXd CompressTails(Eigen::VectorXd v) {
+  std::vector<double> magnitude(v.size());
+  for (int i = 0; i < v.size(); ++i) magnitude[i] = std::abs(v[i]);
+  std::nth_element(magnitude.begin(), magnitude.begin() + magnitude.size() / 2, magnitude.end());
+  const double m = magnitude[magnitude.size() / 2];
+  if (!(m > 0.0)) return v;
+  for (int i = 0; i < v.size(); ++i) {
+    if (std::abs(v[i]) > m) v[i] = std::copysign(m * (1.0 + std::log(std::abs(v[i]) / m)), v[i]);
+  }
+  return v;
+}
+
 double Reflect(double x) {
   x = std::fmod(std::abs(x), 2.0);
   return x > 1.0 ? 2.0 - x : x;
@@ -122,7 +137,8 @@ struct SurrogateIsland {
       values(r, 0) = e[used[r]].cost;
       for (int c = 1; c < m; ++c) values(r, c) = e[used[r]].constraints[c - 1];
     }
-    for (int c = 0; c < m; ++c) values.col(c) = ClipAtMedian(values.col(c));
+    values.col(0) = ClipAtMedian(values.col(0));
+    for (int c = 1; c < m; ++c) values.col(c) = CompressTails(values.col(c));
     return model->Fit(centers, values);
   }
 

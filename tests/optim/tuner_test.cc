@@ -427,6 +427,29 @@ TEST(Tuner, EveryPagmoAndSurrogateAlgorithmSolvesTheConstrainedProblemAlone) {
   }
 }
 
+// The surrogate island models the constraint too: once it has its design, most of its
+// points are feasible though the optimum sits on the limit (17 % infeasible; with the
+// constraint model ignored 69 %, with the constraint clipped at its median like the cost
+// 53 %: the limit was lost when most points were feasible).
+TEST(Tuner, SurrogateIslandKeepsMostPointsFeasible) {
+  const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
+  TunerOptions options = SyntheticOptions();
+  options.algorithm = "RBF_DYCORS";
+  options.islands = 1;
+  options.evaluations = 300;
+  options.local = false;
+  TunerSummary summary;
+  Tune(options, problem, &summary);
+  const std::vector<Eigen::VectorXd> points = problem.evaluated();
+  const size_t design = 1 + 8;  // the start point, then the Latin hypercube of 2 (d + 1)
+  ASSERT_GT(points.size(), design + 100);
+  int infeasible = 0;
+  for (size_t k = design; k < points.size(); ++k) infeasible += problem.At(points[k]).feasible() ? 0 : 1;
+  const double share = static_cast<double>(infeasible) / static_cast<double>(points.size() - design);
+  EXPECT_LT(share, 0.3) << infeasible << " of " << points.size() - design;
+  EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << summary.BriefReport();
+}
+
 // Same seed, same result, for every pagmo algorithm, the surrogate island and auto, on 1
 // or 2 threads.
 TEST(Tuner, PagmoAndSurrogateIslandsAreReproducibleWhateverTheThreads) {
