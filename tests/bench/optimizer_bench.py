@@ -7,11 +7,12 @@ the final costs (max - min, relative to the median) and the median number of eva
 needed to come within 2 % of the best cost any run of that config found.
 
 An entry is an algorithm name as tuning.global.algorithm takes it, run ALONE (one
-island, no polish or local stage), or "auto" (the default tuner: its islands, polish and
-local stages), or a name with options after colons: "GN_CRS2_LM:islands=2:local" (an
-old default: AUGLAG(CRS2) on 2 islands, then Ceres), "PAGMO_CMAES:polish:local",
+island, no polish or local stage), or "auto" (the default tuner: its islands and local
+stage), or a name with options after colons: "GN_CRS2_LM:islands=2:local" (an
+old default: AUGLAG(CRS2) on 2 islands, then Ceres), "PAGMO_CMAES_IPOP:polish:local"
+(the polish stage on 0.4 of the budget, as it was in the CMA-ES auto),
 "auto:nolocal" (the default with no local stage: its evaluations go to the global
-stage), "auto:nopolish" (the same for the polish stage: the default before it existed),
+stage), "auto:polish" (the default with the polish stage, off by default),
 "auto:smooth" (the local stage on the smooth stand-ins of the residuals).
 
 Evaluations needed: every history record gets a place on one clock. The islands are taken
@@ -65,7 +66,7 @@ def parse_entry(entry):
         elif option == "nopolish":
             settings["tuning.polish.share"] = "0"
         elif option == "polish":
-            settings.pop("tuning.polish.share", None)
+            settings["tuning.polish.share"] = "0.4"  # the share measured (docs/tuner.md); off by default
         elif option == "smooth":
             settings["tuning.local.residuals"] = "smooth"
         elif option.startswith("islands="):
