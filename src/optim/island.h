@@ -45,6 +45,19 @@ struct Island {
 
   bool Interrupted() const { return interrupt && interrupt->load(); }
   bool OutOfTime() const { return time_limit > 0.0 && evaluator->StageElapsed() >= time_limit; }
+  // True, with the termination set, when the search must stop now: interrupted, or past
+  // the time limit.
+  bool StopRequested() {
+    if (Interrupted()) {
+      termination = "interrupted";
+      return true;
+    }
+    if (OutOfTime()) {
+      termination = "time limit reached";
+      return true;
+    }
+    return false;
+  }
 };
 
 // Island 0 starts from the problem's start point, the others from seeded random points.

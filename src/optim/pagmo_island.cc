@@ -151,14 +151,7 @@ struct PagmoIsland {
       long since_progress = 0;
       bool restart_now = false;
       while (!restart_now) {
-        if (island->Interrupted()) {
-          island->termination = "interrupted";
-          return;
-        }
-        if (island->OutOfTime()) {
-          island->termination = "time limit reached";
-          return;
-        }
+        if (island->StopRequested()) return;
         const long remaining = island->budget - island->count;
         if (remaining <= 0) {
           island->termination = "evaluation budget reached";

@@ -235,14 +235,7 @@ struct SurrogateIsland {
     int successes = 0, failures = 0, cycle = 0;
     const int failures_to_shrink = static_cast<int>(std::ceil(std::max(d, 5) / static_cast<double>(kBatch)));
     while (island->count < budget) {
-      if (island->Interrupted()) {
-        island->termination = "interrupted";
-        return;
-      }
-      if (island->OutOfTime()) {
-        island->termination = "time limit reached";
-        return;
-      }
+      if (island->StopRequested()) return;
       const int batch = static_cast<int>(std::min<long>(kBatch, budget - island->count));
       // DYCORS's probability of perturbing a coordinate, falling with the evaluations made.
       const double made = static_cast<double>(island->count - run_start - 2 * (d + 1) + 1);
