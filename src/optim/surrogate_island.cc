@@ -35,7 +35,8 @@ constexpr int kSuccessesToGrow = 3;
 constexpr double kImprovement = 1e-3;   // a success: the best cost lowered by this fraction
 const double kWeights[] = {0.3, 0.5, 0.8, 0.95};  // on the surrogate value against distance
 
-// A symmetric Latin hypercube of `count` points in the unit cube.
+// A Latin hypercube of `count` points in the unit cube, each point jittered within its
+// cell (libstdc++'s shuffle and distributions: the same points on every Debian build).
 std::vector<Eigen::VectorXd> LatinHypercube(int count, int d, std::mt19937_64& rng) {
   std::vector<Eigen::VectorXd> points(count, Eigen::VectorXd(d));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
