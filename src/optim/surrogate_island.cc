@@ -49,23 +49,22 @@ std::vector<Eigen::VectorXd> LatinHypercube(int count, int d, std::mt19937_64& r
   return points;
 }
 
-// Values above the median are replaced by the median (Regis & Shoemaker): the failure
-// penalty of a diverged simulation would otherwise make the interpolant oscillate.
-Eigen::VectorXd ClipAtMedian(Eigen::VectorXd v) {
+// The upper median of v (v not empty).
+double Median(const Eigen::VectorXd& v) {
   std::vector<double> sorted(v.data(), v.data() + v.size());
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double median = sorted[sorted.size() / 2];
-  return v.cwiseMin(median);
+  return sorted[sorted.size() / 2];
 }
+
+// Values above the median are replaced by the median (Regis & Shoemaker): the failure
+// penalty of a diverged simulation would otherwise make the interpolant oscillate.
+Eigen::VectorXd ClipAtMedian(const Eigen::VectorXd& v) { return v.cwiseMin(Median(v)); }
 
 // A constraint keeps its sign and its shape near the limit, where the points that matter
 // lie (clipped at a median it would lose the limit when most points are feasible); only
 // values beyond the median magnitude m are compressed, logarithmically: m (1 + ln(|g| / m)).
 Eigen::VectorXd CompressTails(Eigen::VectorXd v) {
-  std::vector<double> magnitude(v.size());
-  for (int i = 0; i < v.size(); ++i) magnitude[i] = std::abs(v[i]);
-  std::nth_element(magnitude.begin(), magnitude.begin() + magnitude.size() / 2, magnitude.end());
-  const double m = magnitude[magnitude.size() / 2];
+  const double m = Median(v.cwiseAbs());
   if (!(m > 0.0)) return v;
   for (int i = 0; i < v.size(); ++i) {
     if (std::abs(v[i]) > m) v[i] = std::copysign(m * (1.0 + std::log(std::abs(v[i]) / m)), v[i]);
@@ -83,6 +82,7 @@ struct SurrogateIsland {
   Island* island;
   Eigen::VectorXd lo, hi;
   int d;
+  int design_size;  // points of a run's initial design: 2 (d + 1)
   std::mt19937_64 rng;
   std::vector<Eigen::VectorXd> u;  // every point evaluated, unit cube
   std::vector<Evaluation> e;
@@ -94,6 +94,7 @@ struct SurrogateIsland {
         lo(p.LowerBounds()),
         hi(p.UpperBounds()),
         d(p.dimension()),
+        design_size(2 * (d + 1)),
         rng(s->seed * 1000003ULL + static_cast<std::uint64_t>(s->index) * 7919ULL + 17ULL) {}
 
   Eigen::VectorXd ToBox(const Eigen::VectorXd& unit) const {
@@ -217,10 +218,10 @@ struct SurrogateIsland {
     return picked;
   }
 
-  // The initial design of a run: a Latin hypercube of 2 (d + 1) points (the first run's
+  // The initial design of a run: a Latin hypercube of design_size points (the first run's
   // first point the problem's start point, on island 0), as far as the budget goes.
   void Design(int run) {
-    const int design = static_cast<int>(std::min<long>(island->budget - island->count, 2 * (d + 1)));
+    const int design = static_cast<int>(std::min<long>(island->budget - island->count, design_size));
     if (design <= 0) return;
     std::vector<Eigen::VectorXd> first = LatinHypercube(design, d, rng);
     if (island->index == 0 && run == 0) first[0] = ((problem.StartPoint() - lo).array() / (hi - lo).array()).matrix();
@@ -239,8 +240,8 @@ struct SurrogateIsland {
       if (island->StopRequested()) return;
       const int batch = static_cast<int>(std::min<long>(kBatch, budget - island->count));
       // DYCORS's probability of perturbing a coordinate, falling with the evaluations made.
-      const double made = static_cast<double>(island->count - run_start - 2 * (d + 1) + 1);
-      const double span = std::max(2.0, static_cast<double>(budget - run_start - 2 * (d + 1)));
+      const double made = static_cast<double>(island->count - run_start - design_size + 1);
+      const double span = std::max(2.0, static_cast<double>(budget - run_start - design_size));
       const double p =
           std::max(1.0 / d, std::min(20.0 / d, 1.0) * (1.0 - std::log(std::max(1.0, made)) / std::log(span)));
       CubicRbf model;
@@ -253,10 +254,11 @@ struct SurrogateIsland {
         for (int i = 0; i < d; ++i) r[i] = unit(rng);
         next.push_back(r);
       }
-      const Evaluation before = e[best];
+      const int before = best;  // an index: an Evaluation carries the cost's whole detail
       Evaluate(next);
-      const bool gained = IsBetter(e[best], before) &&
-                          (!before.feasible() || e[best].cost < before.cost - kImprovement * std::abs(before.cost));
+      const Evaluation& was = e[before];
+      const bool gained = IsBetter(e[best], was) &&
+                          (!was.feasible() || e[best].cost < was.cost - kImprovement * std::abs(was.cost));
       if (gained) {
         ++successes, failures = 0;
       } else {

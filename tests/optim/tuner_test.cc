@@ -166,18 +166,25 @@ TEST(Tuner, PolishStageRestartsWhileItGains) {
   EXPECT_EQ(static_cast<long>(problem.evaluated().size()), 1 + summary.global.evaluations + summary.polish.evaluations);
 }
 
+// A short ISRES global stage, then the polish stage on half the budget after 10 global
+// evaluations per gain (30), no local stage: at 100 the polish stage gets 49, at 200 99.
+TunerOptions IsresThenPolish(long evaluations) {
+  TunerOptions options = SyntheticOptions();
+  options.algorithm = "GN_ISRES";
+  options.evaluations = evaluations;
+  options.polish_share = 0.5;
+  options.polish_after_per_gain = 10;
+  options.local = false;
+  return options;
+}
+
 // The polish stage's first trust region is tuning.polish.step of each box width: BOBYQA's
 // first points step from the stage's start along one coordinate by exactly that much.
 TEST(Tuner, PolishStageStepsFirstByItsShareOfTheBox) {
   for (const double step : {0.02, 0.04}) {
     const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
-    TunerOptions options = SyntheticOptions();
-    options.algorithm = "GN_ISRES";
-    options.evaluations = 100;
-    options.polish_share = 0.5;
-    options.polish_after_per_gain = 10;  // 50 for the global stage, 49 for the polish stage
+    TunerOptions options = IsresThenPolish(100);  // 50 for the global stage, 49 for the polish stage
     options.polish_step = step;
-    options.local = false;
     TunerSummary summary;
     Tune(options, problem, &summary);
     ASSERT_GT(summary.polish.evaluations, 3) << summary.BriefReport();
@@ -210,12 +217,7 @@ TEST(Tuner, PolishStageStepsFirstByItsShareOfTheBox) {
 // does, it stopped short and needed a second.
 TEST(Tuner, PolishStageSpendsItsBudgetOnNewPointsInOneSearch) {
   const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
-  TunerOptions options = SyntheticOptions();
-  options.algorithm = "GN_ISRES";
-  options.evaluations = 200;
-  options.polish_share = 0.5;
-  options.polish_after_per_gain = 10;  // 100 for the global stage, 99 for the polish stage
-  options.local = false;
+  const TunerOptions options = IsresThenPolish(200);  // 100 for the global stage, 99 for the polish stage
   TunerSummary summary;
   Tune(options, problem, &summary);
   EXPECT_EQ(summary.polish.evaluations, 99) << summary.BriefReport();
