@@ -28,7 +28,7 @@ GlobalAlgorithm Pagmo(const char* name, PagmoAlgorithm algorithm, int population
 
 constexpr const char* kAutoGlobal = "RBF_DYCORS";
 constexpr const char* kAutoNlopt = "GN_CRS2_LM";
-constexpr double kAutoNloptShare = 0.1;
+constexpr double kAutoNloptShare = 0.05;
 
 }  // namespace
 

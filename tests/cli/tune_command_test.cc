@@ -74,12 +74,14 @@ std::string Describe(const Result& r) {
          "\nstderr: " + r.err;
 }
 
-// The tune command of these tests: short scenarios, a small budget.
+// The tune command of these tests: short scenarios, a small budget, every stage (the local
+// one too: off by default).
 std::vector<std::string> TuneArguments(long budget, long seed, int threads, const std::string& out,
                                        int local_iterations = 2) {
   return {"tune",      kSampled,
           "--budget",  std::to_string(budget),
           "--set",     "scenario.duration=3",
+          "--set",     "tuning.local.enabled=true",
           "--set",     "tuning.local.iterations=" + std::to_string(local_iterations),
           "--seed",    std::to_string(seed),
           "--threads", std::to_string(threads),

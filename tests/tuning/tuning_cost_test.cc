@@ -64,6 +64,7 @@ TEST(TunerOnTheRealCost, EveryEvaluatedGainSetIsAdmissible) {
     EvaluationLog log(dir / "history.jsonl", /*resume=*/false);
     TunerOptions options;
     options.evaluations = settings.evaluations;
+    options.local = true;  // every stage's points are checked
     options.local_iterations = settings.local_iterations;
     options.threads = 2;
     options.log = &log;
@@ -115,6 +116,7 @@ TEST(TunerOnTheRealCost, SmoothLocalStageReplaysFromItsHistory) {
   ASSERT_FALSE(dir.path().empty());
   TunerOptions options;
   options.evaluations = 300;  // a tenth, 29, for the local stage: one Jacobian
+  options.local = true;
   options.local_iterations = 2;
   options.local_smooth = true;
   options.threads = 2;

@@ -9,7 +9,7 @@
 //                     "torque_peak_max_relative": 1.2, "sync_spread_max": 0.02},
 //     "global": {"algorithm": "auto", "evaluations": 1200, "time_limit": 0, "islands": 2},
 //     "polish": {"share": 0.4, "after_per_gain": 40, "step": 0.1},
-//     "local": {"enabled": true, "iterations": 15, "fd_step": 0.005, "residuals": "cost" | "smooth"},
+//     "local": {"enabled": false, "iterations": 15, "fd_step": 0.005, "residuals": "cost" | "smooth"},
 //     "seed": 1
 //   }
 // Every key is optional; unknown keys are errors. global.evaluations is the TOTAL budget
@@ -46,7 +46,7 @@ struct TuningSettings {
   double polish_share = TunerOptions().polish_share;
   int polish_after_per_gain = TunerOptions().polish_after_per_gain;
   double polish_step = TunerOptions().polish_step;
-  bool local = true;
+  bool local = TunerOptions().local;  // the local stage (Ceres) runs; off by default
   int local_iterations = 15;       // Ceres trust-region iterations
   double fd_step = 0.005;          // central-difference step, as a fraction of each box width
   // The local stage fits the problem's smooth stand-ins for its residuals and constraints

@@ -43,8 +43,10 @@ struct TunerOptions {
   double polish_share = 0.0;
   int polish_after_per_gain = 40;
   double polish_step = 0.1;  // BOBYQA's first radius, a fraction of each box width; 0: NLopt's (a quarter)
-  // Local stage.
-  bool local = true;
+  // Local stage: Ceres from the best point. Off by default: after the surrogate search
+  // of auto its tenth of the budget bought 0.003-0.13 % (docs/tuner.md), the same
+  // evaluations in the global stage more.
+  bool local = false;
   int local_iterations = 15;  // Ceres trust-region iterations
   double fd_step = 0.005;     // central-difference step, as a fraction of each box width
   // Ceres fits the problem's smooth stand-ins (Evaluation::smooth_residuals and
