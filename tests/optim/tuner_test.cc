@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -450,6 +451,48 @@ TEST(Tuner, SurrogateIslandKeepsMostPointsFeasible) {
   const double share = static_cast<double>(infeasible) / static_cast<double>(points.size() - design);
   EXPECT_LT(share, 0.3) << infeasible << " of " << points.size() - design;
   EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << summary.BriefReport();
+}
+
+// Whether points[first, first + n) form a Latin hypercube of the box: in every coordinate
+// each of the n equal cells holds exactly one of them.
+bool IsLatinHypercube(const std::vector<Eigen::VectorXd>& points, size_t first, int n, const Problem& problem) {
+  const Eigen::VectorXd lo = problem.LowerBounds(), hi = problem.UpperBounds();
+  for (int i = 0; i < problem.dimension(); ++i) {
+    std::vector<bool> seen(n, false);
+    for (int k = 0; k < n; ++k) {
+      const double unit = (points[first + k][i] - lo[i]) / (hi[i] - lo[i]);
+      const int cell = std::min(n - 1, static_cast<int>(unit * n));
+      if (seen[cell]) return false;
+      seen[cell] = true;
+    }
+  }
+  return true;
+}
+
+// A surrogate run that has converged (its step shrunk six times) gives way to a fresh one:
+// a new Latin hypercube over the whole box, and the island's best is kept.
+TEST(Tuner, SurrogateIslandRestartsFromAFreshDesignWhenARunHasConverged) {
+  const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/false);
+  TunerOptions options = SyntheticOptions();
+  options.algorithm = "RBF_DYCORS";
+  options.islands = 1;
+  options.evaluations = 300;
+  options.local = false;
+  TunerSummary summary;
+  Tune(options, problem, &summary);
+  EXPECT_NE(summary.global.termination.find(" runs)"), std::string::npos) << summary.global.termination;
+  const std::vector<Eigen::VectorXd> points = problem.evaluated();
+  const int design = 2 * (problem.dimension() + 1);
+  const size_t first_run = 1 + design;  // the start point, then the first design
+  std::vector<size_t> restarts;
+  for (size_t k = first_run; k + design <= points.size(); ++k) {
+    if (IsLatinHypercube(points, k, design, problem)) restarts.push_back(k), k += design - 1;
+  }
+  ASSERT_FALSE(restarts.empty()) << "no fresh design after the first run";
+  // Each run spent its points near its own best: a restart comes only after the models
+  // had points to work with, not at once.
+  EXPECT_GT(restarts.front(), first_run + 20);
+  EXPECT_NEAR(summary.best.cost, 0.0, 1e-3) << summary.BriefReport();
 }
 
 // Same seed, same result, for every pagmo algorithm, the surrogate island and auto, on 1
