@@ -5,4 +5,4 @@ set xlabel 'evaluation'
 set ylabel 'best cost'
 set logscale y
 set grid
-plot 'cost_global.dat' using 1:2 with steps lw 2 title 'global stage', 'cost_local.dat' using 1:2 with steps lw 2 title 'local stage'
+plot 'cost_global.dat' using 1:2 with steps lw 2 title 'global stage'
