@@ -73,6 +73,7 @@ TunerOptions ToTunerOptions(const TuningSettings& settings) {
   options.evaluations = settings.evaluations;
   options.time_limit = settings.time_limit;
   options.islands = settings.islands;
+  options.surrogate_batch = settings.surrogate_batch;
   options.seed = settings.seed;
   options.polish_share = settings.polish_share;
   options.polish_after_per_gain = settings.polish_after_per_gain;
@@ -328,7 +329,7 @@ int RunTune(const TuneArgs& args) {
 std::function<int()> AddTuneCommand(CLI::App* app) {
   auto args = std::make_shared<TuneArgs>();
   CLI::App* cmd = app->add_subcommand(
-      "tune", "Tune the gains: global search (RBF surrogate and NLopt islands), then Ceres refinement");
+      "tune", "Tune the gains: global search (RBF surrogate and NLopt islands), then optional Ceres refinement");
   cmd->add_option("config", args->config, "Config file (JSON) with an optional \"tuning\" section");
   AddOverridesOption(cmd, &args->overrides);
   cmd->add_option("--budget", args->budget, "Total evaluations, all stages together (tuning.global.evaluations)");

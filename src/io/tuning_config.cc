@@ -104,6 +104,9 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
   Require(t.islands >= 1 && t.islands <= 64, g.Field("islands"), t.islands, "satisfy 1 <= islands <= 64");
   Require(t.evaluations >= t.islands, g.Field("evaluations"), t.evaluations,
           "be >= tuning.global.islands " + std::to_string(t.islands));
+  t.surrogate_batch = static_cast<int>(g.Integer("batch", t.surrogate_batch));
+  Require(t.surrogate_batch >= 1 && t.surrogate_batch <= kMaxSurrogateBatch, g.Field("batch"), t.surrogate_batch,
+          "satisfy 1 <= batch <= " + std::to_string(kMaxSurrogateBatch));
   g.Finish();
 
   JsonReader p = r.Object("polish");
@@ -168,6 +171,9 @@ nlohmann::json TuningSettingsToJson(const TuningSettings& t) {
         {"islands", t.islands}}},
       {"local", local},
       {"seed", t.seed}};
+  // Written only when not the default, like the polish stage below: the resolved configs
+  // (history identities) of runs made before it existed stay the same.
+  if (t.surrogate_batch != defaults.surrogate_batch) json["global"]["batch"] = t.surrogate_batch;
   // The same for the polish stage: a run made before it existed, or at a budget too small
   // for it, keeps its resolved config (the history's identity) and replays unchanged.
   if (t.polish_share != defaults.polish_share || t.polish_after_per_gain != defaults.polish_after_per_gain ||

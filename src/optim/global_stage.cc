@@ -55,6 +55,7 @@ void RunGlobalStage(const TunerOptions& options, const Problem& problem, long bu
       Island& s = islands[i];
       s.index = i;
       s.threads = std::max(1, threads / concurrent);
+      s.batch = options.surrogate_batch;
       s.budget = budgets[i];
       s.seed = options.seed;
       s.time_limit = options.time_limit;

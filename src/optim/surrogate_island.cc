@@ -9,8 +9,8 @@
 // method uses each once.
 //
 // Everything happens in the unit cube u = (z - lo) / (hi - lo). Seeded; a batch of
-// kBatch points per iteration whatever the thread count, so the result does not depend
-// on it.
+// Island::batch points per iteration whatever the thread count, so the result does not
+// depend on it.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -25,7 +25,6 @@
 namespace tstune {
 namespace {
 
-constexpr int kBatch = 2;               // points an iteration: one batch of evaluations
 constexpr int kFitCenters = 240;        // the model fits at most the nearest this many to the best
 constexpr int kCandidatesPerGain = 100;  // candidates an iteration: 100 d, at most kMaxCandidates
 constexpr int kMaxCandidates = 2000;
@@ -170,7 +169,7 @@ struct SurrogateIsland {
     return candidates;
   }
 
-  // Picks kBatch of the candidates: predicted feasible first (else the least predicted
+  // Picks `batch` of the candidates: predicted feasible first (else the least predicted
   // violation), then the weighted score of surrogate value and closeness to evaluated or
   // already picked points, one weight of the cycle per pick.
   std::vector<Eigen::VectorXd> Select(const std::vector<Eigen::VectorXd>& candidates, const CubicRbf& model,
@@ -235,10 +234,12 @@ struct SurrogateIsland {
     long run_start = 0;  // island->count when the run began
     double step = kStepStart;
     int successes = 0, failures = 0, cycle = 0;
-    const int failures_to_shrink = static_cast<int>(std::ceil(std::max(d, 5) / static_cast<double>(kBatch)));
+    // Failures counted in iterations of `batch` points (the parallel DYCORS rule).
+    const int failures_to_shrink =
+        static_cast<int>(std::ceil(std::max(d, 5) / static_cast<double>(island->batch)));
     while (island->count < budget) {
       if (island->StopRequested()) return;
-      const int batch = static_cast<int>(std::min<long>(kBatch, budget - island->count));
+      const int batch = static_cast<int>(std::min<long>(island->batch, budget - island->count));
       // DYCORS's probability of perturbing a coordinate, falling with the evaluations made.
       const double made = static_cast<double>(island->count - run_start - design_size + 1);
       const double span = std::max(2.0, static_cast<double>(budget - run_start - design_size));

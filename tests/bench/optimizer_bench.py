@@ -13,7 +13,8 @@ old default: AUGLAG(CRS2) on 2 islands, then Ceres), "PAGMO_CMAES_IPOP:polish:lo
 (the polish stage on 0.4 of the budget, as it was in the CMA-ES auto),
 "auto:nolocal" (the default with no local stage: its evaluations go to the global
 stage), "auto:polish" (the default with the polish stage, off by default),
-"auto:smooth" (the local stage on the smooth stand-ins of the residuals).
+"auto:smooth" (the local stage on the smooth stand-ins of the residuals), "auto:batch=8"
+(the surrogate island asks for 8 points at a time instead of 2).
 
 Evaluations needed: every history record gets a place on one clock. The islands are taken
 to advance in lockstep, one evaluation each in island order, so island i's k-th record
@@ -71,6 +72,8 @@ def parse_entry(entry):
             settings["tuning.local.residuals"] = "smooth"
         elif option.startswith("islands="):
             settings["tuning.global.islands"] = option.split("=", 1)[1]
+        elif option.startswith("batch="):
+            settings["tuning.global.batch"] = option.split("=", 1)[1]
         else:
             sys.exit("unknown entry option: " + option)
     return settings

@@ -44,6 +44,7 @@ void ExpectSameSettings(const TuningSettings& a, const TuningSettings& b) {
   EXPECT_EQ(a.evaluations, b.evaluations);
   EXPECT_EQ(a.time_limit, b.time_limit);
   EXPECT_EQ(a.islands, b.islands);
+  EXPECT_EQ(a.surrogate_batch, b.surrogate_batch);
   EXPECT_EQ(a.seed, b.seed);
   EXPECT_EQ(a.local, b.local);
   EXPECT_EQ(a.local_iterations, b.local_iterations);
@@ -60,7 +61,7 @@ TEST(ParseTuningSettings, AbsentOrEmptyGivesTheDefaults) {
 TEST(ParseTuningSettings, ReadsWhatItIsGiven) {
   const TuningSettings t = ParseTuningSettings({{"parameters", {{"zeta1", {{"min", 0.5}, {"max", 5.0}}}, {"p1", true}}},
                                                 {"aggregate", "worst"},
-                                                {"global", {{"evaluations", 40}, {"islands", 4}}},
+                                                {"global", {{"evaluations", 40}, {"islands", 4}, {"batch", 6}}},
                                                 {"local", {{"enabled", false}, {"iterations", 3}}},
                                                 {"seed", 9}});
   ASSERT_EQ(t.parameters.size(), 2u);
@@ -71,6 +72,7 @@ TEST(ParseTuningSettings, ReadsWhatItIsGiven) {
   EXPECT_EQ(t.cost.aggregate, CostAggregate::kWorst);
   EXPECT_EQ(t.evaluations, 40);
   EXPECT_EQ(t.islands, 4);
+  EXPECT_EQ(t.surrogate_batch, 6);
   EXPECT_FALSE(t.local);
   EXPECT_EQ(t.local_iterations, 3);
   EXPECT_EQ(t.seed, 9u);
@@ -84,6 +86,15 @@ TEST(TuningSettingsToJson, RoundTrips) {
   ExpectSameSettings(ParseTuningSettings(TuningSettingsToJson(TuningSettings())), TuningSettings());
 }
 
+// The batch is written only when it is not the default, so that the resolved config (a
+// history's identity) of a run made before the setting existed is unchanged.
+TEST(TuningSettingsToJson, WritesTheSurrogateBatchOnlyWhenItIsNotTheDefault) {
+  EXPECT_FALSE(TuningSettingsToJson(TuningSettings()).at("global").contains("batch"));
+  const TuningSettings t = ParseTuningSettings({{"global", {{"batch", 8}}}});
+  EXPECT_EQ(TuningSettingsToJson(t).at("global").at("batch"), 8);
+  ExpectSameSettings(ParseTuningSettings(TuningSettingsToJson(t)), t);
+}
+
 TEST(ParseTuningSettings, BadValuesNameTuningDotField) {
   EXPECT_THAT(ErrorOf({{"seed", -1}}), HasSubstr("tuning.seed = -1: must be >= 0"));
   EXPECT_THAT(ErrorOf({{"seed", 1.5}}), HasSubstr("tuning.seed: must be an integer"));
@@ -91,6 +102,8 @@ TEST(ParseTuningSettings, BadValuesNameTuningDotField) {
   EXPECT_THAT(ErrorOf({{"weights", {{"iae", -1.0}}}}), HasSubstr("tuning.weights.iae = -1.0: must be >= 0"));
   EXPECT_THAT(ErrorOf({{"global", {{"evaluations", 0}}}}), HasSubstr("tuning.global.evaluations = 0: must satisfy 1 <= evaluations <= 1000000"));
   EXPECT_THAT(ErrorOf({{"global", {{"islands", 65}}}}), HasSubstr("tuning.global.islands = 65"));
+  EXPECT_THAT(ErrorOf({{"global", {{"batch", 0}}}}), HasSubstr("tuning.global.batch = 0: must satisfy 1 <= batch <= 64"));
+  EXPECT_THAT(ErrorOf({{"global", {{"batch", 65}}}}), HasSubstr("tuning.global.batch = 65"));
   EXPECT_THAT(ErrorOf({{"local", {{"fd_step", 0.5}}}}), HasSubstr("tuning.local.fd_step = 0.5"));
   EXPECT_THAT(ErrorOf({{"local", {{"enabled", 1}}}}), HasSubstr("tuning.local.enabled: must be true or false"));
   EXPECT_THAT(ErrorOf({{"constraints", {{"torque_peak_max", 0.0}}}}),

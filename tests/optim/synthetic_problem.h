@@ -30,6 +30,7 @@ class QuadraticProblem final : public Problem {
     for (const Eigen::VectorXd& z : points) out.push_back(At(z));
     std::lock_guard<std::mutex> lock(mutex_);
     evaluated_.insert(evaluated_.end(), points.begin(), points.end());
+    batch_sizes_.push_back(static_cast<int>(points.size()));
     return out;
   }
   Evaluation At(const Eigen::VectorXd& z) const {
@@ -47,12 +48,18 @@ class QuadraticProblem final : public Problem {
     std::lock_guard<std::mutex> lock(mutex_);
     return evaluated_;
   }
+  // The size of every EvaluateBatch call, in order.
+  std::vector<int> batch_sizes() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return batch_sizes_;
+  }
 
  private:
   Eigen::Vector3d target_;
   bool constrained_;
   mutable std::mutex mutex_;
   mutable std::vector<Eigen::VectorXd> evaluated_;
+  mutable std::vector<int> batch_sizes_;
 };
 
 // cost = sum_i |z_i - c_i| on QuadraticProblem's box and constraint: a kink at the

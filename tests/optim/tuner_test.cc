@@ -495,6 +495,53 @@ TEST(Tuner, SurrogateIslandRestartsFromAFreshDesignWhenARunHasConverged) {
   EXPECT_NEAR(summary.best.cost, 0.0, 1e-3) << summary.BriefReport();
 }
 
+// The surrogate island asks for tuning.global.batch points at a time, one batch each,
+// whatever the threads; the batch is part of the search (another batch, other points),
+// the threads are not.
+TEST(Tuner, SurrogateIslandAsksForItsBatchAtATime) {
+  for (int batch : {1, 5}) {
+    const QuadraticProblem a(kBeyondTheConstraint, true), b(kBeyondTheConstraint, true);
+    TunerOptions options = SyntheticOptions();
+    options.algorithm = "RBF_DYCORS";
+    options.islands = 1;
+    options.evaluations = 200;
+    options.local = false;
+    options.surrogate_batch = batch;
+    TunerSummary first, second;
+    Tune(options, a, &first);
+    options.threads = 1;
+    Tune(options, b, &second);
+    EXPECT_EQ(first.best_z, second.best_z) << batch;
+    EXPECT_EQ(a.evaluated().size(), b.evaluated().size()) << batch;
+    // The start point, then the designs (8 points) and the iterations: after the first
+    // design, every call is one iteration's batch (the last one perhaps cut by the budget),
+    // or a restart's design.
+    const std::vector<int> sizes = a.batch_sizes();
+    ASSERT_GT(sizes.size(), 3u);
+    EXPECT_EQ(sizes[0], 1);
+    EXPECT_EQ(sizes[1], 8);
+    int full = 0;
+    for (size_t k = 2; k < sizes.size(); ++k) {
+      EXPECT_TRUE(sizes[k] <= batch || sizes[k] == 8) << "call " << k << ": " << sizes[k];
+      full += sizes[k] == batch ? 1 : 0;
+    }
+    EXPECT_GT(full, static_cast<int>(sizes.size()) / 2) << batch;
+    EXPECT_NEAR(first.best.cost, 2.0, 2e-2) << batch << ": " << first.BriefReport();
+  }
+  // Batches of 2 and of 5 search differently.
+  const QuadraticProblem two(kBeyondTheConstraint, true), five(kBeyondTheConstraint, true);
+  TunerOptions options = SyntheticOptions();
+  options.algorithm = "RBF_DYCORS";
+  options.islands = 1;
+  options.evaluations = 60;
+  options.local = false;
+  TunerSummary summary;
+  Tune(options, two, &summary);
+  options.surrogate_batch = 5;
+  Tune(options, five, &summary);
+  EXPECT_NE(two.evaluated().back(), five.evaluated().back());
+}
+
 // Same seed, same result, for every pagmo algorithm, the surrogate island and auto, on 1
 // or 2 threads.
 TEST(Tuner, PagmoAndSurrogateIslandsAreReproducibleWhateverTheThreads) {

@@ -7,8 +7,8 @@
 //     "aggregate": "mean" | "worst",
 //     "constraints": {"settling_bound_max": 60, "torque_peak_max": 30,
 //                     "torque_peak_max_relative": 1.2, "sync_spread_max": 0.02},
-//     "global": {"algorithm": "auto", "evaluations": 1200, "time_limit": 0, "islands": 2},
-//     "polish": {"share": 0.4, "after_per_gain": 40, "step": 0.1},
+//     "global": {"algorithm": "auto", "evaluations": 1200, "time_limit": 0, "islands": 2, "batch": 2},
+//     "polish": {"share": 0, "after_per_gain": 40, "step": 0.1},
 //     "local": {"enabled": false, "iterations": 15, "fd_step": 0.005, "residuals": "cost" | "smooth"},
 //     "seed": 1
 //   }
@@ -31,6 +31,9 @@ namespace tstune {
 // The largest budget a config or --budget may ask for: a million simulations of
 // the paper's run take about a day on two cores.
 constexpr long kMaxEvaluations = 1000000;
+// The most points a surrogate island may ask for at a time (tuning.global.batch): its
+// candidates are 100 d, and a batch is picked from them.
+constexpr int kMaxSurrogateBatch = 64;
 
 struct TuningSettings {
   std::vector<TunedParameter> parameters = ParameterSpace::DefaultParameters();
@@ -40,6 +43,7 @@ struct TuningSettings {
   long evaluations = 1200;         // total budget: start point, all islands and the local stage
   double time_limit = 0.0;         // global-stage wall-time limit [s]; 0: none (a limit breaks reproducibility)
   int islands = 2;                 // independent seeded searches, run in parallel
+  int surrogate_batch = TunerOptions().surrogate_batch;  // "batch": points a surrogate island asks at a time
   std::uint64_t seed = 1;
   // The polish stage (TunerOptions, whose defaults these are): its largest fraction of the
   // budget, the global evaluations per tuned gain before it gets any, BOBYQA's first step.

@@ -35,6 +35,10 @@ struct TunerOptions {
   long evaluations = 1200;
   double time_limit = 0.0;         // wall-time limit [s]; 0: none (a limit breaks reproducibility)
   int islands = 2;                 // independent seeded searches, run in parallel
+  // Points a surrogate island (RBF_DYCORS, auto's island 0) asks for at a time, evaluated
+  // as one batch: more keep more cores or MPI ranks busy. The result depends on it (it is
+  // part of the search), never on the threads.
+  int surrogate_batch = 2;
   std::uint64_t seed = 1;
   // Polish stage: NLopt BOBYQA (in AUGLAG for the constraints) from the global best. It
   // gets what the budget holds beyond polish_after_per_gain evaluations per tuned gain for
