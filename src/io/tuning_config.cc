@@ -100,13 +100,16 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
           "satisfy 1 <= evaluations <= " + std::to_string(kMaxEvaluations));
   t.time_limit = g.Number("time_limit", t.time_limit);
   Require(t.time_limit >= 0.0, g.Field("time_limit"), t.time_limit, "be >= 0 [s] (0: none)");
-  t.islands = static_cast<int>(g.Integer("islands", t.islands));
-  Require(t.islands >= 1 && t.islands <= 64, g.Field("islands"), t.islands, "satisfy 1 <= islands <= 64");
+  // Range-checked as read, before the narrowing to int.
+  const long islands = g.Integer("islands", t.islands);
+  Require(islands >= 1 && islands <= 64, g.Field("islands"), islands, "satisfy 1 <= islands <= 64");
+  t.islands = static_cast<int>(islands);
   Require(t.evaluations >= t.islands, g.Field("evaluations"), t.evaluations,
           "be >= tuning.global.islands " + std::to_string(t.islands));
-  t.surrogate_batch = static_cast<int>(g.Integer("batch", t.surrogate_batch));
-  Require(t.surrogate_batch >= 1 && t.surrogate_batch <= kMaxSurrogateBatch, g.Field("batch"), t.surrogate_batch,
+  const long batch = g.Integer("batch", t.surrogate_batch);
+  Require(batch >= 1 && batch <= kMaxSurrogateBatch, g.Field("batch"), batch,
           "satisfy 1 <= batch <= " + std::to_string(kMaxSurrogateBatch));
+  t.surrogate_batch = static_cast<int>(batch);
   g.Finish();
 
   JsonReader p = r.Object("polish");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 
 #include "optim/evaluator.h"
 #include "optim/incumbent.h"
@@ -34,6 +35,8 @@ BudgetSplit SplitBudget(const TunerOptions& options, int dimension) {
 }
 
 void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* summary) {
+  // A batch of no points would never spend the budget (the config refuses it: tuning.global.batch).
+  if (options.surrogate_batch < 1) throw std::invalid_argument("Tune: surrogate_batch must be >= 1");
   Evaluator evaluator(problem, options);
   *summary = TunerSummary();
 

@@ -28,3 +28,8 @@ add_executable(dispatch_bench dispatch_bench.cc)
 target_link_libraries(dispatch_bench PRIVATE tstune::io)
 target_include_directories(dispatch_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(dispatch_bench PRIVATE TSTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The optimizers' own time per evaluation, on a problem that costs nothing:
+# build/tests/bench/optimizer_overhead_bench.
+add_executable(optimizer_overhead_bench optimizer_overhead_bench.cc)
+target_link_libraries(optimizer_overhead_bench PRIVATE tstune::optim benchmark::benchmark)

@@ -7,12 +7,12 @@ the final costs (max - min, relative to the median) and the median number of eva
 needed to come within 2 % of the best cost any run of that config found.
 
 An entry is an algorithm name as tuning.global.algorithm takes it, run ALONE (one
-island, no polish or local stage), or "auto" (the default tuner: its islands and local
-stage), or a name with options after colons: "GN_CRS2_LM:islands=2:local" (an
+island, no polish or local stage), or "auto" (the default tuner: its islands, and the
+polish and local stages as the config says: off by default), or a name with options after colons: "GN_CRS2_LM:islands=2:local" (an
 old default: AUGLAG(CRS2) on 2 islands, then Ceres), "PAGMO_CMAES_IPOP:polish:local"
 (the polish stage on 0.4 of the budget, as it was in the CMA-ES auto),
-"auto:nolocal" (the default with no local stage: its evaluations go to the global
-stage), "auto:polish" (the default with the polish stage, off by default),
+"auto:local" (the default with the local stage, off by default), "auto:nolocal" (no
+local stage whatever the config says: its evaluations go to the global stage), "auto:polish" (the default with the polish stage, off by default),
 "auto:smooth" (the local stage on the smooth stand-ins of the residuals), "auto:batch=8"
 (the surrogate island asks for 8 points at a time instead of 2).
 

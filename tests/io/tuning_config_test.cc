@@ -62,7 +62,7 @@ TEST(ParseTuningSettings, ReadsWhatItIsGiven) {
   const TuningSettings t = ParseTuningSettings({{"parameters", {{"zeta1", {{"min", 0.5}, {"max", 5.0}}}, {"p1", true}}},
                                                 {"aggregate", "worst"},
                                                 {"global", {{"evaluations", 40}, {"islands", 4}, {"batch", 6}}},
-                                                {"local", {{"enabled", false}, {"iterations", 3}}},
+                                                {"local", {{"enabled", true}, {"iterations", 3}}},
                                                 {"seed", 9}});
   ASSERT_EQ(t.parameters.size(), 2u);
   EXPECT_EQ(t.parameters[0].name, "zeta1");
@@ -73,7 +73,7 @@ TEST(ParseTuningSettings, ReadsWhatItIsGiven) {
   EXPECT_EQ(t.evaluations, 40);
   EXPECT_EQ(t.islands, 4);
   EXPECT_EQ(t.surrogate_batch, 6);
-  EXPECT_FALSE(t.local);
+  EXPECT_TRUE(t.local);  // off by default
   EXPECT_EQ(t.local_iterations, 3);
   EXPECT_EQ(t.seed, 9u);
 }
@@ -104,6 +104,9 @@ TEST(ParseTuningSettings, BadValuesNameTuningDotField) {
   EXPECT_THAT(ErrorOf({{"global", {{"islands", 65}}}}), HasSubstr("tuning.global.islands = 65"));
   EXPECT_THAT(ErrorOf({{"global", {{"batch", 0}}}}), HasSubstr("tuning.global.batch = 0: must satisfy 1 <= batch <= 64"));
   EXPECT_THAT(ErrorOf({{"global", {{"batch", 65}}}}), HasSubstr("tuning.global.batch = 65"));
+  // Checked before the narrowing to int: 2^32 + 2 is not 2.
+  EXPECT_THAT(ErrorOf({{"global", {{"batch", 4294967298L}}}}), HasSubstr("tuning.global.batch = 4294967298"));
+  EXPECT_THAT(ErrorOf({{"global", {{"islands", 4294967298L}}}}), HasSubstr("tuning.global.islands = 4294967298"));
   EXPECT_THAT(ErrorOf({{"local", {{"fd_step", 0.5}}}}), HasSubstr("tuning.local.fd_step = 0.5"));
   EXPECT_THAT(ErrorOf({{"local", {{"enabled", 1}}}}), HasSubstr("tuning.local.enabled: must be true or false"));
   EXPECT_THAT(ErrorOf({{"constraints", {{"torque_peak_max", 0.0}}}}),

@@ -569,6 +569,16 @@ TEST(Tuner, UnknownAlgorithmIsAProgrammersError) {
   EXPECT_THROW(Tune(options, problem, &summary), std::invalid_argument);
 }
 
+// A surrogate batch of no points would loop for ever without spending the budget.
+TEST(Tuner, EmptySurrogateBatchIsAProgrammersError) {
+  const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/false);
+  TunerOptions options = SyntheticOptions();
+  options.algorithm = "RBF_DYCORS";
+  options.surrogate_batch = 0;
+  TunerSummary summary;
+  EXPECT_THROW(Tune(options, problem, &summary), std::invalid_argument);
+}
+
 TEST(GlobalAlgorithms, OneTableForNamesAndAuto) {
   ASSERT_NE(FindGlobalAlgorithm("auto"), nullptr);
   EXPECT_STREQ(FindGlobalAlgorithm("auto")->name, "RBF_DYCORS");

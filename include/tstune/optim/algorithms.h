@@ -43,8 +43,8 @@ struct IslandPlan {
   double share;
 };
 // The islands for an algorithm name: a named algorithm on every island, equal shares.
-// "auto": island 0 runs the surrogate search (RBF_DYCORS) on 9/10 of the budget, island 1
-// AUGLAG(CRS2) on 1/10 (the NLopt search the design keeps), further islands RBF_DYCORS
+// "auto": island 0 runs the surrogate search (RBF_DYCORS) on 19/20 of the budget, island 1
+// AUGLAG(CRS2) on 1/20 (the NLopt search the design keeps), further islands RBF_DYCORS
 // again, sharing that part equally; one island alone is RBF_DYCORS. Why (the best of the
 // combinations measured, on paper-sampled and robust): docs/tuner.md.
 // Throws std::invalid_argument for an unknown name or islands < 1.

@@ -1,8 +1,8 @@
-// The tuner: a global stage (independent seeded islands in parallel: NLopt searches and
-// pagmo2 population searches, see algorithms.h), a polish stage (BOBYQA from the global
-// best, when the budget is large enough), then a Ceres trust-region refinement with a
-// parallel central-difference Jacobian. Options, then Tune, then a Summary (Ceres's
-// shape). It minimises any Problem.
+// The tuner: a global stage (independent seeded islands in parallel: the surrogate search,
+// NLopt searches and pagmo2 population searches, see algorithms.h), then, when asked for
+// (both off by default), a polish stage (BOBYQA from the global best) and a Ceres
+// trust-region refinement with a parallel central-difference Jacobian. Options, then Tune,
+// then a Summary (Ceres's shape). It minimises any Problem.
 #pragma once
 
 #include <atomic>
@@ -48,7 +48,7 @@ struct TunerOptions {
   int polish_after_per_gain = 40;
   double polish_step = 0.1;  // BOBYQA's first radius, a fraction of each box width; 0: NLopt's (a quarter)
   // Local stage: Ceres from the best point. Off by default: after the surrogate search
-  // of auto its tenth of the budget bought 0.003-0.13 % (docs/tuner.md), the same
+  // of auto its tenth of the budget bought 0.003-0.27 % (docs/tuner.md), the same
   // evaluations in the global stage more.
   bool local = false;
   int local_iterations = 15;  // Ceres trust-region iterations
