@@ -430,17 +430,23 @@ TEST(Tuner, EveryPagmoAndSurrogateAlgorithmSolvesTheConstrainedProblemAlone) {
   }
 }
 
+// The surrogate island alone: one island, no local stage.
+TunerOptions SurrogateAlone(long evaluations) {
+  TunerOptions options = SyntheticOptions();
+  options.algorithm = "RBF_DYCORS";
+  options.islands = 1;
+  options.evaluations = evaluations;
+  options.local = false;
+  return options;
+}
+
 // The surrogate island models the constraint too: once it has its design, most of its
 // points are feasible though the optimum sits on the limit (17 % infeasible; with the
 // constraint model ignored 69 %, with the constraint clipped at its median like the cost
 // 53 %: the limit was lost when most points were feasible).
 TEST(Tuner, SurrogateIslandKeepsMostPointsFeasible) {
   const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/true);
-  TunerOptions options = SyntheticOptions();
-  options.algorithm = "RBF_DYCORS";
-  options.islands = 1;
-  options.evaluations = 300;
-  options.local = false;
+  TunerOptions options = SurrogateAlone(300);
   TunerSummary summary;
   Tune(options, problem, &summary);
   const std::vector<Eigen::VectorXd> points = problem.evaluated();
@@ -473,11 +479,7 @@ bool IsLatinHypercube(const std::vector<Eigen::VectorXd>& points, size_t first, 
 // a new Latin hypercube over the whole box, and the island's best is kept.
 TEST(Tuner, SurrogateIslandRestartsFromAFreshDesignWhenARunHasConverged) {
   const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/false);
-  TunerOptions options = SyntheticOptions();
-  options.algorithm = "RBF_DYCORS";
-  options.islands = 1;
-  options.evaluations = 300;
-  options.local = false;
+  TunerOptions options = SurrogateAlone(300);
   TunerSummary summary;
   Tune(options, problem, &summary);
   EXPECT_NE(summary.global.termination.find(" runs)"), std::string::npos) << summary.global.termination;
@@ -501,11 +503,7 @@ TEST(Tuner, SurrogateIslandRestartsFromAFreshDesignWhenARunHasConverged) {
 TEST(Tuner, SurrogateIslandAsksForItsBatchAtATime) {
   for (int batch : {1, 5}) {
     const QuadraticProblem a(kBeyondTheConstraint, true), b(kBeyondTheConstraint, true);
-    TunerOptions options = SyntheticOptions();
-    options.algorithm = "RBF_DYCORS";
-    options.islands = 1;
-    options.evaluations = 200;
-    options.local = false;
+    TunerOptions options = SurrogateAlone(200);
     options.surrogate_batch = batch;
     TunerSummary first, second;
     Tune(options, a, &first);
@@ -530,11 +528,7 @@ TEST(Tuner, SurrogateIslandAsksForItsBatchAtATime) {
   }
   // Batches of 2 and of 5 search differently.
   const QuadraticProblem two(kBeyondTheConstraint, true), five(kBeyondTheConstraint, true);
-  TunerOptions options = SyntheticOptions();
-  options.algorithm = "RBF_DYCORS";
-  options.islands = 1;
-  options.evaluations = 60;
-  options.local = false;
+  TunerOptions options = SurrogateAlone(60);
   TunerSummary summary;
   Tune(options, two, &summary);
   options.surrogate_batch = 5;
