@@ -24,7 +24,8 @@ those. Only feasible records count.
 
 Runs are kept under --out (one tstune run directory each) and reused: a finished run is
 read back, an interrupted one resumed, so the benchmark can be run partially and
-completed later. Measure with --threads 1 (the default): the counts and costs do not
+completed later. A run read back that another build made is named on stderr ("note:"):
+fine for an algorithm whose code did not change, stale for one whose search did. Measure with --threads 1 (the default): the counts and costs do not
 depend on it, and sharing a machine does not spoil them; --jobs N runs N at once.
 
   tests/bench/optimizer_bench.py                       # everything: slow (hours)
@@ -79,6 +80,12 @@ def parse_entry(entry):
     return settings
 
 
+def binary_build(tstune):
+    """The build stamp `tstune --version` prints ("tstune 0.1.0 (build abc123)"), or ""."""
+    out = subprocess.run([tstune, "--version"], capture_output=True, text=True).stdout
+    return out.split("(build ", 1)[1].split(")", 1)[0] if "(build " in out else ""
+
+
 def finished(summary):
     """A run is finished when its summary exists and does not say it was interrupted."""
     if not os.path.exists(summary):
@@ -104,7 +111,15 @@ def run(tstune, config, entry, seed, budget, threads, out):
         print("running:", " ".join(command), file=sys.stderr, flush=True)
         subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
     with open(summary) as f:
-        result = json.load(f)["result"]
+        document = json.load(f)
+    result = document["result"]
+    # Reusing another build's run is how the algorithms whose code did not change stay in
+    # the table; for an entry whose search did change (auto, after its plan moved) it is a
+    # stale row: say so, and let the reader pick a fresh --out.
+    made_by, this_build = document.get("tstune_build", ""), binary_build(tstune)
+    if made_by and made_by != this_build:
+        print("note: %s was made by build %s, not by %s (build %s)" % (directory, made_by, tstune, this_build),
+              file=sys.stderr, flush=True)
     return {"final": result["cost"] if result["feasible"] else float("inf"), "curve": feasible_curve(directory)}
 
 
