@@ -29,7 +29,7 @@ mutations=(
   "polish-count|src/optim/polish_stage.cc|s/s.own_count_only = true;/s.own_count_only = false;/|polish stage: NLopt's count (repeats included) ends a search before its budget"
   "surrogate-restart|src/optim/surrogate_island.cc|s/      if (step < kStepMin) {/      if (false \&\& step < kStepMin) {/|surrogate island: a converged run never gives way to a fresh design"
   "surrogate-batch|src/optim/surrogate_island.cc|s/std::min<long>(island->batch, budget - island->count)/std::min<long>(2, budget - island->count)/|surrogate island: tuning.global.batch ignored (always 2)"
-  "rk4|src/sim/simulator.cc|s/x_ += (h \/ 6.0) \* (k1_ + 2.0 \* k2_ + 2.0 \* k3_ + k4_);/x_ += (h \/ 6.0) * (k1_ + 3.0 * k2_ + k3_ + k4_);/|RK4 weights (1,3,1,1)/6 instead of (1,2,2,1)/6"
+  "rk4|src/sim/simulation_impl.h|s/x_ += (h \/ 6.0) \* (k1_ + 2.0 \* k2_ + 2.0 \* k3_ + k4_);/x_ += (h \/ 6.0) * (k1_ + 3.0 * k2_ + k3_ + k4_);/|RK4 weights (1,3,1,1)/6 instead of (1,2,2,1)/6"
 )
 
 selected=("$@")
