@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace tstune {
@@ -121,6 +122,22 @@ long JsonReader::Integer(const std::string& key, long fallback) {
     throw ConfigError(Field(key) + ": must be an integer, got " + TypeName(*v) + " " + Brief(*v));
   }
   return v->get<long>();
+}
+
+int JsonReader::Int(const std::string& key, int fallback) {
+  const nlohmann::json* v = Get(key);
+  if (!v) return fallback;
+  const long value = Integer(key, fallback);
+  // An unsigned JSON number beyond long's range reads back wrapped: judge it by its own type.
+  const bool fits = v->is_number_unsigned()
+                        ? v->get<unsigned long>() <= static_cast<unsigned long>(std::numeric_limits<int>::max())
+                        : value >= std::numeric_limits<int>::min() && value <= std::numeric_limits<int>::max();
+  if (!fits) {
+    throw ConfigError(Field(key) + " = " + Brief(*v) + ": must be an integer from " +
+                      std::to_string(std::numeric_limits<int>::min()) + " to " +
+                      std::to_string(std::numeric_limits<int>::max()));
+  }
+  return static_cast<int>(value);
 }
 
 bool JsonReader::Boolean(const std::string& key, bool fallback) {

@@ -34,6 +34,8 @@ class JsonReader {
   double Number(const std::string& key, double fallback);
   double RequiredNumber(const std::string& key);
   long Integer(const std::string& key, long fallback);
+  // The same for a field held as an int: a value beyond int's range is refused, not wrapped.
+  int Int(const std::string& key, int fallback);
   bool Boolean(const std::string& key, bool fallback);
   std::string String(const std::string& key, const std::string& fallback);
   // A numeric array of exactly `size` entries (size < 0: any length).

@@ -100,23 +100,20 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
           "satisfy 1 <= evaluations <= " + std::to_string(kMaxEvaluations));
   t.time_limit = g.Number("time_limit", t.time_limit);
   Require(t.time_limit >= 0.0, g.Field("time_limit"), t.time_limit, "be >= 0 [s] (0: none)");
-  // Range-checked as read, before the narrowing to int.
-  const long islands = g.Integer("islands", t.islands);
-  Require(islands >= 1 && islands <= 64, g.Field("islands"), islands, "satisfy 1 <= islands <= 64");
-  t.islands = static_cast<int>(islands);
+  t.islands = g.Int("islands", t.islands);
+  Require(t.islands >= 1 && t.islands <= 64, g.Field("islands"), t.islands, "satisfy 1 <= islands <= 64");
   Require(t.evaluations >= t.islands, g.Field("evaluations"), t.evaluations,
           "be >= tuning.global.islands " + std::to_string(t.islands));
-  const long batch = g.Integer("batch", t.surrogate_batch);
-  Require(batch >= 1 && batch <= kMaxSurrogateBatch, g.Field("batch"), batch,
+  t.surrogate_batch = g.Int("batch", t.surrogate_batch);
+  Require(t.surrogate_batch >= 1 && t.surrogate_batch <= kMaxSurrogateBatch, g.Field("batch"), t.surrogate_batch,
           "satisfy 1 <= batch <= " + std::to_string(kMaxSurrogateBatch));
-  t.surrogate_batch = static_cast<int>(batch);
   g.Finish();
 
   JsonReader p = r.Object("polish");
   t.polish_share = p.Number("share", t.polish_share);
   Require(t.polish_share >= 0.0 && t.polish_share <= 0.9, p.Field("share"), t.polish_share,
           "satisfy 0 <= share <= 0.9");
-  t.polish_after_per_gain = static_cast<int>(p.Integer("after_per_gain", t.polish_after_per_gain));
+  t.polish_after_per_gain = p.Int("after_per_gain", t.polish_after_per_gain);
   Require(t.polish_after_per_gain >= 0 && t.polish_after_per_gain <= 100000, p.Field("after_per_gain"),
           t.polish_after_per_gain, "satisfy 0 <= after_per_gain <= 100000");
   t.polish_step = p.Number("step", t.polish_step);
@@ -126,7 +123,7 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
 
   JsonReader l = r.Object("local");
   t.local = l.Boolean("enabled", t.local);
-  t.local_iterations = static_cast<int>(l.Integer("iterations", t.local_iterations));
+  t.local_iterations = l.Int("iterations", t.local_iterations);
   Require(t.local_iterations >= 1, l.Field("iterations"), t.local_iterations, "be >= 1");
   t.fd_step = l.Number("fd_step", t.fd_step);
   Require(t.fd_step > 0.0 && t.fd_step < 0.25, l.Field("fd_step"), t.fd_step, "satisfy 0 < fd_step < 0.25");

@@ -23,7 +23,7 @@ struct Island {
   std::string stage = "global";  // the history key's stage
   int index = 0;
   int threads = 1;       // evaluations at once within this island
-  int batch = 2;         // points a surrogate island asks for at a time (TunerOptions::surrogate_batch)
+  int batch = TunerOptions().surrogate_batch;  // points a surrogate island asks for at a time
   long budget = 0;       // evaluations this island may make; never exceeded
   std::uint64_t seed = 1;
   double time_limit = 0.0;  // [s] of the stage; 0: none

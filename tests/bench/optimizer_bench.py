@@ -34,6 +34,7 @@ depend on it, and sharing a machine does not spoil them; --jobs N runs N at once
 """
 import argparse
 import concurrent.futures
+import functools
 import json
 import os
 import statistics
@@ -80,6 +81,7 @@ def parse_entry(entry):
     return settings
 
 
+@functools.lru_cache(maxsize=None)
 def binary_build(tstune):
     """The build stamp `tstune --version` prints ("tstune 0.1.0 (build abc123)"), or ""."""
     out = subprocess.run([tstune, "--version"], capture_output=True, text=True).stdout
