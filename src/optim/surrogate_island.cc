@@ -6,7 +6,9 @@
 // goes), and evaluates the candidates that the surrogates predict feasible and best,
 // balanced against distance from what was evaluated. Built for budgets of a few hundred
 // evaluations of a dear simulation: the models use every evaluation, where a population
-// method uses each once.
+// method uses each once. A run that has converged gives way to a fresh design (from the
+// third run on crossed with the best point so far); when too little budget is left for a
+// fresh run, the best run continues instead (docs/tuner.md, "basins").
 //
 // Everything happens in the unit cube u = (z - lo) / (hi - lo). Seeded; a batch of
 // Island::batch points per iteration whatever the thread count, so the result does not
@@ -33,6 +35,18 @@ constexpr double kStepMin = 0.2 / 64.0;  // below it the run has converged: a ne
 constexpr int kSuccessesToGrow = 3;
 constexpr double kImprovement = 1e-3;   // a success: the best cost lowered by this fraction
 const double kWeights[] = {0.3, 0.5, 0.8, 0.95};  // on the surrogate value against distance
+// A restart's design crosses the best point found so far into this share of its Latin
+// hypercube points, each coordinate taken from the best with kCrossover's probability: the
+// gains the good runs agree on (on the paper's arm p1, xi, zeta1) are kept by some points
+// while the others are explored anew. Measured against a plain fresh design (docs/tuner.md).
+constexpr double kCrossedShare = 0.5;
+constexpr double kCrossover = 0.5;
+// Not before two runs have converged: the best of one basin can be a poor parent (robust,
+// seed 1: the first run converged at 0.4569, and the second run, crossed with it, ended
+// at 0.4128, where a plain design found 0.3702).
+constexpr int kRunsBeforeCrossing = 2;
+// The first step of the best run when it takes over the end of the budget.
+constexpr double kFinalStep = 0.05;
 
 // A Latin hypercube of `count` points in the unit cube, each point jittered within its
 // cell (libstdc++'s shuffle and distributions: the same points on every Debian build).
@@ -86,6 +100,14 @@ struct SurrogateIsland {
   std::vector<Eigen::VectorXd> u;  // every point evaluated, unit cube
   std::vector<Evaluation> e;
   int best = -1;  // index into u and e
+  // The converged run with the best point, kept whole for a crossover design or for the
+  // end of the budget.
+  struct RunPoints {
+    std::vector<Eigen::VectorXd> u;
+    std::vector<Evaluation> e;
+    int best = -1;
+  };
+  RunPoints kept;
 
   SurrogateIsland(const Problem& p, Island* s)
       : problem(p),
@@ -217,19 +239,36 @@ struct SurrogateIsland {
     return picked;
   }
 
-  // The initial design of a run: a Latin hypercube of design_size points (the first run's
-  // first point the problem's start point, on island 0), as far as the budget goes.
+  // The initial design of a run, as far as the budget goes: a Latin hypercube of
+  // design_size points; the first run's first point the problem's start point (on island
+  // 0), a later run's first points crossed with the best point of the runs before
+  // (from the third run on).
   void Design(int run) {
     const int design = static_cast<int>(std::min<long>(island->budget - island->count, design_size));
     if (design <= 0) return;
-    std::vector<Eigen::VectorXd> first = LatinHypercube(design, d, rng);
-    if (island->index == 0 && run == 0) first[0] = ((problem.StartPoint() - lo).array() / (hi - lo).array()).matrix();
-    Evaluate(first);
+    std::vector<Eigen::VectorXd> points = LatinHypercube(design, d, rng);
+    if (island->index == 0 && run == 0) points[0] = ((problem.StartPoint() - lo).array() / (hi - lo).array()).matrix();
+    if (run >= kRunsBeforeCrossing) {
+      const Eigen::VectorXd& parent = kept.u[kept.best];
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      for (int k = 0; k < static_cast<int>(design * kCrossedShare); ++k) {
+        for (int i = 0; i < d; ++i) {
+          if (unit(rng) >= 1.0 - kCrossover) points[k][i] = parent[i];
+        }
+      }
+    }
+    Evaluate(points);
+  }
+
+  // A run has converged: keep it if it found the best point so far.
+  void KeepIfBest() {
+    if (kept.best < 0 || IsBetter(e[best], kept.e[kept.best])) kept = RunPoints{u, e, best};
   }
 
   void Run() {
     const long budget = island->budget;
     int run = 0;
+    long final_from = -1;  // island->count when the best run was taken up again for the end
     Design(run);
     long run_start = 0;  // island->count when the run began
     double step = kStepStart;
@@ -267,17 +306,35 @@ struct SurrogateIsland {
       }
       if (successes >= kSuccessesToGrow) step = std::min(2.0 * step, kStepStart), successes = 0;
       if (failures >= failures_to_shrink) step /= 2.0, failures = 0;
+      if (step < kStepMin && final_from >= 0) step = kStepMin;  // the last run: no more restarts
       if (step < kStepMin) {
-        // Converged: a fresh run elsewhere, its models free of this one's points (the
-        // island keeps its best), as restarted DYCORS does.
+        KeepIfBest();
+        const double mean_run = static_cast<double>(island->count) / (run + 1);
+        if (run >= 1 && static_cast<double>(budget - island->count) < mean_run) {
+          // Too little budget left for a fresh run to converge (on paper-sampled such a
+          // run never held the best of five seeds): the best run continues instead, with
+          // its own points and models. Not after a single run: with one basin seen, a
+          // second is worth more than the rest of the first (robust, seed 1: the second
+          // run, cut off by the budget, found 0.3702 where the first converged at 0.4569).
+          u = kept.u, e = kept.e, best = kept.best;
+          step = kFinalStep, successes = 0, failures = 0;
+          final_from = island->count;
+          continue;
+        }
+        // A fresh run elsewhere, its models free of this one's points (the island keeps
+        // its best), as restarted DYCORS does.
         u.clear(), e.clear(), best = -1;
         run_start = island->count;
         Design(++run);
         step = kStepStart, successes = 0, failures = 0;
       }
     }
-    island->termination =
-        run == 0 ? "evaluation budget reached" : "evaluation budget reached (" + std::to_string(run + 1) + " runs)";
+    island->termination = "evaluation budget reached";
+    if (run > 0) {
+      island->termination += " (" + std::to_string(run + 1) + " runs" +
+                             (final_from >= 0 ? "; the best one continued from evaluation " + std::to_string(final_from) : "") +
+                             ")";
+    }
   }
 };
 

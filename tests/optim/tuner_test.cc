@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -476,25 +477,101 @@ bool IsLatinHypercube(const std::vector<Eigen::VectorXd>& points, size_t first, 
 }
 
 // A surrogate run that has converged (its step shrunk six times) gives way to a fresh one:
-// a new Latin hypercube over the whole box, and the island's best is kept.
-TEST(Tuner, SurrogateIslandRestartsFromAFreshDesignWhenARunHasConverged) {
+// a new Latin hypercube over the whole box, and the island's best is kept. From the third
+// run on, half the design's points are crossed with the best point so far (each
+// coordinate taken from it with probability 1/2).
+TEST(Tuner, SurrogateIslandRestartsFromAFreshDesignCrossedWithTheBest) {
+  const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/false);
+  TunerOptions options = SurrogateAlone(600);
+  TunerSummary summary;
+  Tune(options, problem, &summary);
+  EXPECT_NE(summary.global.termination.find(" runs"), std::string::npos) << summary.global.termination;
+  const std::vector<Eigen::VectorXd> points = problem.evaluated();
+  const std::vector<int> sizes = problem.batch_sizes();
+  const int design = 2 * (problem.dimension() + 1);
+  const size_t first_run = 1 + design;  // the start point, then the first design
+  ASSERT_GE(sizes.size(), 2u);
+  ASSERT_EQ(sizes[1], design);
+  int restarts = 0, crossed = 0, inherited = 0;
+  size_t at = first_run;
+  for (size_t call = 2; call < sizes.size(); at += sizes[call], ++call) {
+    if (sizes[call] != design) continue;
+    ++restarts;
+    // Each run spent its points near its own best: a restart comes only after the models
+    // had points to work with, not at once.
+    EXPECT_GT(at, first_run + 20);
+    // The best point before the restart: the parent of the crossed half.
+    size_t parent = 0;
+    for (size_t k = 1; k < at; ++k) {
+      if (problem.At(points[k]).cost < problem.At(points[parent]).cost) parent = k;
+    }
+    const int crossing = restarts == 1 ? 0 : design / 2;  // the design's first points
+    for (int k = 0; k < design; ++k) {
+      for (int i = 0; i < problem.dimension(); ++i) {
+        const bool same = points[at + k][i] == points[parent][i];
+        if (k < crossing) {
+          ++crossed, inherited += same ? 1 : 0;
+        } else {
+          EXPECT_FALSE(same) << "restart " << restarts << " at " << at << ", point " << k << ", coordinate " << i;
+        }
+      }
+    }
+    // The other half is a Latin hypercube's: no two of its points in one cell of a
+    // coordinate.
+    for (int i = 0; i < problem.dimension(); ++i) {
+      std::set<int> cells;
+      for (int k = design / 2; k < design; ++k) {
+        const double unit = (points[at + k][i] - problem.LowerBounds()[i]) /
+                            (problem.UpperBounds()[i] - problem.LowerBounds()[i]);
+        cells.insert(std::min(design - 1, static_cast<int>(unit * design)));
+      }
+      EXPECT_EQ(static_cast<int>(cells.size()), design - design / 2) << "restart at " << at << ", coordinate " << i;
+    }
+  }
+  ASSERT_GE(restarts, 3) << "too few fresh designs after the first run";
+  EXPECT_GT(inherited, crossed / 4) << inherited << " of " << crossed << " coordinates";
+  EXPECT_LT(inherited, 3 * crossed / 4) << inherited << " of " << crossed << " coordinates";
+  EXPECT_NEAR(summary.best.cost, 0.0, 1e-3) << summary.BriefReport();
+}
+
+// When a run converges with less budget left than the runs so far took on average, no
+// fresh run starts: the best run continues to the end, from its best point.
+TEST(Tuner, SurrogateIslandSpendsTheEndOfItsBudgetInTheBestRun) {
   const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/false);
   TunerOptions options = SurrogateAlone(300);
   TunerSummary summary;
   Tune(options, problem, &summary);
-  EXPECT_NE(summary.global.termination.find(" runs)"), std::string::npos) << summary.global.termination;
+  const std::string& termination = summary.global.termination;
+  const std::string marker = "the best one continued from evaluation ";
+  const size_t found = termination.find(marker);
+  ASSERT_NE(found, std::string::npos) << termination;
+  const long from = std::stol(termination.substr(found + marker.size()));
+  const int runs = std::stoi(termination.substr(termination.find('(') + 1));
   const std::vector<Eigen::VectorXd> points = problem.evaluated();
-  const int design = 2 * (problem.dimension() + 1);
-  const size_t first_run = 1 + design;  // the start point, then the first design
-  std::vector<size_t> restarts;
-  for (size_t k = first_run; k + design <= points.size(); ++k) {
-    if (IsLatinHypercube(points, k, design, problem)) restarts.push_back(k), k += design - 1;
+  ASSERT_EQ(static_cast<long>(points.size()), options.evaluations);
+  ASSERT_GT(from, 0);
+  ASSERT_LT(from, options.evaluations);
+  // The rule: less left than the mean run.
+  EXPECT_LT(static_cast<double>(options.evaluations - from), static_cast<double>(from) / runs);
+  // No design after it: every call from there on is one iteration's batch.
+  const std::vector<int> sizes = problem.batch_sizes();
+  long at = 0;
+  for (int size : sizes) {
+    if (at >= from) EXPECT_LE(size, options.surrogate_batch) << "a call of " << size << " at evaluation " << at;
+    at += size;
   }
-  ASSERT_FALSE(restarts.empty()) << "no fresh design after the first run";
-  // Each run spent its points near its own best: a restart comes only after the models
-  // had points to work with, not at once.
-  EXPECT_GT(restarts.front(), first_run + 20);
-  EXPECT_NEAR(summary.best.cost, 0.0, 1e-3) << summary.BriefReport();
+  // The points after it lie near the best point before it: steps of 0.05 to 0.2 of the box
+  // (measured: all within 0.199), where a fresh design's points spread over the box.
+  size_t best = 0;
+  for (long k = 1; k < from; ++k) {
+    if (problem.At(points[k]).cost < problem.At(points[best]).cost) best = k;
+  }
+  const Eigen::ArrayXd width = problem.UpperBounds() - problem.LowerBounds();
+  double farthest = 0.0;
+  for (long k = from; k < options.evaluations; ++k) {
+    farthest = std::max(farthest, ((points[k] - points[best]).array() / width).matrix().norm());
+  }
+  EXPECT_LT(farthest, 0.3);
 }
 
 // The surrogate island asks for tuning.global.batch points at a time, one batch each,
