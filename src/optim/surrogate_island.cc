@@ -307,13 +307,14 @@ struct SurrogateIsland {
       if (successes >= kSuccessesToGrow) step = std::min(2.0 * step, kStepStart), successes = 0;
       if (failures >= failures_to_shrink) step /= 2.0, failures = 0;
       if (step < kStepMin && final_from >= 0) step = kStepMin;  // the last run: no more restarts
-      if (step < kStepMin) {
+      if (step < kStepMin && island->count < budget) {  // (converged on the last batch: done)
         KeepIfBest();
         const double mean_run = static_cast<double>(island->count) / (run + 1);
         if (run >= 1 && static_cast<double>(budget - island->count) < mean_run) {
           // Too little budget left for a fresh run to converge (on paper-sampled such a
           // run never held the best of five seeds): the best run continues instead, with
-          // its own points and models. Not after a single run: with one basin seen, a
+          // its own points and models (the coordinate probability p keeps falling on the
+          // last run's schedule). Not after a single run: with one basin seen, a
           // second is worth more than the rest of the first (robust, seed 1: the second
           // run, cut off by the budget, found 0.3702 where the first converged at 0.4569).
           u = kept.u, e = kept.e, best = kept.best;

@@ -1,9 +1,10 @@
 // A synthetic generic problem for the optimizer tests: cost = |z - c|^2 over the box
 // [0.5, 5] x [0.5, 5] x [0.52, 0.98], optionally subject to g(z) = z0 + z1 - 3 <= 0,
 // with residuals sqrt(2) (z - c); it records every point it is asked for. And a kinked
-// variant with smooth stand-ins for the local stage.
+// variant with smooth stand-ins for the local stage, and one with two bowls.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <vector>
@@ -99,6 +100,47 @@ class KinkedProblem final : public Problem {
 
  private:
   QuadraticProblem shape_;
+};
+
+// Two bowls on QuadraticProblem's box, unconstrained: cost = min(10 |z - deep|^2,
+// |z - shallow|^2 + 0.5), the narrow deep bowl's bottom 0, the wide shallow one's 0.5;
+// residuals of the lower bowl. For the surrogate island's runs, which end in one bowl or
+// the other.
+class TwoBowlProblem final : public Problem {
+ public:
+  Eigen::VectorXd LowerBounds() const override { return shape_.LowerBounds(); }
+  Eigen::VectorXd UpperBounds() const override { return shape_.UpperBounds(); }
+  Eigen::VectorXd StartPoint() const override { return shape_.StartPoint(); }
+  int num_constraints() const override { return 0; }
+  int num_residuals() const override { return 3; }
+  std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points, int threads) const override {
+    std::vector<Evaluation> out;
+    for (const Eigen::VectorXd& z : points) out.push_back(At(z));
+    shape_.EvaluateBatch(points, threads);  // records the points and the batch sizes
+    return out;
+  }
+  Evaluation At(const Eigen::VectorXd& z) const {
+    Evaluation e;
+    const double to_deep = kDeepCurvature * (z - kDeep).squaredNorm();
+    const double to_shallow = (z - kShallow).squaredNorm() + kShallowBottom;
+    const Eigen::Vector3d& c = to_deep <= to_shallow ? kDeep : kShallow;
+    e.cost = std::min(to_deep, to_shallow);
+    const double scale = to_deep <= to_shallow ? std::sqrt(kDeepCurvature) : 1.0;
+    for (int i = 0; i < 3; ++i) e.residuals.push_back(std::sqrt(2.0) * scale * (z[i] - c[i]));
+    return e;
+  }
+  bool InDeepBowl(const Eigen::VectorXd& z) const {
+    return kDeepCurvature * (z - kDeep).squaredNorm() <= (z - kShallow).squaredNorm() + kShallowBottom;
+  }
+  std::vector<Eigen::VectorXd> evaluated() const { return shape_.evaluated(); }
+  std::vector<int> batch_sizes() const { return shape_.batch_sizes(); }
+
+ private:
+  inline static const Eigen::Vector3d kDeep{1.5, 1.5, 0.6};
+  inline static const Eigen::Vector3d kShallow{4.0, 4.0, 0.9};
+  static constexpr double kShallowBottom = 0.5;
+  static constexpr double kDeepCurvature = 10.0;
+  QuadraticProblem shape_{Eigen::Vector3d(1.5, 1.5, 0.6), false};
 };
 
 inline TunerOptions SyntheticOptions() {

@@ -23,6 +23,7 @@ namespace {
 
 using test::QuadraticProblem;
 using test::SyntheticOptions;
+using test::TwoBowlProblem;
 
 void ExpectEveryPointInsideTheBox(const QuadraticProblem& problem) {
   const Eigen::VectorXd lo = problem.LowerBounds(), hi = problem.UpperBounds();
@@ -460,22 +461,6 @@ TEST(Tuner, SurrogateIslandKeepsMostPointsFeasible) {
   EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << summary.BriefReport();
 }
 
-// Whether points[first, first + n) form a Latin hypercube of the box: in every coordinate
-// each of the n equal cells holds exactly one of them.
-bool IsLatinHypercube(const std::vector<Eigen::VectorXd>& points, size_t first, int n, const Problem& problem) {
-  const Eigen::VectorXd lo = problem.LowerBounds(), hi = problem.UpperBounds();
-  for (int i = 0; i < problem.dimension(); ++i) {
-    std::vector<bool> seen(n, false);
-    for (int k = 0; k < n; ++k) {
-      const double unit = (points[first + k][i] - lo[i]) / (hi[i] - lo[i]);
-      const int cell = std::min(n - 1, static_cast<int>(unit * n));
-      if (seen[cell]) return false;
-      seen[cell] = true;
-    }
-  }
-  return true;
-}
-
 // A surrogate run that has converged (its step shrunk six times) gives way to a fresh one:
 // a new Latin hypercube over the whole box, and the island's best is kept. From the third
 // run on, half the design's points are crossed with the best point so far (each
@@ -535,43 +520,56 @@ TEST(Tuner, SurrogateIslandRestartsFromAFreshDesignCrossedWithTheBest) {
 }
 
 // When a run converges with less budget left than the runs so far took on average, no
-// fresh run starts: the best run continues to the end, from its best point.
+// fresh run starts: the best run continues to the end, from its best point. On two bowls,
+// with a seed whose last run before that ends in the shallow bowl and an earlier run in
+// the deep one, the end of the budget goes to the deep bowl.
 TEST(Tuner, SurrogateIslandSpendsTheEndOfItsBudgetInTheBestRun) {
-  const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/false);
-  TunerOptions options = SurrogateAlone(300);
+  const TwoBowlProblem problem;
+  TunerOptions options = SurrogateAlone(400);
+  options.seed = 6;  // chosen for the premise below (of seeds 1-10 at 300 and 400, only 6 at 400 has it)
   TunerSummary summary;
   Tune(options, problem, &summary);
   const std::string& termination = summary.global.termination;
   const std::string marker = "the best one continued from evaluation ";
   const size_t found = termination.find(marker);
   ASSERT_NE(found, std::string::npos) << termination;
+  // The island's evaluation k is the problem's point 1 + k (the tuner's start point first).
   const long from = std::stol(termination.substr(found + marker.size()));
+  const long budget = options.evaluations - 1;
   const int runs = std::stoi(termination.substr(termination.find('(') + 1));
   const std::vector<Eigen::VectorXd> points = problem.evaluated();
   ASSERT_EQ(static_cast<long>(points.size()), options.evaluations);
   ASSERT_GT(from, 0);
-  ASSERT_LT(from, options.evaluations);
+  ASSERT_LT(from, budget);
   // The rule: less left than the mean run.
-  EXPECT_LT(static_cast<double>(options.evaluations - from), static_cast<double>(from) / runs);
-  // No design after it: every call from there on is one iteration's batch.
+  EXPECT_LT(static_cast<double>(budget - from), static_cast<double>(from) / runs);
+  // No design after it: every call from there on is one iteration's batch. The last
+  // design before it began the last run.
   const std::vector<int> sizes = problem.batch_sizes();
-  long at = 0;
+  const int design = 2 * (problem.dimension() + 1);
+  long at = -1, last_design = -1;  // island evaluations
   for (int size : sizes) {
     if (at >= from) EXPECT_LE(size, options.surrogate_batch) << "a call of " << size << " at evaluation " << at;
+    if (size == design && at > 0 && at < from) last_design = at;
     at += size;
   }
-  // The points after it lie near the best point before it: steps of 0.05 to 0.2 of the box
-  // (measured: all within 0.199), where a fresh design's points spread over the box.
-  size_t best = 0;
-  for (long k = 1; k < from; ++k) {
-    if (problem.At(points[k]).cost < problem.At(points[best]).cost) best = k;
-  }
+  ASSERT_GT(last_design, 0);
+  const auto best_of = [&](long first, long end) {
+    long best = first;
+    for (long k = first; k < end; ++k) {
+      if (problem.At(points[1 + k]).cost < problem.At(points[1 + best]).cost) best = k;
+    }
+    return best;
+  };
+  const long kept = best_of(0, from), last = best_of(last_design, from);
+  ASSERT_TRUE(problem.InDeepBowl(points[1 + kept]));
+  ASSERT_FALSE(problem.InDeepBowl(points[1 + last])) << "the premise: the last run in the shallow bowl";
+  // The points after it lie near the best point before it, in the deep bowl.
   const Eigen::ArrayXd width = problem.UpperBounds() - problem.LowerBounds();
-  double farthest = 0.0;
-  for (long k = from; k < options.evaluations; ++k) {
-    farthest = std::max(farthest, ((points[k] - points[best]).array() / width).matrix().norm());
+  for (long k = from; k < budget; ++k) {
+    EXPECT_TRUE(problem.InDeepBowl(points[1 + k])) << "evaluation " << k;
+    EXPECT_LT(((points[1 + k] - points[1 + kept]).array() / width).matrix().norm(), 0.3) << "evaluation " << k;
   }
-  EXPECT_LT(farthest, 0.3);
 }
 
 // The surrogate island asks for tuning.global.batch points at a time, one batch each,
