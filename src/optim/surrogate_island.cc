@@ -19,6 +19,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "optim/cubic_rbf.h"
@@ -260,9 +261,10 @@ struct SurrogateIsland {
     Evaluate(points);
   }
 
-  // A run has converged: keep it if it found the best point so far.
+  // A run has converged: keep it if it found the best point so far. Its points are moved:
+  // the caller either restores `kept` or starts a fresh run.
   void KeepIfBest() {
-    if (kept.best < 0 || IsBetter(e[best], kept.e[kept.best])) kept = RunPoints{u, e, best};
+    if (kept.best < 0 || IsBetter(e[best], kept.e[kept.best])) kept = RunPoints{std::move(u), std::move(e), best};
   }
 
   void Run() {
@@ -317,7 +319,7 @@ struct SurrogateIsland {
           // last run's schedule). Not after a single run: with one basin seen, a
           // second is worth more than the rest of the first (robust, seed 1: the second
           // run, cut off by the budget, found 0.3702 where the first converged at 0.4569).
-          u = kept.u, e = kept.e, best = kept.best;
+          u = std::move(kept.u), e = std::move(kept.e), best = kept.best;  // no restart follows
           step = kFinalStep, successes = 0, failures = 0;
           final_from = island->count;
           continue;

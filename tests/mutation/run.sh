@@ -31,7 +31,7 @@ mutations=(
   "surrogate-crossover|src/optim/surrogate_island.cc|s/constexpr double kCrossover = 0.5;/constexpr double kCrossover = 0.0;/|surrogate island: a restart's design is a plain Latin hypercube, not crossed with the best point"
   "surrogate-cross-early|src/optim/surrogate_island.cc|s/constexpr int kRunsBeforeCrossing = 2;/constexpr int kRunsBeforeCrossing = 1;/|surrogate island: the second run's design already crossed with the first run's best"
   "surrogate-final|src/optim/surrogate_island.cc|s/        if (run >= 1 \&\& static_cast<double>(budget - island->count) < mean_run) {/        if (false) {/|surrogate island: a fresh run starts however little budget is left, the best run is never continued"
-  "surrogate-restore|src/optim/surrogate_island.cc|s/          u = kept.u, e = kept.e, best = kept.best;//|surrogate island: at the end of the budget the last run goes on instead of the best one"
+  "surrogate-restore|src/optim/surrogate_island.cc|s/          u = std::move(kept.u), e = std::move(kept.e), best = kept.best;  \/\/ no restart follows//|surrogate island: at the end of the budget the last run goes on instead of the best one"
   "surrogate-batch|src/optim/surrogate_island.cc|s/std::min<long>(island->batch, budget - island->count)/std::min<long>(2, budget - island->count)/|surrogate island: tuning.global.batch ignored (always 2)"
   "rk4|src/sim/simulation_impl.h|s/x_ += (h \/ 6.0) \* (k1_ + 2.0 \* k2_ + 2.0 \* k3_ + k4_);/x_ += (h \/ 6.0) * (k1_ + 3.0 * k2_ + k3_ + k4_);/|RK4 weights (1,3,1,1)/6 instead of (1,2,2,1)/6"
 )
