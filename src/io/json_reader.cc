@@ -55,6 +55,12 @@ void Require(bool ok, const std::string& field, const nlohmann::json& value,
 
 namespace {
 const char* TypeName(const nlohmann::json& v) { return v.type_name(); }
+
+// "field = value: must be an integer from lo to hi".
+ConfigError OutOfRange(const std::string& field, const std::string& value, long lo, long hi) {
+  return ConfigError(field + " = " + value + ": must be an integer from " + std::to_string(lo) + " to " +
+                     std::to_string(hi));
+}
 }  // namespace
 
 double AsNumber(const nlohmann::json& value, const std::string& field) {
@@ -121,21 +127,19 @@ long JsonReader::Integer(const std::string& key, long fallback) {
   if (!v->is_number_integer()) {
     throw ConfigError(Field(key) + ": must be an integer, got " + TypeName(*v) + " " + Brief(*v));
   }
+  // The parser keeps a non-negative integer unsigned: beyond long's range it would read
+  // back wrapped (18446744073709551615 as -1).
+  if (v->is_number_unsigned() && v->get<unsigned long>() > static_cast<unsigned long>(std::numeric_limits<long>::max())) {
+    throw OutOfRange(Field(key), Brief(*v), std::numeric_limits<long>::min(), std::numeric_limits<long>::max());
+  }
   return v->get<long>();
 }
 
 int JsonReader::Int(const std::string& key, int fallback) {
-  const nlohmann::json* v = Get(key);
-  if (!v) return fallback;
   const long value = Integer(key, fallback);
-  // An unsigned JSON number beyond long's range reads back wrapped: judge it by its own type.
-  const bool fits = v->is_number_unsigned()
-                        ? v->get<unsigned long>() <= static_cast<unsigned long>(std::numeric_limits<int>::max())
-                        : value >= std::numeric_limits<int>::min() && value <= std::numeric_limits<int>::max();
-  if (!fits) {
-    throw ConfigError(Field(key) + " = " + Brief(*v) + ": must be an integer from " +
-                      std::to_string(std::numeric_limits<int>::min()) + " to " +
-                      std::to_string(std::numeric_limits<int>::max()));
+  if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max()) {
+    throw OutOfRange(Field(key), std::to_string(value), std::numeric_limits<int>::min(),
+                     std::numeric_limits<int>::max());
   }
   return static_cast<int>(value);
 }

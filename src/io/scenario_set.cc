@@ -67,6 +67,7 @@ std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const
     const long count = g.Integer("count", 16);
     Require(count >= 1 && count <= 10000, g.Field("count"), count, "satisfy 1 <= count <= 10000");
     const long seed = g.Integer("seed", 1);
+    Require(seed >= 0, g.Field("seed"), seed, "be >= 0");
     const bool include_base = g.Boolean("include_base", false);
     Eigen::VectorXd q_min = base.initial_q, q_max = base.initial_q;
     if (g.Has("initial_q")) {

@@ -76,6 +76,8 @@ TEST(ParseConfig, BadValuesNameTheFieldAndTheRule) {
   EXPECT_THAT(ErrorOf([] { ParseConfig({{"metrics", {{"eps_rel", 1.5}}}}); }), HasSubstr("metrics.eps_rel = 1.5"));
   EXPECT_THAT(ErrorOf([] { ParseConfig({{"scenario", {{"initial_state", {{"q", {1.0}}}}}}}); }),
               HasSubstr("scenario.initial_state.q: must have 2 entries"));
+  EXPECT_THAT(ErrorOf([] { ParseConfig({{"scenario", {{"sensor_noise", {{"seed", -3}}}}}}); }),
+              HasSubstr("scenario.sensor_noise.seed = -3: must be >= 0"));
   EXPECT_THAT(ErrorOf([] { ParseConfig(nlohmann::json::array()); }), HasSubstr("config: must be an object"));
 }
 

@@ -65,6 +65,25 @@ TEST(JsonReader, WrongTypesNameTheField) {
   EXPECT_THAT(ErrorOf([] { JsonReader(nlohmann::json::array(), ""); }), HasSubstr("config: must be an object"));
 }
 
+// An integer beyond the field's type is an error naming the value as written, never a
+// wrapped one (the parser keeps 18446744073709551615 unsigned; read as a long it is -1).
+TEST(JsonReader, IntegersBeyondTheirTypeAreRejectedNotWrapped) {
+  const nlohmann::json doc = nlohmann::json::parse(
+      R"({"max": 18446744073709551615, "big": 9223372036854775808, "long": 9223372036854775807,
+          "low": -9223372036854775808, "int": 2147483648, "neg": -2147483649, "edge": -2147483648})");
+  JsonReader r(doc, "top");
+  EXPECT_EQ(ErrorOf([&] { r.Integer("max", 0); }),
+            "top.max = 18446744073709551615: must be an integer from -9223372036854775808 to 9223372036854775807");
+  EXPECT_THAT(ErrorOf([&] { r.Integer("big", 0); }), HasSubstr("top.big = 9223372036854775808: must be an integer"));
+  EXPECT_EQ(r.Integer("long", 0), std::numeric_limits<long>::max());
+  EXPECT_EQ(r.Integer("low", 0), std::numeric_limits<long>::min());
+  EXPECT_THAT(ErrorOf([&] { r.Int("max", 0); }), HasSubstr("top.max = 18446744073709551615: must be an integer"));
+  EXPECT_EQ(ErrorOf([&] { r.Int("int", 0); }), "top.int = 2147483648: must be an integer from -2147483648 to 2147483647");
+  EXPECT_THAT(ErrorOf([&] { r.Int("neg", 0); }), HasSubstr("top.neg = -2147483649: must be an integer from"));
+  EXPECT_EQ(r.Int("edge", 0), std::numeric_limits<int>::min());
+  EXPECT_EQ(r.Int("absent", 7), 7);
+}
+
 TEST(JsonReader, FinishRejectsKeysNothingRead) {
   JsonReader r({{"dt", 1e-4}, {"dtt", 1e-4}}, "scenario");
   r.Number("dt", 0.0);

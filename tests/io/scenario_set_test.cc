@@ -145,6 +145,7 @@ TEST(ScenarioSet, GenerateCountLimitsAndBadRanges) {
   EXPECT_THAT(ErrorOf(Generate({{"count", 0}})), HasSubstr("scenario_set.generate.count = 0: must satisfy 1 <= count <= 10000"));
   EXPECT_THAT(ErrorOf(Generate({{"count", 10001}})), HasSubstr("scenario_set.generate.count = 10001"));
   EXPECT_THAT(ErrorOf(Generate({{"count", 2.5}})), HasSubstr("scenario_set.generate.count: must be an integer"));
+  EXPECT_THAT(ErrorOf(Generate({{"seed", -1}})), HasSubstr("scenario_set.generate.seed = -1: must be >= 0"));
   EXPECT_EQ(Build(Generate({{"count", 1}})).size(), 1u);
   EXPECT_THAT(ErrorOf(Generate({{"payload_mass", {{"min", 0.5}, {"max", 0.1}}}})),
               HasSubstr("scenario_set.generate.payload_mass.max = 0.1: must be >= min 0.5"));
