@@ -42,7 +42,7 @@ std::vector<std::string> Corpus() {
 std::string Mutate(std::string text, std::mt19937_64* rng) {
   static const std::vector<std::string> tokens = {
       "{", "}", "[", "]", ",", ":", "\"", "null", "true", "-", "1e999", "-1e308", "1e-320", "0", "-1",
-      "nan", "\"dt\": 0,", "\"name\": \"a/b\"", "\\u0000", "\xff", "\xc3", "99999999999999999999", "\"\"", "1.5",
+      "nan", "\"dt\": 0,", "\"name\": \"a/b\"", "\\u0000", "\xff", "\xc3", "99999999999999999999", "18446744073709551615", "\"\"", "1.5",
       "{\"scenario\": {}}", "\"faults\": [{}]", "\"joint\": 7", "\"count\": 100000", "\"list\": []"};
   std::uniform_int_distribution<int> kind(0, 6);
   const int rounds = 1 + static_cast<int>((*rng)() % 4);
@@ -96,7 +96,7 @@ std::string MutateValue(const std::string& text, std::mt19937_64* rng) {
     }
   }
   static const std::vector<nlohmann::json> replacements = {
-      nullptr, true, 0, -1, 1e308, -1e308, 1e-320, 0.5, 2, 7, 100000, "", "x", "abrupt", "sampled",
+      nullptr, true, 0, -1, 1e308, -1e308, 1e-320, 0.5, 2, 7, 100000, 18446744073709551615ULL, "", "x", "abrupt", "sampled",
       nlohmann::json::array(), nlohmann::json::array({1.0}), nlohmann::json::array({0.0, 0.0, 0.0}),
       nlohmann::json::object(), nlohmann::json::parse(R"({"joint": 2, "onset": 1, "effectiveness": 0})")};
   if (parent && parent->is_object() && !key.empty() && (*rng)() % 5 == 0) {
