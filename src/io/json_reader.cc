@@ -144,6 +144,12 @@ int JsonReader::Int(const std::string& key, int fallback) {
   return static_cast<int>(value);
 }
 
+std::uint64_t JsonReader::Seed(const std::string& key, std::uint64_t fallback) {
+  const long seed = Integer(key, static_cast<long>(fallback));
+  Require(seed >= 0, Field(key), seed, "be >= 0");
+  return static_cast<std::uint64_t>(seed);
+}
+
 bool JsonReader::Boolean(const std::string& key, bool fallback) {
   const nlohmann::json* v = Get(key);
   if (!v) return fallback;

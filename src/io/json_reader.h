@@ -3,6 +3,7 @@
 //   "scenario.dt = 0.0003: must divide the sample period 0.001"
 #pragma once
 
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -36,6 +37,8 @@ class JsonReader {
   long Integer(const std::string& key, long fallback);
   // The same for a field held as an int: a value beyond int's range is refused, not wrapped.
   int Int(const std::string& key, int fallback);
+  // A random generator's seed: an integer >= 0 (every seed of a config reads this way).
+  std::uint64_t Seed(const std::string& key, std::uint64_t fallback);
   bool Boolean(const std::string& key, bool fallback);
   std::string String(const std::string& key, const std::string& fallback);
   // A numeric array of exactly `size` entries (size < 0: any length).

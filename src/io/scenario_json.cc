@@ -211,9 +211,7 @@ Scenario ParseScenario(JsonReader r, const Scenario& d, const ArmShape& arm) {
   plant.Finish();
 
   JsonReader noise = r.Object("sensor_noise");
-  const long noise_seed = noise.Integer("seed", static_cast<long>(d.noise.seed));
-  Require(noise_seed >= 0, noise.Field("seed"), noise_seed, "be >= 0");
-  s.noise.seed = static_cast<std::uint64_t>(noise_seed);
+  s.noise.seed = noise.Seed("seed", d.noise.seed);
   s.noise.position_std = noise.Number("position_std", d.noise.position_std);
   Require(s.noise.position_std >= 0.0, noise.Field("position_std"), s.noise.position_std, "be >= 0 [rad]");
   s.noise.velocity_std = noise.Number("velocity_std", d.noise.velocity_std);

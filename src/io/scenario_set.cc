@@ -66,8 +66,7 @@ std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const
     JsonReader g = r.Object("generate");
     const long count = g.Integer("count", 16);
     Require(count >= 1 && count <= 10000, g.Field("count"), count, "satisfy 1 <= count <= 10000");
-    const long seed = g.Integer("seed", 1);
-    Require(seed >= 0, g.Field("seed"), seed, "be >= 0");
+    const std::uint64_t seed = g.Seed("seed", 1);
     const bool include_base = g.Boolean("include_base", false);
     Eigen::VectorXd q_min = base.initial_q, q_max = base.initial_q;
     if (g.Has("initial_q")) {
@@ -95,7 +94,7 @@ std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const
     g.Finish();
 
     if (include_base) out.push_back(base);
-    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+    std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     auto draw = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
     const nlohmann::json base_faults = ScenarioToJson(base)["faults"];  // once, not per scenario

@@ -132,9 +132,7 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
   t.local_smooth = residuals == "smooth";
   l.Finish();
 
-  const long seed = r.Integer("seed", static_cast<long>(t.seed));
-  Require(seed >= 0, r.Field("seed"), seed, "be >= 0");
-  t.seed = static_cast<std::uint64_t>(seed);
+  t.seed = r.Seed("seed", t.seed);
   r.Finish();
   return t;
 }

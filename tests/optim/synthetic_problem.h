@@ -4,7 +4,6 @@
 // variant with smooth stand-ins for the local stage, and one with two bowls.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <vector>
@@ -121,17 +120,14 @@ class TwoBowlProblem final : public Problem {
   }
   Evaluation At(const Eigen::VectorXd& z) const {
     Evaluation e;
-    const double to_deep = kDeepCurvature * (z - kDeep).squaredNorm();
-    const double to_shallow = (z - kShallow).squaredNorm() + kShallowBottom;
-    const Eigen::Vector3d& c = to_deep <= to_shallow ? kDeep : kShallow;
-    e.cost = std::min(to_deep, to_shallow);
-    const double scale = to_deep <= to_shallow ? std::sqrt(kDeepCurvature) : 1.0;
+    const bool deep = InDeepBowl(z);
+    const Eigen::Vector3d& c = deep ? kDeep : kShallow;
+    e.cost = deep ? DeepBowl(z) : ShallowBowl(z);
+    const double scale = deep ? std::sqrt(kDeepCurvature) : 1.0;
     for (int i = 0; i < 3; ++i) e.residuals.push_back(std::sqrt(2.0) * scale * (z[i] - c[i]));
     return e;
   }
-  bool InDeepBowl(const Eigen::VectorXd& z) const {
-    return kDeepCurvature * (z - kDeep).squaredNorm() <= (z - kShallow).squaredNorm() + kShallowBottom;
-  }
+  bool InDeepBowl(const Eigen::VectorXd& z) const { return DeepBowl(z) <= ShallowBowl(z); }
   std::vector<Eigen::VectorXd> evaluated() const { return shape_.evaluated(); }
   std::vector<int> batch_sizes() const { return shape_.batch_sizes(); }
 
@@ -140,7 +136,10 @@ class TwoBowlProblem final : public Problem {
   inline static const Eigen::Vector3d kShallow{4.0, 4.0, 0.9};
   static constexpr double kShallowBottom = 0.5;
   static constexpr double kDeepCurvature = 10.0;
-  QuadraticProblem shape_{Eigen::Vector3d(1.5, 1.5, 0.6), false};
+  double DeepBowl(const Eigen::VectorXd& z) const { return kDeepCurvature * (z - kDeep).squaredNorm(); }
+  double ShallowBowl(const Eigen::VectorXd& z) const { return (z - kShallow).squaredNorm() + kShallowBottom; }
+
+  QuadraticProblem shape_{kDeep, false};  // the box, and the record of points (its cost unused)
 };
 
 inline TunerOptions SyntheticOptions() {
