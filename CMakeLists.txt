@@ -139,7 +139,7 @@ tstune_library(parallel
   PRIVATE OpenMP::OpenMP_CXX Threads::Threads ${TSTUNE_MPI_LIBRARY})
 tstune_library(optim
   SOURCES src/optim/problem.cc src/optim/algorithms.cc src/optim/history.cc src/optim/evaluator.cc
-          src/optim/global_stage.cc src/optim/polish_stage.cc src/optim/nlopt_island.cc src/optim/pagmo_problem.cc src/optim/pagmo_island.cc
+          src/optim/global_stage.cc src/optim/screening_stage.cc src/optim/polish_stage.cc src/optim/nlopt_island.cc src/optim/pagmo_problem.cc src/optim/pagmo_island.cc
           src/optim/cubic_rbf.cc src/optim/surrogate_island.cc
           src/optim/local_evaluations.cc src/optim/multipliers.cc
           src/optim/local_residuals.cc src/optim/local_stage.cc src/optim/tuner.cc

@@ -185,21 +185,27 @@ std::map<std::string, std::vector<double>> BestCostCurves(const std::string& run
   return costs;
 }
 
-void AddConvergencePlot(const std::string& dir, const std::string& run_dir, Plots* plots) {
+// The screening stage's curve is the stand-in's cost, each of its evaluations at its
+// cost ratio on the axis (summary.json "screen"); the other stages follow it.
+void AddConvergencePlot(const std::string& dir, const std::string& run_dir, const nlohmann::json& summary,
+                        Plots* plots) {
   std::map<std::string, std::vector<double>> costs = BestCostCurves(run_dir);
   std::ostringstream gp;
   gp << "set terminal pngcairo size 800,450 font ',10'\nset output 'convergence.png.tmp'\n"
      << "set title 'best cost against evaluations'\nset xlabel 'evaluation'\nset ylabel 'best cost'\n"
      << "set logscale y\nset grid\nplot ";
   bool first = true;
-  size_t offset = 0;  // each stage continues where the one before it ended
-  for (const std::string stage : {"global", "polish", "local"}) {
+  double offset = 0.0;  // each stage continues where the one before it ended
+  const double screen_ratio = summary.contains("screen") ? summary.at("screen").value("cost_ratio", 1.0) : 1.0;
+  for (const std::string stage : {"screen", "global", "polish", "local"}) {
     if (!costs.count(stage)) continue;
+    const double step = stage == "screen" ? screen_ratio : 1.0;
     std::ostringstream d;
-    for (size_t k = 0; k < costs[stage].size(); ++k) d << offset + k + 1 << ' ' << costs[stage][k] << '\n';
-    offset += costs[stage].size();
+    for (size_t k = 0; k < costs[stage].size(); ++k) d << offset + step * (k + 1) << ' ' << costs[stage][k] << '\n';
+    offset += step * costs[stage].size();
     WriteData(dir, "cost_" + stage + ".dat", d.str());
-    gp << (first ? "" : ", ") << "'cost_" << stage << ".dat' using 1:2 with steps lw 2 title '" << stage << " stage'";
+    const std::string title = stage == "screen" ? "screening stage (the stand-in cost)" : stage + " stage";
+    gp << (first ? "" : ", ") << "'cost_" << stage << ".dat' using 1:2 with steps lw 2 title '" << title << "'";
     first = false;
   }
   gp << "\n";
@@ -215,8 +221,8 @@ std::string ReportMarkdown(const Config& config, const Config& tuned, const nloh
      << "tstune " << TSTUNE_VERSION << ", seed " << summary.value("seed", 0) << ", "
      << config.scenarios.size() << " scenario(s), " << SimulationModeToString(scenario.mode) << " mode.\n\n";
   md << "| stage | evaluations | best cost | wall time [s] | termination |\n|---|---|---|---|---|\n";
-  for (const std::string stage : {"global", "polish", "local"}) {
-    if (!summary.contains(stage)) continue;  // runs made before the polish stage existed
+  for (const std::string stage : {"screen", "screen_full", "global", "polish", "local"}) {
+    if (!summary.contains(stage)) continue;  // runs made before the polish or screening stage existed
     const nlohmann::json& s = summary.at(stage);
     md << "| " << stage << " | " << s.value("evaluations", 0) << " | "
        << (s.at("best_cost").is_null() ? "-" : FormatNumber(s.at("best_cost").get<double>())) << " | "
@@ -275,7 +281,7 @@ std::string WriteReport(const std::string& run_dir) {
   Plots plots;
   AddTrajectoryPlots(dir, scenario, runs, &plots);
   AddIaeBars(dir, runs, &plots);
-  AddConvergencePlot(dir, run_dir, &plots);
+  AddConvergencePlot(dir, run_dir, summary, &plots);
   const bool gnuplot = HaveGnuplot();
   std::vector<std::string> rendered;
   for (const auto& [png, script] : plots) {

@@ -74,6 +74,7 @@ TunerOptions ToTunerOptions(const TuningSettings& settings) {
   options.time_limit = settings.time_limit;
   options.islands = settings.islands;
   options.surrogate_batch = settings.surrogate_batch;
+  options.screening_share = settings.screening_share;
   options.seed = settings.seed;
   options.polish_share = settings.polish_share;
   options.polish_after_per_gain = settings.polish_after_per_gain;
@@ -180,6 +181,11 @@ nlohmann::json SummaryToJson(const TuningSettings& settings, const RankContext& 
                            : nlohmann::json()}};
   // Only when it ran: a run too small for it writes the summary it wrote before it existed.
   if (summary.polish.ran()) json["polish"] = StageToJson(summary.polish);
+  if (summary.screen.ran()) {
+    json["screen"] = StageToJson(summary.screen);
+    json["screen"]["cost_ratio"] = summary.screen_cost_ratio;
+    json["screen_full"] = StageToJson(summary.screen_full);
+  }
   json.update(BuildStamp());
   return json;
 }
@@ -210,7 +216,9 @@ nlohmann::json GainsFileToJson(const ResolvedRun& run, const TuningCost& cost, c
 // replay that would rewrite them only with this session's build stamp and replay counts
 // (a committed run must replay without changing a tracked file).
 bool NothingNew(const std::string& dir, const TunerSummary& summary) {
-  const bool all_replayed = summary.global.replayed == summary.global.evaluations &&
+  const bool all_replayed = summary.screen.replayed == summary.screen.evaluations &&
+                            summary.screen_full.replayed == summary.screen_full.evaluations &&
+                            summary.global.replayed == summary.global.evaluations &&
                             summary.polish.replayed == summary.polish.evaluations &&
                             summary.local.replayed == summary.local.evaluations && !summary.interrupted;
   return all_replayed && std::filesystem::exists(dir + "/summary.json") && std::filesystem::exists(dir + "/gains.json") &&
@@ -317,7 +325,8 @@ int RunTune(const TuneArgs& args) {
   ResolvedRun run;
   auto prepare = [&] {
     run = ResolveRun(args);
-    RankWork work{MakeCases(run.config.arm, run.config.controller, run.config.scenarios, run.config.metrics), ""};
+    RankWork work{TuningCost::Cases(run.config.arm, run.config.controller, run.config.scenarios, run.config.metrics),
+                  ""};
     work.fingerprint = RankFingerprint({run.resolved}, work.cases.size());
     return work;
   };

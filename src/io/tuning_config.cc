@@ -107,6 +107,9 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
   t.surrogate_batch = g.Int("batch", t.surrogate_batch);
   Require(t.surrogate_batch >= 1 && t.surrogate_batch <= kMaxSurrogateBatch, g.Field("batch"), t.surrogate_batch,
           "satisfy 1 <= batch <= " + std::to_string(kMaxSurrogateBatch));
+  t.screening_share = g.Number("screening", t.screening_share);
+  Require(t.screening_share >= 0.0 && t.screening_share <= 0.9, g.Field("screening"), t.screening_share,
+          "satisfy 0 <= screening <= 0.9 (0: no screening stage)");
   g.Finish();
 
   JsonReader p = r.Object("polish");
@@ -172,6 +175,7 @@ nlohmann::json TuningSettingsToJson(const TuningSettings& t) {
   // Written only when not the default, like the polish stage below: the resolved configs
   // (history identities) of runs made before it existed stay the same.
   if (t.surrogate_batch != defaults.surrogate_batch) json["global"]["batch"] = t.surrogate_batch;
+  if (t.screening_share != defaults.screening_share) json["global"]["screening"] = t.screening_share;
   // The same for the polish stage: a run made before it existed, or at a budget too small
   // for it, keeps its resolved config (the history's identity) and replays unchanged.
   if (t.polish_share != defaults.polish_share || t.polish_after_per_gain != defaults.polish_after_per_gain ||

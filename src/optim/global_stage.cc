@@ -41,8 +41,8 @@ std::string Termination(const std::vector<Island>& islands) {
 
 }  // namespace
 
-void RunGlobalStage(const TunerOptions& options, const Problem& problem, long budget, Evaluator* evaluator,
-                    TunerSummary* summary, Incumbent* best) {
+void RunGlobalStage(const TunerOptions& options, const Problem& problem, long budget, const ScreeningLeads& leads,
+                    Evaluator* evaluator, TunerSummary* summary, Incumbent* best) {
   const int threads = std::max(1, options.threads);
   const std::vector<IslandPlan> plan = PlanIslands(options.algorithm, options.islands);  // throws on a bad name
   const std::vector<long> budgets = IslandBudgets(plan, budget);
@@ -62,6 +62,7 @@ void RunGlobalStage(const TunerOptions& options, const Problem& problem, long bu
       s.evaluator = evaluator;
       s.summary = &summary->global;
       s.interrupt = options.interrupt;
+      if (i == 0) s.leads = leads.points, s.lead_evaluations = leads.evaluations;
       if (s.budget == 0) {
         s.termination = "evaluation budget reached";
         continue;

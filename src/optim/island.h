@@ -7,7 +7,9 @@
 #include <atomic>
 #include <cstdint>
 #include <exception>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -38,11 +40,25 @@ struct Island {
   // points the cache answers (AUGLAG starts each inner search at its last point), so it
   // ends a search short of the budget; the global islands keep it, as measured.
   bool own_count_only = false;
+  // Surrogate: points (box coordinates, best first) its search starts from instead of a
+  // design of its own, refining the best of them to the end of its budget without
+  // restarts (the screening stage's leads); the first lead_evaluations.size() of them
+  // come evaluated (not counted in this island's budget), the others (at most 2 (d + 1))
+  // are its first evaluations.
+  std::vector<Eigen::VectorXd> leads;
+  std::vector<Evaluation> lead_evaluations;
+  // Surrogate: told of the best point (box coordinates) of each run as the run ends
+  // (converged, or `last`, at the end of the budget); it may lower `budget`.
+  std::function<void(const Eigen::VectorXd& z, bool last)> run_ended;
   // Filled by the run:
   long count = 0;  // evaluations so far: the next history index
   Incumbent best;
   std::string termination = "not run";
   std::exception_ptr error;
+  // Surrogate: where a search of the problem itself should start (at most 2 (d + 1)
+  // points, best first): the best point of each run, then the best run's other points by
+  // rank.
+  std::vector<Eigen::VectorXd> found_leads;
 
   bool Interrupted() const { return interrupt && interrupt->load(); }
   bool OutOfTime() const { return time_limit > 0.0 && evaluator->StageElapsed() >= time_limit; }

@@ -1,6 +1,11 @@
 // The tuner's two stages (global_stage.cc, local_stage.cc); Tune (tuner.cc) runs them.
 #pragma once
 
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
 #include "optim/evaluator.h"
 #include "optim/incumbent.h"
 #include "tstune/optim/problem.h"
@@ -8,11 +13,38 @@
 
 namespace tstune {
 
+// The screening stage (screening_stage.cc), when it runs: the problem's stand-in, `budget`
+// of the global stage's evaluations, and as many evaluations of the stand-in they buy.
+struct ScreeningPlan {
+  std::unique_ptr<Problem> problem;  // nullptr: no screening stage
+  double cost_ratio = 1.0;           // one evaluation of it, in evaluations of the problem
+  long budget = 0;                   // in evaluations of the problem, taken from the global stage
+  long evaluations = 0;              // of the stand-in: floor(budget / cost_ratio)
+};
+// The plan for options.screening_share of the global stage's `global_budget`: none when
+// the share is 0, island 0 of the global plan is not a surrogate island or the problem has
+// no stand-in.
+ScreeningPlan PlanScreening(const TunerOptions& options, const Problem& problem, long global_budget);
+// Where the screening stage leaves the global stage's island 0: points, best first, the
+// first evaluations.size() of them evaluated on the problem itself.
+struct ScreeningLeads {
+  std::vector<Eigen::VectorXd> points;
+  std::vector<Evaluation> evaluations;
+};
+// A surrogate search of the stand-in on an evaluator of its own (history stage
+// "screen"); the best point of each of its runs is evaluated on the problem itself through
+// `evaluator` (the global stage's) as the run ends (stage "screen_full", paid for out of the plan's budget) and
+// offered to *best. Fills summary->screen, screen_full and screen_cost_ratio; returns
+// those points by their evaluations, then the stand-in's other leads (Island::found_leads).
+ScreeningLeads RunScreeningStage(const TunerOptions& options, const ScreeningPlan& plan, Evaluator* evaluator,
+                                 TunerSummary* summary, Incumbent* best);
+
 // The islands of PlanIslands(options.algorithm, options.islands) in parallel, together
 // making at most `budget` evaluations; offers each island's best to *best, in island
-// order. Fills summary->global but for best_cost and wall_time.
-void RunGlobalStage(const TunerOptions& options, const Problem& problem, long budget, Evaluator* evaluator,
-                    TunerSummary* summary, Incumbent* best);
+// order; island 0, a surrogate island then, starts from `leads` when there are any. Fills
+// summary->global but for best_cost and wall_time.
+void RunGlobalStage(const TunerOptions& options, const Problem& problem, long budget, const ScreeningLeads& leads,
+                    Evaluator* evaluator, TunerSummary* summary, Incumbent* best);
 
 // BOBYQA (AUGLAG around it) from best->z(), restarted from its best while a search ends
 // early and gains, making at most `budget` evaluations; offers the stage's best to *best

@@ -109,6 +109,8 @@ struct SurrogateIsland {
     int best = -1;
   };
   RunPoints kept;
+  // The best point of each run that has ended (converged), in run order.
+  std::vector<std::pair<Eigen::VectorXd, Evaluation>> run_bests;
 
   SurrogateIsland(const Problem& p, Island* s)
       : problem(p),
@@ -127,7 +129,7 @@ struct SurrogateIsland {
     std::vector<Eigen::VectorXd> points;
     for (const Eigen::VectorXd& p : unit_points) points.push_back(ToBox(p));
     const std::vector<Evaluation> out =
-        island->evaluator->Run("global", island->index, island->count, points, island->threads, island->summary);
+        island->evaluator->Run(island->stage, island->index, island->count, points, island->threads, island->summary);
     island->count += static_cast<long>(points.size());
     for (size_t p = 0; p < points.size(); ++p) {
       island->best.Offer(points[p], out[p]);
@@ -247,6 +249,22 @@ struct SurrogateIsland {
   void Design(int run) {
     const int design = static_cast<int>(std::min<long>(island->budget - island->count, design_size));
     if (design <= 0) return;
+    if (run == 0 && !island->leads.empty()) {  // a screening stage's leads instead
+      std::vector<Eigen::VectorXd> points;
+      for (size_t k = 0; k < island->leads.size(); ++k) {
+        const Eigen::VectorXd unit = ((island->leads[k] - lo).array() / (hi - lo).array()).matrix();
+        if (k < island->lead_evaluations.size()) {  // evaluated already, in the screening stage's budget
+          island->best.Offer(island->leads[k], island->lead_evaluations[k]);
+          u.push_back(unit);
+          e.push_back(island->lead_evaluations[k]);
+          if (best < 0 || IsBetter(e.back(), e[best])) best = static_cast<int>(e.size()) - 1;
+        } else if (static_cast<int>(e.size() + points.size()) < design) {
+          points.push_back(unit);
+        }
+      }
+      Evaluate(points);
+      return;
+    }
     std::vector<Eigen::VectorXd> points = LatinHypercube(design, d, rng);
     if (island->index == 0 && run == 0) points[0] = ((problem.StartPoint() - lo).array() / (hi - lo).array()).matrix();
     if (run >= kRunsBeforeCrossing) {
@@ -264,16 +282,44 @@ struct SurrogateIsland {
   // A run has converged: keep it if it found the best point so far. Its points are moved:
   // the caller either restores `kept` or starts a fresh run.
   void KeepIfBest() {
+    if (best < 0) return;  // a run the budget ended before it began
+    run_bests.emplace_back(u[best], e[best]);
     if (kept.best < 0 || IsBetter(e[best], kept.e[kept.best])) kept = RunPoints{std::move(u), std::move(e), best};
   }
 
+  // Island::found_leads from the runs' best points and the best run's (`kept`) ranked points.
+  void FindLeads() {
+    std::vector<int> rank(kept.e.size());
+    std::iota(rank.begin(), rank.end(), 0);
+    std::stable_sort(rank.begin(), rank.end(), [&](int a, int b) { return IsBetter(kept.e[a], kept.e[b]); });
+    std::vector<std::pair<Eigen::VectorXd, Evaluation>> bests = run_bests;
+    std::stable_sort(bests.begin(), bests.end(), [](const auto& a, const auto& b) { return IsBetter(a.second, b.second); });
+    std::vector<Eigen::VectorXd> leads;
+    for (const auto& b : bests) leads.push_back(b.first);
+    for (int i : rank) leads.push_back(kept.u[i]);
+    for (const Eigen::VectorXd& l : leads) {
+      if (static_cast<int>(island->found_leads.size()) == design_size) break;
+      const Eigen::VectorXd z = ToBox(l);
+      bool repeated = false;  // the best run's best is among the runs' bests too
+      for (const Eigen::VectorXd& f : island->found_leads) repeated = repeated || (f - z).squaredNorm() < 1e-24;
+      if (!repeated) island->found_leads.push_back(z);
+    }
+  }
+
+  // A run has ended (converged, or `last`: at the end of the budget): Island::run_ended
+  // is told of its best point.
+  void RunEnded(bool last) {
+    if (island->run_ended && best >= 0) island->run_ended(ToBox(u[best]), last);
+  }
+
   void Run() {
-    const long budget = island->budget;
+    const long& budget = island->budget;  // read live: run_ended may lower it
     int run = 0;
     long final_from = -1;  // island->count when the best run was taken up again for the end
     Design(run);
     long run_start = 0;  // island->count when the run began
     double step = kStepStart;
+    if (!island->leads.empty()) step = kFinalStep, final_from = 0;  // refine the leads: no restarts
     int successes = 0, failures = 0, cycle = 0;
     // Failures counted in iterations of `batch` points (the parallel DYCORS rule).
     const int failures_to_shrink =
@@ -310,6 +356,7 @@ struct SurrogateIsland {
       if (failures >= failures_to_shrink) step /= 2.0, failures = 0;
       if (step < kStepMin && final_from >= 0) step = kStepMin;  // the last run: no more restarts
       if (step < kStepMin && island->count < budget) {  // (converged on the last batch: done)
+        RunEnded(false);
         KeepIfBest();
         const double mean_run = static_cast<double>(island->count) / (run + 1);
         if (run >= 1 && static_cast<double>(budget - island->count) < mean_run) {
@@ -320,6 +367,7 @@ struct SurrogateIsland {
           // second is worth more than the rest of the first (robust, seed 1: the second
           // run, cut off by the budget, found 0.3702 where the first converged at 0.4569).
           u = std::move(kept.u), e = std::move(kept.e), best = kept.best;  // no restart follows
+          kept = RunPoints();
           step = kFinalStep, successes = 0, failures = 0;
           final_from = island->count;
           continue;
@@ -332,6 +380,9 @@ struct SurrogateIsland {
         step = kStepStart, successes = 0, failures = 0;
       }
     }
+    RunEnded(true);
+    KeepIfBest();
+    FindLeads();
     island->termination = "evaluation budget reached";
     if (run > 0) {
       island->termination += " (" + std::to_string(run + 1) + " runs" +

@@ -50,8 +50,17 @@ void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* sum
   best.Offer(summary->initial_z, summary->initial);
 
   const BudgetSplit budget = SplitBudget(options, problem.dimension());
-  evaluator.BeginStage("global", budget.global);
-  RunGlobalStage(options, problem, budget.global, &evaluator, summary, &best);
+  const ScreeningPlan screening = PlanScreening(options, problem, budget.global);
+  ScreeningLeads leads;
+  if (screening.problem) leads = RunScreeningStage(options, screening, &evaluator, summary, &best);
+  summary->interrupted = options.interrupt && options.interrupt->load();
+  if (summary->interrupted) {
+    summary->best_z = best.z();
+    summary->best = best.evaluation();
+    return;
+  }
+  evaluator.BeginStage("global", budget.global - screening.budget);
+  RunGlobalStage(options, problem, budget.global - screening.budget, leads, &evaluator, summary, &best);
   summary->interrupted = options.interrupt && options.interrupt->load();
   if (summary->interrupted) summary->global.termination = "interrupted";
   summary->global.best_cost = best.evaluation().cost;
@@ -70,7 +79,13 @@ void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* sum
 
 std::string TunerSummary::BriefReport() const {
   std::ostringstream out;
-  out << "baseline cost " << initial.cost << "; global: " << global.evaluations << " evaluations, best "
+  out << "baseline cost " << initial.cost << "; ";
+  if (screen.ran()) {
+    out << "screening: " << screen.evaluations << " evaluations of the stand-in (" << screen_cost_ratio
+        << " each), best " << screen.best_cost << " (" << screen.termination << "), its runs' best "
+        << screen_full.best_cost << " in " << screen_full.evaluations << " evaluations; ";
+  }
+  out << "global: " << global.evaluations << " evaluations, best "
       << global.best_cost << " (" << global.termination << ")";
   if (polish.ran()) {
     out << "; polish: " << polish.evaluations << " evaluations, best " << polish.best_cost << " ("

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "tstune/errors.h"
 
@@ -40,25 +41,72 @@ TuningCost::TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings b
                        std::vector<Scenario> scenarios, MetricOptions metrics, CostOptions options,
                        CostConstraints constraints, ParameterSpace space, int threads,
                        const JobDispatcher* dispatcher)
-    : cases_(MakeCases(arm, base, scenarios, metrics)),
+    : cases_(std::make_shared<const std::vector<SimulationCase>>(Cases(arm, base, scenarios, metrics))),
       scenarios_(std::move(scenarios)),
       options_(options),
       constraints_(constraints),
       space_(std::move(space)),
       dispatcher_(dispatcher),
       smooth_peak_order_(metrics.smooth.peak_order) {
+  case_of_scenario_.resize(scenarios_.size());
+  std::iota(case_of_scenario_.begin(), case_of_scenario_.end(), 0);
   baseline_ = MetricsFor(base.gains, threads);
 }
 
-std::vector<Metrics> TuningCost::RunJobs(const std::vector<SimulationJob>& jobs, int threads) const {
-  if (dispatcher_) return dispatcher_->Run(jobs, cases_);
-  return ThreadDispatcher(threads).Run(jobs, cases_);
+std::vector<Scenario> TuningCost::ScreeningScenarios(const std::vector<Scenario>& scenarios) {
+  std::vector<Scenario> coarse;
+  for (const Scenario& s : scenarios) {
+    if (s.mode != SimulationMode::kSampled || s.StepsPerSample() < kScreeningMinStepsPerSample) return {};
+    coarse.push_back(s);
+    coarse.back().dt = s.sample_period();
+  }
+  return coarse;
+}
+
+std::vector<SimulationCase> TuningCost::Cases(const std::shared_ptr<const ArmModel>& arm, const ControllerSettings& base,
+                                              const std::vector<Scenario>& scenarios, const MetricOptions& metrics) {
+  std::vector<SimulationCase> cases = MakeCases(arm, base, scenarios, metrics);
+  const std::vector<SimulationCase> coarse = MakeCases(arm, base, ScreeningScenarios(scenarios), metrics);
+  cases.insert(cases.end(), coarse.begin(), coarse.end());
+  return cases;
+}
+
+TuningCost::TuningCost(ScreeningOf of)
+    : cases_(of.full.cases_),
+      options_(of.full.options_),
+      constraints_(of.full.constraints_),
+      space_(of.full.space_),
+      dispatcher_(of.full.dispatcher_),
+      baseline_(of.full.baseline_),
+      smooth_peak_order_(of.full.smooth_peak_order_) {
+  const int n = static_cast<int>(of.full.scenarios_.size());
+  for (int s = 0; s < n; ++s) {
+    case_of_scenario_.push_back(n + s);
+    scenarios_.push_back((*cases_)[n + s].scenario);
+  }
+}
+
+std::unique_ptr<Problem> TuningCost::Screening(double* cost_ratio) const {
+  // Only the problem itself has one (its scenarios are the first cases), and only when
+  // Cases made screening cases.
+  if (case_of_scenario_.empty() || case_of_scenario_.front() != 0 ||
+      cases_->size() != 2 * scenarios_.size()) {
+    return nullptr;
+  }
+  *cost_ratio = kScreeningCostRatio;
+  return std::unique_ptr<Problem>(new TuningCost(ScreeningOf{*this}));
+}
+
+std::vector<Metrics> TuningCost::RunJobs(std::vector<SimulationJob> jobs, int threads) const {
+  for (SimulationJob& job : jobs) job.case_index = case_of_scenario_[job.case_index];
+  if (dispatcher_) return dispatcher_->Run(jobs, *cases_);
+  return ThreadDispatcher(threads).Run(jobs, *cases_);
 }
 
 std::vector<Metrics> TuningCost::MetricsFor(const Gains& gains, int threads) const {
   std::vector<SimulationJob> jobs;
-  for (int s = 0; s < static_cast<int>(cases_.size()); ++s) jobs.push_back({s, gains});
-  return RunJobs(jobs, threads);
+  for (int s = 0; s < static_cast<int>(scenarios_.size()); ++s) jobs.push_back({s, gains});
+  return RunJobs(std::move(jobs), threads);
 }
 
 namespace {

@@ -14,13 +14,18 @@ old default: AUGLAG(CRS2) on 2 islands, then Ceres), "PAGMO_CMAES_IPOP:polish:lo
 "auto:local" (the default with the local stage, off by default), "auto:nolocal" (no
 local stage whatever the config says: its evaluations go to the global stage), "auto:polish" (the default with the polish stage, off by default),
 "auto:smooth" (the local stage on the smooth stand-ins of the residuals), "auto:batch=8"
-(the surrogate island asks for 8 points at a time instead of 2).
+(the surrogate island asks for 8 points at a time instead of 2), "auto:screening=0" (no
+screening stage; "=0.8": the share of the global stage it takes).
 
 Evaluations needed: every history record gets a place on one clock. The islands are taken
 to advance in lockstep, one evaluation each in island order, so island i's k-th record
 comes at 1 + sum_j min(k + 1, n_j) (the start point is evaluation 1, n_j the records of
 island j); the polish stage's records follow the global ones, the local stage's follow
-those. Only feasible records count.
+those. A screening stage (the stand-in searched first, summary.json "screen") comes
+before the global stage: its stand-in records count their cost ratio each on the clock,
+in the order the file has them, and are not on the curve (their costs are the
+stand-in's); its "screen_full" records (its runs' best points on the config's cost) are,
+at their place in that order. Only feasible records count.
 
 Runs are kept under --out (one tstune run directory each) and reused: a finished run is
 read back, an interrupted one resumed, so the benchmark can be run partially and
@@ -76,6 +81,8 @@ def parse_entry(entry):
             settings["tuning.global.islands"] = option.split("=", 1)[1]
         elif option.startswith("batch="):
             settings["tuning.global.batch"] = option.split("=", 1)[1]
+        elif option.startswith("screening="):
+            settings["tuning.global.screening"] = option.split("=", 1)[1]
         else:
             sys.exit("unknown entry option: " + option)
     return settings
@@ -127,6 +134,8 @@ def run(tstune, config, entry, seed, budget, threads, out):
 
 def feasible_curve(directory):
     """(evaluation on the lockstep clock, feasible cost) of every feasible record, in clock order."""
+    with open(os.path.join(directory, "summary.json")) as f:
+        ratio = json.load(f).get("screen", {}).get("cost_ratio", 0.0)
     records = []
     with open(os.path.join(directory, "history.jsonl")) as f:
         for line in f:
@@ -143,16 +152,22 @@ def feasible_curve(directory):
     global_total = sum(sizes.values())
     polish_total = sum(1 for r in records if r["stage"] == "polish")
     curve = []
+    screening = 0.0  # the screening stage's clock so far, in evaluations of the config's cost
     for r in records:
+        if r["stage"] in ("screen", "screen_full"):
+            screening += ratio if r["stage"] == "screen" else 1.0
+            if r["stage"] == "screen_full" and all(g <= 0.0 for g in r.get("constraints", [])):
+                curve.append((1 + screening, r["cost"]))
+            continue
         if r["stage"] == "initial":
             clock = 1
         elif r["stage"] == "global":
             k, i = r["index"], r["island"]
-            clock = 1 + sum(min(k + (1 if j <= i else 0), n) for j, n in sizes.items())
+            clock = 1 + screening + sum(min(k + (1 if j <= i else 0), n) for j, n in sizes.items())
         elif r["stage"] == "polish":
-            clock = 1 + global_total + r["index"] + 1
+            clock = 1 + screening + global_total + r["index"] + 1
         else:
-            clock = 1 + global_total + polish_total + r["index"] + 1
+            clock = 1 + screening + global_total + polish_total + r["index"] + 1
         if all(g <= 0.0 for g in r.get("constraints", [])):
             curve.append((clock, r["cost"]))
     curve.sort()

@@ -133,6 +133,8 @@ TEST(TuneCommand, SameSeedSameGainsWhateverTheThreads) {
 // evaluations, gives the local stage its tenth, 40: time to stop it there too (its first
 // Jacobian appends 29 lines at once, then each trial step one), and with the polish stage
 // on (off by default) after 10 global evaluations per gain (140), the polish stage 160 of them.
+// No screening stage, so that the stages are the ones named here (a screened run's kill
+// and resume: KilledInTheScreeningStageAndResumedEqualsUninterrupted).
 constexpr long kResumeBudget = 401;
 constexpr long kResumeSeed = 11;
 constexpr int kResumeIterations = 8;
@@ -144,7 +146,8 @@ constexpr long kGlobalLines = 1 + kGlobalBudget;
 
 std::vector<std::string> ResumeArguments(const std::string& out) {
   std::vector<std::string> arguments = TuneArguments(kResumeBudget, kResumeSeed, 2, out, kResumeIterations);
-  arguments.insert(arguments.end(), {"--set", "tuning.polish.share=0.4", "--set", "tuning.polish.after_per_gain=10"});
+  arguments.insert(arguments.end(), {"--set", "tuning.polish.share=0.4", "--set", "tuning.polish.after_per_gain=10",
+                                      "--set", "tuning.global.screening=0"});
   return arguments;
 }
 
@@ -246,6 +249,31 @@ TEST(TuneCommand, KilledInTheLocalStageAndResumedEqualsUninterrupted) {
   EXPECT_EQ(summary.at("polish").at("replayed").get<long>(), summary.at("polish").at("evaluations").get<long>());
   EXPECT_GT(summary.at("polish").at("replayed").get<long>(), kPolishBudget - 10);
   EXPECT_GT(summary.at("local").at("replayed").get<long>(), 0);
+}
+
+// The screening stage's records (the stand-in's, stage "screen", and its runs' bests,
+// "screen_full") replay too: killed in it, a run resumes to the uninterrupted run's gains.
+TEST(TuneCommand, KilledInTheScreeningStageAndResumedEqualsUninterrupted) {
+  TempDir dir;
+  const std::vector<std::string> reference_arguments = TuneArguments(200, kResumeSeed, 2, dir / "reference");
+  ASSERT_EQ(RunTstune(reference_arguments, dir).exit_code, 0);
+  const std::string out = dir / "run";
+  const pid_t pid = Start(TuneArguments(200, kResumeSeed, 2, out), dir / "bg_stdout.txt", dir / "bg_stderr.txt");
+  ASSERT_GT(pid, 0);
+  const fs::path history = fs::path(out) / "history.jsonl";
+  for (int poll = 0; poll < 12000 && !(fs::exists(history) && CountNewlines(history) >= 40); ++poll) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, SIGKILL);
+  const Result killed = Wait(pid, dir / "bg_stdout.txt", dir / "bg_stderr.txt");
+  ASSERT_TRUE(killed.signaled) << Describe(killed);
+  const Result resumed = RunTstune({"tune", "--resume", out, "--threads", "1", "--no-report"}, dir);
+  ASSERT_EQ(resumed.exit_code, 0) << Describe(resumed);
+  ExpectSameGains(TunedGains(out), TunedGains(dir / "reference"));
+  const nlohmann::json summary = nlohmann::json::parse(ReadFile(fs::path(out) / "summary.json"));
+  EXPECT_GT(summary.at("screen").at("replayed").get<long>(), 0);
+  EXPECT_LT(summary.at("screen").at("replayed").get<long>(), summary.at("screen").at("evaluations").get<long>())
+      << "killed after the screening stage";
 }
 
 TEST(TuneCommand, InterruptedExitsWith130AndResumes) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@ using test::FileText;
 using test::QuadraticProblem;
 using test::TempDir;
 using test::TextLines;
+using test::TwoBowlProblem;
 
 const Eigen::Vector3d kTarget(2.5, 2.5, 0.8);
 
@@ -184,6 +186,61 @@ TEST(EvaluationLog, KilledMidBatchEveryAlgorithmResumesToTheSameResult) {
     EXPECT_EQ(second.best_z, first.best_z) << algorithm;
     EXPECT_EQ(second.best.cost, first.best.cost) << algorithm;
     EXPECT_EQ(TextLines(FileText(path)).size(), lines.size()) << algorithm;
+  }
+}
+
+// The screening stage's records (stage "screen", the stand-in's evaluations, and
+// "screen_full", its runs' bests on the problem) replay like the others: killed in the
+// screening stage or in the global stage after it, a resumed search ends where the
+// uninterrupted one did.
+TEST(EvaluationLog, KilledInTheScreeningOrTheGlobalStageResumesToTheSameResult) {
+  TunerOptions options = test::SyntheticOptions();
+  options.evaluations = 200;
+  options.local = false;
+  for (const bool in_screening : {true, false}) {
+    TempDir dir;
+    const std::string path = dir / "history.jsonl";
+    const TwoBowlProblem a(0.45);
+    TunerSummary first;
+    {
+      EvaluationLog log(path, false);
+      options.log = &log;
+      options.threads = 2;
+      Tune(options, a, &first);
+    }
+    ASSERT_TRUE(first.screen.ran());
+    ASSERT_GE(first.screen_full.evaluations, 2);
+    const std::vector<std::string> lines = TextLines(FileText(path));
+    // Cut after the second run's best on the problem, or 12 records into the global stage.
+    size_t kept = 0;
+    for (int full = 0, global = 0; kept < lines.size(); ++kept) {
+      const std::string stage = nlohmann::json::parse(lines[kept]).at("stage");
+      full += stage == "screen_full";
+      global += stage == "global";
+      if ((in_screening && full == 2) || (!in_screening && global == 12)) break;
+    }
+    ++kept;
+    ASSERT_GT(lines.size(), kept + 1);
+    {
+      std::ofstream out(path, std::ios::trunc);
+      for (size_t k = 0; k < kept; ++k) out << lines[k] << "\n";
+      out << lines[kept].substr(0, lines[kept].size() / 3);
+    }
+    const TwoBowlProblem b(0.45);
+    TunerSummary second;
+    {
+      EvaluationLog log(path, true);
+      options.log = &log;
+      options.threads = 1;
+      Tune(options, b, &second);
+    }
+    EXPECT_EQ(b.evaluated().size() + b.stand_in_evaluated().size(),
+              a.evaluated().size() + a.stand_in_evaluated().size() - kept)
+        << in_screening;
+    EXPECT_EQ(second.screen_full.replayed, in_screening ? 2 : first.screen_full.evaluations) << in_screening;
+    EXPECT_EQ(second.best_z, first.best_z) << in_screening;
+    EXPECT_EQ(second.best.cost, first.best.cost) << in_screening;
+    EXPECT_EQ(TextLines(FileText(path)).size(), lines.size()) << in_screening;
   }
 }
 

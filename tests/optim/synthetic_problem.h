@@ -4,7 +4,9 @@
 // variant with smooth stand-ins for the local stage, and one with two bowls.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -104,42 +106,67 @@ class KinkedProblem final : public Problem {
 // Two bowls on QuadraticProblem's box, unconstrained: cost = min(10 |z - deep|^2,
 // |z - shallow|^2 + 0.5), the narrow deep bowl's bottom 0, the wide shallow one's 0.5;
 // residuals of the lower bowl. For the surrogate island's runs, which end in one bowl or
-// the other.
+// the other. Built with a stand-in bottom, it has a stand-in for the screening stage
+// (Problem::Screening, a quarter of an evaluation each): the same bowls with the shallow
+// one's bottom there (below 0, the stand-in ranks the shallow bowl first).
 class TwoBowlProblem final : public Problem {
  public:
-  Eigen::VectorXd LowerBounds() const override { return shape_.LowerBounds(); }
-  Eigen::VectorXd UpperBounds() const override { return shape_.UpperBounds(); }
-  Eigen::VectorXd StartPoint() const override { return shape_.StartPoint(); }
+  TwoBowlProblem() = default;
+  explicit TwoBowlProblem(double stand_in_bottom) : has_stand_in_(true), stand_in_bottom_(stand_in_bottom) {}
+
+  Eigen::VectorXd LowerBounds() const override { return shape_->LowerBounds(); }
+  Eigen::VectorXd UpperBounds() const override { return shape_->UpperBounds(); }
+  Eigen::VectorXd StartPoint() const override { return shape_->StartPoint(); }
   int num_constraints() const override { return 0; }
   int num_residuals() const override { return 3; }
   std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points, int threads) const override {
     std::vector<Evaluation> out;
     for (const Eigen::VectorXd& z : points) out.push_back(At(z));
-    shape_.EvaluateBatch(points, threads);  // records the points and the batch sizes
+    shape_->EvaluateBatch(points, threads);  // records the points and the batch sizes
     return out;
+  }
+  std::unique_ptr<Problem> Screening(double* cost_ratio) const override {
+    if (!has_stand_in_) return nullptr;
+    *cost_ratio = kStandInCostRatio;
+    auto stand_in = std::make_unique<TwoBowlProblem>();
+    stand_in->shallow_bottom_ = stand_in_bottom_;
+    stand_in->shape_ = stand_in_shape_;  // its points are recorded here, where the test can see them
+    return stand_in;
   }
   Evaluation At(const Eigen::VectorXd& z) const {
     Evaluation e;
     const bool deep = InDeepBowl(z);
     const Eigen::Vector3d& c = deep ? kDeep : kShallow;
-    e.cost = deep ? DeepBowl(z) : ShallowBowl(z);
+    e.cost = deep ? DeepBowl(z) : ShallowBowl(z, shallow_bottom_);
     const double scale = deep ? std::sqrt(kDeepCurvature) : 1.0;
     for (int i = 0; i < 3; ++i) e.residuals.push_back(std::sqrt(2.0) * scale * (z[i] - c[i]));
     return e;
   }
-  bool InDeepBowl(const Eigen::VectorXd& z) const { return DeepBowl(z) <= ShallowBowl(z); }
-  std::vector<Eigen::VectorXd> evaluated() const { return shape_.evaluated(); }
-  std::vector<int> batch_sizes() const { return shape_.batch_sizes(); }
+  bool InDeepBowl(const Eigen::VectorXd& z) const { return DeepBowl(z) <= ShallowBowl(z, shallow_bottom_); }
+  // The stand-in's cost at z.
+  double StandInCost(const Eigen::VectorXd& z) const {
+    return std::min(DeepBowl(z), ShallowBowl(z, stand_in_bottom_));
+  }
+  std::vector<Eigen::VectorXd> evaluated() const { return shape_->evaluated(); }
+  std::vector<int> batch_sizes() const { return shape_->batch_sizes(); }
+  // The points the stand-in was asked for.
+  std::vector<Eigen::VectorXd> stand_in_evaluated() const { return stand_in_shape_->evaluated(); }
+
+  static constexpr double kStandInCostRatio = 0.25;
 
  private:
   inline static const Eigen::Vector3d kDeep{1.5, 1.5, 0.6};
   inline static const Eigen::Vector3d kShallow{4.0, 4.0, 0.9};
-  static constexpr double kShallowBottom = 0.5;
   static constexpr double kDeepCurvature = 10.0;
-  double DeepBowl(const Eigen::VectorXd& z) const { return kDeepCurvature * (z - kDeep).squaredNorm(); }
-  double ShallowBowl(const Eigen::VectorXd& z) const { return (z - kShallow).squaredNorm() + kShallowBottom; }
+  static double DeepBowl(const Eigen::VectorXd& z) { return kDeepCurvature * (z - kDeep).squaredNorm(); }
+  static double ShallowBowl(const Eigen::VectorXd& z, double bottom) { return (z - kShallow).squaredNorm() + bottom; }
 
-  QuadraticProblem shape_{kDeep, false};  // the box, and the record of points (its cost unused)
+  double shallow_bottom_ = 0.5;
+  bool has_stand_in_ = false;
+  double stand_in_bottom_ = 0.0;
+  // The box, and the record of points (their cost unused): the problem's and its stand-in's.
+  std::shared_ptr<QuadraticProblem> shape_ = std::make_shared<QuadraticProblem>(kDeep, false);
+  std::shared_ptr<QuadraticProblem> stand_in_shape_ = std::make_shared<QuadraticProblem>(kDeep, false);
 };
 
 inline TunerOptions SyntheticOptions() {

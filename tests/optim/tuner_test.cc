@@ -611,6 +611,109 @@ TEST(Tuner, SurrogateIslandAsksForItsBatchAtATime) {
   EXPECT_NE(two.evaluated().back(), five.evaluated().back());
 }
 
+// A problem with a stand-in (Problem::Screening) is screened first: the surrogate
+// searches the stand-in on the screening share of the global budget, each of its
+// evaluations counted at its cost ratio, and evaluates the best point of each of its runs
+// on the problem itself as the run ends, paid for out of the same share. Island 0 then
+// starts from those points and the stand-in's other leads (its design) and refines them
+// to the end of its budget, without a design of its own or a restart. The stand-in here
+// misranks the bowls (its shallow bowl's bottom -0.1, below the deep one's 0): the run
+// that found the deep bowl is evaluated on the problem, and the result is there.
+TEST(Tuner, ScreeningStageSearchesTheStandInThenIslandZeroRefinesItsLeads) {
+  const TwoBowlProblem problem(/*stand_in_bottom=*/-0.1);
+  TunerOptions options = SurrogateAlone(200);
+  options.screening_share = 0.5;
+  options.seed = 5;  // chosen for the premise below (of seeds 1-8 only 5 has a screening run in the deep bowl)
+  TunerSummary summary;
+  Tune(options, problem, &summary);
+  const long global = options.evaluations - 1;  // after the start point
+  const long screening_budget = global / 2;      // floor(0.5 * 199) = 99 evaluations' worth
+  const long per_full = static_cast<long>(1.0 / TwoBowlProblem::kStandInCostRatio);
+  const std::vector<Eigen::VectorXd> screened = problem.stand_in_evaluated();
+  // One full evaluation per screening run that ended somewhere new (the continued best
+  // run counts again when it gained).
+  const long runs = summary.screen_full.evaluations;
+  ASSERT_GE(runs, 2) << summary.screen.termination;
+  EXPECT_EQ(summary.screen.evaluations, static_cast<long>(screened.size()));
+  // The last run's full evaluation is reserved; unspent when it ended where an earlier run did.
+  EXPECT_LE(summary.screen.evaluations + per_full * runs, screening_budget * per_full);
+  EXPECT_GE(summary.screen.evaluations + per_full * runs, screening_budget * per_full - per_full);
+  EXPECT_DOUBLE_EQ(summary.screen_cost_ratio, TwoBowlProblem::kStandInCostRatio);
+  // The total: the start point, the runs' bests, the global stage on what the screening
+  // left, the stand-in at a quarter each.
+  const std::vector<Eigen::VectorXd> points = problem.evaluated();
+  EXPECT_EQ(static_cast<long>(points.size()), 1 + runs + global - screening_budget);
+  EXPECT_EQ(summary.global.evaluations, global - screening_budget);
+  EXPECT_LE(static_cast<double>(points.size()) + TwoBowlProblem::kStandInCostRatio * screened.size(),
+            static_cast<double>(options.evaluations));
+  // Calls: the start point, one per run's best, then island 0's design (the leads not
+  // yet evaluated, to 2 (d + 1) points with the runs' bests), then iterations' batches.
+  const std::vector<int> sizes = problem.batch_sizes();
+  const int design = 2 * (problem.dimension() + 1);
+  ASSERT_GT(static_cast<long>(sizes.size()), runs + 2);
+  EXPECT_EQ(sizes[0], 1);
+  for (long k = 1; k <= runs; ++k) EXPECT_EQ(sizes[k], 1) << "call " << k;
+  EXPECT_EQ(sizes[runs + 1], design - runs);
+  for (size_t k = runs + 2; k < sizes.size(); ++k) EXPECT_LE(sizes[k], options.surrogate_batch) << "call " << k;
+  // Every lead is a point the stand-in evaluated, and none is evaluated twice.
+  for (long k = 1; k <= runs + design - runs; ++k) {
+    EXPECT_NE(std::find(screened.begin(), screened.end(), points[k]), screened.end()) << "lead " << k;
+    for (long j = 1; j < k; ++j) EXPECT_NE(points[k], points[j]) << "leads " << j << " and " << k;
+  }
+  size_t best = 0;
+  for (size_t k = 1; k < screened.size(); ++k) {
+    if (problem.StandInCost(screened[k]) < problem.StandInCost(screened[best])) best = k;
+  }
+  ASSERT_FALSE(problem.InDeepBowl(screened[best])) << "the stand-in prefers the shallow bowl";
+  bool deep_run = false;
+  for (long k = 1; k <= runs; ++k) deep_run = deep_run || problem.InDeepBowl(points[k]);
+  ASSERT_TRUE(deep_run) << "the premise: a screening run ended in the deep bowl";
+  EXPECT_TRUE(problem.InDeepBowl(summary.best_z));
+  EXPECT_LT(summary.best.cost, 1e-3) << summary.BriefReport();
+  // The result is one of the problem's own evaluations, not a screening one.
+  EXPECT_NE(std::find(points.begin(), points.end(), summary.best_z), points.end());
+}
+
+// No screening stage with a share of 0, for a problem without a stand-in, or when island
+// 0 is not a surrogate island: the stand-in is never asked.
+TEST(Tuner, NoScreeningStageWithoutAStandInAShareOrASurrogateIsland) {
+  {
+    const QuadraticProblem problem(kBeyondTheConstraint, true);
+    TunerOptions options = SurrogateAlone(100);
+    TunerSummary summary;
+    Tune(options, problem, &summary);
+    EXPECT_FALSE(summary.screen.ran());
+    EXPECT_EQ(problem.evaluated().size(), 100u);
+  }
+  for (const char* algorithm : {"RBF_DYCORS", "PAGMO_CMAES", "GN_CRS2_LM"}) {
+    const TwoBowlProblem problem(0.45);
+    TunerOptions options = SurrogateAlone(100);
+    options.algorithm = algorithm;
+    options.screening_share = std::string(algorithm) == "RBF_DYCORS" ? 0.0 : 0.5;
+    TunerSummary summary;
+    Tune(options, problem, &summary);
+    EXPECT_FALSE(summary.screen.ran()) << algorithm;
+    EXPECT_TRUE(problem.stand_in_evaluated().empty()) << algorithm;
+    EXPECT_EQ(problem.evaluated().size(), 100u) << algorithm;
+  }
+}
+
+// With a screening stage too, the same seed gives the same result on 1 or 2 threads.
+TEST(Tuner, ScreenedSearchIsReproducibleWhateverTheThreads) {
+  const TwoBowlProblem a(0.45), b(0.45);
+  TunerOptions options = SyntheticOptions();
+  options.evaluations = 300;
+  TunerSummary first, second;
+  Tune(options, a, &first);
+  options.threads = 1;
+  Tune(options, b, &second);
+  ASSERT_TRUE(first.screen.ran());
+  EXPECT_EQ(first.best_z, second.best_z);
+  EXPECT_EQ(first.best.cost, second.best.cost);
+  EXPECT_EQ(a.stand_in_evaluated(), b.stand_in_evaluated());  // one island: in order
+  EXPECT_EQ(a.evaluated().size(), b.evaluated().size());      // two islands at once: any order
+}
+
 // Same seed, same result, for every pagmo algorithm, the surrogate island and auto, on 1
 // or 2 threads.
 TEST(Tuner, PagmoAndSurrogateIslandsAreReproducibleWhateverTheThreads) {

@@ -72,9 +72,11 @@ TEST(TunerOnTheRealCost, EveryEvaluatedGainSetIsAdmissible) {
   }
   const Eigen::VectorXd lo = space.LowerBounds(), hi = space.UpperBounds();
   const std::vector<std::string> lines = test::TextLines(test::FileText(dir / "history.jsonl"));
-  // Every evaluation is on record: the initial point, the global, polish and local stages.
-  EXPECT_EQ(static_cast<long>(lines.size()),
-            1 + summary.global.evaluations + summary.polish.evaluations + summary.local.evaluations);
+  // Every evaluation is on record: the initial point, the screening (the stand-in's and
+  // its runs' bests), global, polish and local stages.
+  EXPECT_EQ(static_cast<long>(lines.size()), 1 + summary.screen.evaluations + summary.screen_full.evaluations +
+                                                 summary.global.evaluations + summary.polish.evaluations +
+                                                 summary.local.evaluations);
   EXPECT_GT(summary.local.evaluations, 0);
   std::map<std::string, int> stages;
   double best_feasible = std::numeric_limits<double>::infinity();
@@ -236,6 +238,55 @@ TEST(TuningCost, BaselineWithoutFiniteNormalisersStillGivesFiniteCosts) {
   std::vector<double> r(cost.num_residuals());
   cost.Residuals(e, r.data());
   for (double x : r) EXPECT_TRUE(std::isfinite(x));
+}
+
+// The screening stand-in: the same scenarios integrated at one RK4 step per controller
+// sample (dt 1e-3 for robust.json's 1e-4), normalised by the problem's own baseline; at
+// the tuned gains its cost is within 1 % of the problem's. None where a scenario is not
+// sampled or has fewer than 8 steps per sample, and none of its own.
+TEST(TuningCost, ScreeningIsTheCostAtOneStepPerSample) {
+  const Config config = LoadConfig(TSTUNE_SOURCE_DIR "/configs/robust.json", "", {"scenario.duration=2"}, nullptr);
+  const TuningSettings settings = ParseTuningSettings(config.tuning);
+  const TuningCost cost = MakeCost(config, settings);
+  double ratio = 0.0;
+  const std::unique_ptr<Problem> screening = cost.Screening(&ratio);
+  ASSERT_NE(screening, nullptr);
+  EXPECT_DOUBLE_EQ(ratio, TuningCost::kScreeningCostRatio);
+  EXPECT_EQ(screening->LowerBounds(), cost.LowerBounds());
+  EXPECT_EQ(screening->UpperBounds(), cost.UpperBounds());
+  EXPECT_EQ(screening->StartPoint(), cost.StartPoint());
+  EXPECT_EQ(screening->num_constraints(), cost.num_constraints());
+  EXPECT_EQ(screening->num_residuals(), cost.num_residuals());
+  EXPECT_EQ(screening->Screening(&ratio), nullptr);
+  const nlohmann::json tuned = LoadJsonFile(TSTUNE_SOURCE_DIR "/configs/tuned/robust.json");
+  const Gains gains = ParseGains(JsonReader(tuned.at("gains"), "gains"), config.controller.gains);
+  const Eigen::VectorXd z = cost.space().FromGains(gains);
+  const CostEvaluation whole = cost.Evaluate(z, 2);
+  const Evaluation stand_in = screening->EvaluateBatch({z}, 2).front();
+  const CostEvaluation& coarse = CostDetail(stand_in);
+  EXPECT_NEAR(stand_in.cost, whole.cost, 0.01 * whole.cost);
+  EXPECT_NE(stand_in.cost, whole.cost);
+  // Its simulations are the scenarios at dt 1e-3; its normalisers the problem's.
+  const Config at_sample_period =
+      LoadConfig(TSTUNE_SOURCE_DIR "/configs/robust.json", "", {"scenario.duration=2", "scenario.dt=0.001"}, nullptr);
+  const std::vector<Metrics> expected = MakeCost(at_sample_period, settings).MetricsFor(gains, 2);
+  ASSERT_EQ(coarse.scenario_terms.size(), expected.size());
+  const double w_iae = settings.cost.weights[0];
+  for (size_t s = 0; s < expected.size(); ++s) {
+    EXPECT_NEAR(coarse.scenario_terms[s][0] / w_iae * cost.baseline()[s].TotalIae(), expected[s].TotalIae(),
+                1e-9 * expected[s].TotalIae())
+        << "scenario " << s;
+  }
+  // Its history records read back.
+  const Evaluation restored = screening->Restore(screening->Describe(z, stand_in));
+  EXPECT_EQ(restored.cost, stand_in.cost);
+  EXPECT_EQ(restored.residuals, stand_in.residuals);
+
+  const Config five_steps =  // per sample
+      LoadConfig(TSTUNE_SOURCE_DIR "/configs/robust.json", "", {"scenario.duration=1", "scenario.dt=0.0002"}, nullptr);
+  EXPECT_EQ(MakeCost(five_steps, settings).Screening(&ratio), nullptr);
+  const Config ideal = LoadConfig(TSTUNE_SOURCE_DIR "/configs/paper.json", "", {"scenario.duration=1"}, nullptr);
+  EXPECT_EQ(MakeCost(ideal, ParseTuningSettings(ideal.tuning)).Screening(&ratio), nullptr);
 }
 
 // A record written by TuningCost::Describe reads back to the same evaluation, residuals

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <any>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -52,6 +53,15 @@ class Problem {
   // The evaluation of each point; `threads` may work at once. Never returns a NaN cost.
   virtual std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
                                                 int threads) const = 0;
+
+  // A cheaper stand-in over the same box whose cost ranks points much as this one's does
+  // (the tuning cost at a coarser integration step), searched by the tuner's
+  // screening stage; nullptr (the default) when there is none. Sets *cost_ratio to what
+  // one of its evaluations costs in evaluations of this problem (in (0, 1)).
+  virtual std::unique_ptr<Problem> Screening(double* cost_ratio) const {
+    (void)cost_ratio;
+    return nullptr;
+  }
 
   // The history's hooks. Describe gives the fields of a point's history record besides
   // the ones the history writes itself (stage, island, index, z, elapsed); Restore reads

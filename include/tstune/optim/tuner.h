@@ -39,6 +39,12 @@ struct TunerOptions {
   // as one batch: more keep more cores or MPI ranks busy. The result depends on it (it is
   // part of the search), never on the threads.
   int surrogate_batch = 2;
+  // Screening stage: when the problem has a cheaper stand-in (Problem::Screening: the
+  // tuning cost at one integration step per sample) and island 0 is a surrogate island, this
+  // share of the global stage's budget goes first to a surrogate search of the stand-in
+  // (each of its evaluations counted at its cost ratio); island 0 then starts from its
+  // leads and refines them on the problem itself. 0: none.
+  double screening_share = 0.8;
   std::uint64_t seed = 1;
   // Polish stage: NLopt BOBYQA (in AUGLAG for the constraints) from the global best. It
   // gets what the budget holds beyond polish_after_per_gain evaluations per tuned gain for
@@ -75,7 +81,12 @@ struct StageSummary {
 };
 
 struct TunerSummary {
-  StageSummary global, polish, local;
+  // screen: the stand-in's evaluations; screen_full: its runs' best points evaluated on
+  // the problem itself (both only with a screening stage).
+  StageSummary screen, screen_full, global, polish, local;
+  // What one screening evaluation costs in evaluations of the problem (screen.evaluations
+  // of them count as screen.evaluations * screen_cost_ratio towards the budget).
+  double screen_cost_ratio = 0.0;
   Eigen::VectorXd initial_z, best_z;
   Evaluation initial, best;  // at the problem's start point and at the result
   bool interrupted = false;

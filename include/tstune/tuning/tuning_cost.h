@@ -97,6 +97,24 @@ class TuningCost final : public Problem {
   // scenario_costs, scenario_terms; and back.
   nlohmann::json Describe(const Eigen::VectorXd& z, const Evaluation& evaluation) const override;
   Evaluation Restore(const nlohmann::json& record) const override;
+  // The same cost with every scenario integrated at one RK4 step per controller sample,
+  // normalised by this cost's baseline, when every scenario is sampled with at least
+  // kScreeningMinStepsPerSample steps per sample (ScreeningScenarios); nullptr otherwise.
+  // Its evaluations count kScreeningCostRatio of one (docs/tuner.md, "screening").
+  std::unique_ptr<Problem> Screening(double* cost_ratio) const override;
+  static constexpr int kScreeningMinStepsPerSample = 8;
+  // Measured on robust.json (two-link arm, 10 steps per sample): 612 points took 70.0 s
+  // at one step per sample against 349.7 s, 0.20; a per-step and a per-sample part fitted
+  // to that and to 2 steps (0.30) give 0.243 at 8 steps. An arm whose steps cost more
+  // (a URDF chain) has a lower true ratio.
+  static constexpr double kScreeningCostRatio = 0.25;
+  // The screening scenarios: each scenario at dt = its sample period; empty when not every
+  // scenario is sampled with kScreeningMinStepsPerSample steps per sample or more.
+  static std::vector<Scenario> ScreeningScenarios(const std::vector<Scenario>& scenarios);
+  // What a TuningCost simulates, in its job indices: a case per scenario, then a case per
+  // screening scenario. An MPI run's workers must hold these.
+  static std::vector<SimulationCase> Cases(const std::shared_ptr<const ArmModel>& arm, const ControllerSettings& base,
+                                           const std::vector<Scenario>& scenarios, const MetricOptions& metrics);
 
   const ParameterSpace& space() const { return space_; }
   const std::vector<Scenario>& scenarios() const { return scenarios_; }
@@ -115,14 +133,22 @@ class TuningCost final : public Problem {
   std::vector<Metrics> MetricsFor(const Gains& gains, int threads) const;
 
  private:
-  std::vector<Metrics> RunJobs(const std::vector<SimulationJob>& jobs, int threads) const;
+  // The screening cost of `full`: its screening cases, its normalisers.
+  struct ScreeningOf {
+    const TuningCost& full;
+  };
+  explicit TuningCost(ScreeningOf of);
+  // Jobs index this cost's scenarios; they run on the cases of the whole set.
+  std::vector<Metrics> RunJobs(std::vector<SimulationJob> jobs, int threads) const;
   CostEvaluation Combine(const Gains& gains, const std::vector<Metrics>& metrics) const;
   // Fills e->smooth_scenario_terms and e->smooth_constraints from Combine's exact ones
   // (failed: the scenarios Combine gave the failure penalty).
   void CombineSmooth(const Gains& gains, const std::vector<Metrics>& metrics, const std::vector<bool>& failed,
                      CostEvaluation* e) const;
 
-  std::vector<SimulationCase> cases_;  // one per scenario, in order
+  // Cases(...), shared with the screening cost, and the case of each scenario of this cost.
+  std::shared_ptr<const std::vector<SimulationCase>> cases_;
+  std::vector<int> case_of_scenario_;
   std::vector<Scenario> scenarios_;
   CostOptions options_;
   CostConstraints constraints_;

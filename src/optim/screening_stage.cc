@@ -1,0 +1,91 @@
+// Screening stage: a surrogate search of the problem's cheaper stand-in
+// (Problem::Screening; the tuning cost integrated at one RK4 step per controller sample).
+// Most of a search's evaluations only tell basins apart, and the stand-in ranks points
+// as the problem does (robust.json: rank correlation 1.000 over 425 feasible points, costs
+// within 0.3 %, docs/tuner.md "screening") at a quarter of the cost: four times the
+// evaluations find more basins. The stand-in's costs are not the problem's, so the best
+// point of each of its runs is evaluated on the problem itself as the run ends (history
+// stage "screen_full"): those are results, and the global stage's surrogate island starts
+// from them and the stand-in's other leads.
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <numeric>
+
+#include "optim/island.h"
+#include "optim/stages.h"
+
+namespace tstune {
+
+namespace {
+// The screening search's seed differs from island 0's, so the two do not draw the same designs.
+constexpr std::uint64_t kScreeningSeedOffset = 0x9e3779b97f4a7c15ULL;
+}  // namespace
+
+ScreeningPlan PlanScreening(const TunerOptions& options, const Problem& problem, long global_budget) {
+  ScreeningPlan plan;
+  if (!(options.screening_share > 0.0)) return plan;
+  const std::vector<IslandPlan> islands = PlanIslands(options.algorithm, options.islands);
+  if (islands.front().algorithm->library != AlgorithmLibrary::kSurrogate) return plan;
+  double ratio = 1.0;
+  plan.problem = problem.Screening(&ratio);
+  if (!plan.problem) return plan;
+  plan.cost_ratio = ratio;
+  plan.budget = static_cast<long>(std::floor(options.screening_share * static_cast<double>(global_budget) + 1e-9));
+  plan.evaluations = static_cast<long>(std::floor(static_cast<double>(plan.budget) / ratio + 1e-9));
+  if (plan.evaluations < 1) plan = ScreeningPlan();
+  return plan;
+}
+
+ScreeningLeads RunScreeningStage(const TunerOptions& options, const ScreeningPlan& plan, Evaluator* evaluator,
+                                 TunerSummary* summary, Incumbent* best) {
+  // A full evaluation is paid for with the stand-in evaluations it costs.
+  const long full_cost = static_cast<long>(std::ceil(1.0 / plan.cost_ratio - 1e-9));
+  Evaluator screening_evaluator(*plan.problem, options);  // its records are the stand-in's
+  screening_evaluator.BeginStage("screen", plan.evaluations);
+  evaluator->BeginStage("screen_full", plan.budget);
+  Island s;
+  s.stage = "screen";
+  s.threads = std::max(1, options.threads);
+  s.batch = options.surrogate_batch;
+  s.budget = plan.evaluations - full_cost;  // the last run's full evaluation is reserved
+  s.seed = options.seed + kScreeningSeedOffset;
+  s.time_limit = options.time_limit;
+  s.evaluator = &screening_evaluator;
+  s.summary = &summary->screen;
+  s.interrupt = options.interrupt;
+  ScreeningLeads leads;
+  s.run_ended = [&](const Eigen::VectorXd& z, bool last) {
+    // A run can end where an earlier one did (a crossed design point may be its parent;
+    // the continued best run may gain nothing): that point is evaluated once.
+    if (std::find(leads.points.begin(), leads.points.end(), z) != leads.points.end()) return;
+    if (!last) {
+      if (s.budget - s.count < 2 * full_cost) return;  // a run's best the budget cannot pay for
+      s.budget -= full_cost;
+    }
+    const long index = static_cast<long>(leads.evaluations.size());
+    leads.points.push_back(z);
+    leads.evaluations.push_back(evaluator->Run("screen_full", 0, index, {z}, s.threads, &summary->screen_full).front());
+    best->Offer(z, leads.evaluations.back());
+  };
+  if (s.budget > 0) RunSurrogateIsland(*plan.problem, &s);
+  if (s.error) std::rethrow_exception(s.error);
+  summary->screen.termination = s.termination;
+  summary->screen.wall_time = screening_evaluator.StageElapsed();
+  summary->screen_full.termination = s.termination;
+  summary->screen_full.wall_time = evaluator->StageElapsed();
+  summary->screen_cost_ratio = plan.cost_ratio;
+  // The runs' bests by their full evaluations, then the stand-in's other leads.
+  std::vector<size_t> order(leads.points.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return IsBetter(leads.evaluations[a], leads.evaluations[b]); });
+  ScreeningLeads ranked;
+  for (size_t k : order) ranked.points.push_back(leads.points[k]), ranked.evaluations.push_back(leads.evaluations[k]);
+  for (const Eigen::VectorXd& z : s.found_leads) {
+    if (std::find(ranked.points.begin(), ranked.points.end(), z) == ranked.points.end()) ranked.points.push_back(z);
+  }
+  return ranked;
+}
+
+}  // namespace tstune
