@@ -27,6 +27,9 @@ std::string Duration(double seconds) {
 ProgressLine::ProgressLine(std::FILE* out) : out_(out), terminal_(::isatty(::fileno(out)) != 0) {}
 
 void ProgressLine::Update(const TunerProgress& p) {
+  // One evaluation per screening run, between the stand-in's: the screen line is the
+  // stage's progress (and its own rate would promise minutes that are not left).
+  if (p.stage == "screen_full") return;
   if (p.stage != stage_) {
     Finish();
     stage_ = p.stage;

@@ -5,4 +5,4 @@ set xlabel 'evaluation'
 set ylabel 'best cost'
 set logscale y
 set grid
-plot 'cost_global.dat' using 1:2 with steps lw 2 title 'global stage'
+plot 'cost_screen.dat' using 1:2 with steps lw 2 title 'screening stage (the stand-in cost)', 'cost_global.dat' using 1:2 with steps lw 2 title 'global stage'
