@@ -33,6 +33,8 @@ mutations=(
   "surrogate-final|src/optim/surrogate_island.cc|s/        if (run >= 1 \&\& static_cast<double>(budget - island->count) < mean_run) {/        if (false) {/|surrogate island: a fresh run starts however little budget is left, the best run is never continued"
   "surrogate-restore|src/optim/surrogate_island.cc|s/          u = std::move(kept.u), e = std::move(kept.e), best = kept.best;  \/\/ no restart follows//|surrogate island: at the end of the budget the last run goes on instead of the best one"
   "surrogate-batch|src/optim/surrogate_island.cc|s/std::min<long>(island->batch, budget - island->count)/std::min<long>(2, budget - island->count)/|surrogate island: tuning.global.batch ignored (always 2)"
+  "screening-dt|src/tuning/tuning_cost.cc|s/    coarse.back().dt = s.sample_period();/    coarse.back().dt = s.dt;/|screening: the stand-in integrated at the config's own step, not one step per sample"
+  "screening-leads|src/optim/global_stage.cc|s/      if (i == 0) s.leads = leads.points, s.lead_evaluations = leads.evaluations;/      (void)leads;/|screening: island 0 ignores the screening stage's leads and designs its own first run"
   "rk4|src/sim/simulation_impl.h|s/x_ += (h \/ 6.0) \* (k1_ + 2.0 \* k2_ + 2.0 \* k3_ + k4_);/x_ += (h \/ 6.0) * (k1_ + 3.0 * k2_ + k3_ + k4_);/|RK4 weights (1,3,1,1)/6 instead of (1,2,2,1)/6"
 )
 
@@ -60,7 +62,10 @@ sync_tree() {
 }
 
 configure() {
-  cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+  # ccache when the machine has it (apt-get install ccache); without it every rebuild is whole.
+  local launcher=()
+  if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+  cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
     -DTSTUNE_BUILD_BENCHMARKS=OFF -DTSTUNE_REVISION=mutation >"$out/configure.log" 2>&1
 }
 
