@@ -45,6 +45,7 @@ void ExpectSameSettings(const TuningSettings& a, const TuningSettings& b) {
   EXPECT_EQ(a.time_limit, b.time_limit);
   EXPECT_EQ(a.islands, b.islands);
   EXPECT_EQ(a.surrogate_batch, b.surrogate_batch);
+  EXPECT_EQ(a.screening_share, b.screening_share);
   EXPECT_EQ(a.seed, b.seed);
   EXPECT_EQ(a.local, b.local);
   EXPECT_EQ(a.local_iterations, b.local_iterations);
@@ -95,6 +96,15 @@ TEST(TuningSettingsToJson, WritesTheSurrogateBatchOnlyWhenItIsNotTheDefault) {
   ExpectSameSettings(ParseTuningSettings(TuningSettingsToJson(t)), t);
 }
 
+// The screening share likewise: written only when it is not the default, read back.
+TEST(TuningSettingsToJson, WritesTheScreeningShareOnlyWhenItIsNotTheDefault) {
+  EXPECT_FALSE(TuningSettingsToJson(TuningSettings()).at("global").contains("screening"));
+  const TuningSettings t = ParseTuningSettings({{"global", {{"screening", 0.0}}}});
+  EXPECT_EQ(t.screening_share, 0.0);
+  EXPECT_EQ(TuningSettingsToJson(t).at("global").at("screening"), 0.0);
+  ExpectSameSettings(ParseTuningSettings(TuningSettingsToJson(t)), t);
+}
+
 TEST(ParseTuningSettings, BadValuesNameTuningDotField) {
   EXPECT_THAT(ErrorOf({{"seed", -1}}), HasSubstr("tuning.seed = -1: must be >= 0"));
   EXPECT_THAT(ErrorOf({{"seed", 1.5}}), HasSubstr("tuning.seed: must be an integer"));
@@ -104,6 +114,9 @@ TEST(ParseTuningSettings, BadValuesNameTuningDotField) {
   EXPECT_THAT(ErrorOf({{"global", {{"islands", 65}}}}), HasSubstr("tuning.global.islands = 65"));
   EXPECT_THAT(ErrorOf({{"global", {{"batch", 0}}}}), HasSubstr("tuning.global.batch = 0: must satisfy 1 <= batch <= 64"));
   EXPECT_THAT(ErrorOf({{"global", {{"batch", 65}}}}), HasSubstr("tuning.global.batch = 65"));
+  EXPECT_THAT(ErrorOf({{"global", {{"screening", 0.95}}}}),
+              HasSubstr("tuning.global.screening = 0.95: must satisfy 0 <= screening <= 0.9 (0: no screening stage)"));
+  EXPECT_THAT(ErrorOf({{"global", {{"screening", -0.1}}}}), HasSubstr("tuning.global.screening = -0.1"));
   // Checked before the narrowing to int: 2^32 + 2 is not 2.
   EXPECT_THAT(ErrorOf({{"global", {{"batch", 4294967298L}}}}), HasSubstr("tuning.global.batch = 4294967298"));
   EXPECT_THAT(ErrorOf({{"global", {{"islands", 4294967298L}}}}), HasSubstr("tuning.global.islands = 4294967298"));
