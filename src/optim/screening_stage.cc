@@ -14,12 +14,18 @@
 
 #include "optim/island.h"
 #include "optim/stages.h"
+#include "tstune/errors.h"
 
 namespace tstune {
 
 namespace {
 // The screening search's seed differs from island 0's, so the two do not draw the same designs.
 constexpr std::uint64_t kScreeningSeedOffset = 0x9e3779b97f4a7c15ULL;
+
+// A full evaluation is paid for with the stand-in evaluations it costs.
+long FullEvaluationCost(const ScreeningPlan& plan) {
+  return static_cast<long>(std::ceil(1.0 / plan.cost_ratio - 1e-9));
+}
 }  // namespace
 
 ScreeningPlan PlanScreening(const TunerOptions& options, const Problem& problem, long global_budget) {
@@ -33,14 +39,24 @@ ScreeningPlan PlanScreening(const TunerOptions& options, const Problem& problem,
   plan.cost_ratio = ratio;
   plan.budget = static_cast<long>(std::floor(options.screening_share * static_cast<double>(global_budget) + 1e-9));
   plan.evaluations = static_cast<long>(std::floor(static_cast<double>(plan.budget) / ratio + 1e-9));
-  if (plan.evaluations < 1) plan = ScreeningPlan();
+  // Too small to pay for one full evaluation besides the reserved one: no screening stage
+  // (its budget stays with the global stage).
+  if (plan.evaluations <= 2 * FullEvaluationCost(plan)) return ScreeningPlan();
+  // A history written without a screening stage (a build before it, or screening 0) has
+  // global records and no screening ones: replaying it would append a screening stage to
+  // it and then fail at its first global record. Refused before anything is written.
+  const EvaluationLog* log = options.log;
+  if (log && log->Find({"global", 0, 0}) && !log->Find({"screen", 0, 0})) {
+    throw HistoryMismatch(
+        "--resume: the history was written without a screening stage (by a build before it, or with "
+        "tuning.global.screening = 0); resume it with --set tuning.global.screening=0");
+  }
   return plan;
 }
 
 ScreeningLeads RunScreeningStage(const TunerOptions& options, const ScreeningPlan& plan, Evaluator* evaluator,
                                  TunerSummary* summary, Incumbent* best) {
-  // A full evaluation is paid for with the stand-in evaluations it costs.
-  const long full_cost = static_cast<long>(std::ceil(1.0 / plan.cost_ratio - 1e-9));
+  const long full_cost = FullEvaluationCost(plan);
   Evaluator screening_evaluator(*plan.problem, options);  // its records are the stand-in's
   screening_evaluator.BeginStage("screen", plan.evaluations);
   evaluator->BeginStage("screen_full", plan.budget);

@@ -244,6 +244,44 @@ TEST(EvaluationLog, KilledInTheScreeningOrTheGlobalStageResumesToTheSameResult) 
   }
 }
 
+// A history written without a screening stage (by a build before it, or with the share
+// 0) is refused by a search with one before anything is appended to it, and replays with
+// the share 0.
+TEST(EvaluationLog, AHistoryWithoutTheScreeningStageIsRefusedUntouched) {
+  TempDir dir;
+  const std::string path = dir / "history.jsonl";
+  TunerOptions options = test::SyntheticOptions();
+  options.evaluations = 100;
+  options.local = false;
+  options.screening_share = 0.0;
+  const TwoBowlProblem a(0.45);
+  TunerSummary first;
+  {
+    EvaluationLog log(path, false);
+    options.log = &log;
+    Tune(options, a, &first);
+  }
+  const std::string text = FileText(path);
+  {
+    const TwoBowlProblem b(0.45);
+    EvaluationLog log(path, true);
+    options.log = &log;
+    options.screening_share = 0.8;
+    TunerSummary summary;
+    EXPECT_THROW(Tune(options, b, &summary), HistoryMismatch);
+    EXPECT_TRUE(b.stand_in_evaluated().empty());
+  }
+  EXPECT_EQ(FileText(path), text);
+  const TwoBowlProblem c(0.45);
+  EvaluationLog log(path, true);
+  options.log = &log;
+  options.screening_share = 0.0;
+  TunerSummary replayed;
+  Tune(options, c, &replayed);
+  EXPECT_EQ(replayed.best_z, first.best_z);
+  EXPECT_TRUE(c.evaluated().empty());  // every evaluation answered from the file
+}
+
 TEST(EvaluationLog, AnotherSearchThrowsHistoryMismatch) {
   TempDir dir;
   const std::string path = dir / "history.jsonl";
