@@ -42,14 +42,15 @@ ScreeningPlan PlanScreening(const TunerOptions& options, const Problem& problem,
   // Too small to pay for one full evaluation besides the reserved one: no screening stage
   // (its budget stays with the global stage).
   if (plan.evaluations <= 2 * FullEvaluationCost(plan)) return ScreeningPlan();
-  // A history written without a screening stage (a build before it, or screening 0) has
-  // global records and no screening ones: replaying it would append a screening stage to
-  // it and then fail at its first global record. Refused before anything is written.
+  // A history written without a screening stage (by a build before it: a run with the
+  // share 0 resumes with its config's 0 and plans none) has global records and no
+  // screening ones: replaying it would append a screening stage to it and then fail at
+  // its first global record. Refused before anything is written.
   const EvaluationLog* log = options.log;
   if (log && log->Find({"global", 0, 0}) && !log->Find({"screen", 0, 0})) {
     throw HistoryMismatch(
-        "--resume: the history was written without a screening stage (by a build before it, or with "
-        "tuning.global.screening = 0); resume it with --set tuning.global.screening=0");
+        "--resume: the history was written without a screening stage, by a build before it; replay or resume it "
+        "with that build (summary.json names it)");
   }
   return plan;
 }

@@ -244,9 +244,8 @@ TEST(EvaluationLog, KilledInTheScreeningOrTheGlobalStageResumesToTheSameResult) 
   }
 }
 
-// A history written without a screening stage (by a build before it, or with the share
-// 0) is refused by a search with one before anything is appended to it, and replays with
-// the share 0.
+// A history written without a screening stage (as by a build before it) is refused by a
+// search with one before anything is appended to it, and replays with the share 0.
 TEST(EvaluationLog, AHistoryWithoutTheScreeningStageIsRefusedUntouched) {
   TempDir dir;
   const std::string path = dir / "history.jsonl";
