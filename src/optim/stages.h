@@ -1,4 +1,5 @@
-// The tuner's two stages (global_stage.cc, local_stage.cc); Tune (tuner.cc) runs them.
+// The tuner's stages (screening_stage.cc, global_stage.cc, polish_stage.cc,
+// local_stage.cc); Tune (tuner.cc) runs them in that order.
 #pragma once
 
 #include <memory>

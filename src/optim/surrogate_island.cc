@@ -121,6 +121,8 @@ struct SurrogateIsland {
         design_size(2 * (d + 1)),
         rng(s->seed * 1000003ULL + static_cast<std::uint64_t>(s->index) * 7919ULL + 17ULL) {}
 
+  Eigen::VectorXd ToUnit(const Eigen::VectorXd& z) const { return ((z - lo).array() / (hi - lo).array()).matrix(); }
+
   Eigen::VectorXd ToBox(const Eigen::VectorXd& unit) const {
     return (lo.array() + unit.array() * (hi - lo).array()).cwiseMax(lo.array()).cwiseMin(hi.array()).matrix();
   }
@@ -252,7 +254,7 @@ struct SurrogateIsland {
     if (run == 0 && !island->leads.empty()) {  // a screening stage's leads instead
       std::vector<Eigen::VectorXd> points;
       for (size_t k = 0; k < island->leads.size(); ++k) {
-        const Eigen::VectorXd unit = ((island->leads[k] - lo).array() / (hi - lo).array()).matrix();
+        const Eigen::VectorXd unit = ToUnit(island->leads[k]);
         if (k < island->lead_evaluations.size()) {  // evaluated already, in the screening stage's budget
           island->best.Offer(island->leads[k], island->lead_evaluations[k]);
           u.push_back(unit);
@@ -266,7 +268,7 @@ struct SurrogateIsland {
       return;
     }
     std::vector<Eigen::VectorXd> points = LatinHypercube(design, d, rng);
-    if (island->index == 0 && run == 0) points[0] = ((problem.StartPoint() - lo).array() / (hi - lo).array()).matrix();
+    if (island->index == 0 && run == 0) points[0] = ToUnit(problem.StartPoint());
     if (run >= kRunsBeforeCrossing) {
       const Eigen::VectorXd& parent = kept.u[kept.best];
       std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -54,17 +54,14 @@ void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* sum
   ScreeningLeads leads;
   if (screening.problem) leads = RunScreeningStage(options, screening, &evaluator, summary, &best);
   summary->interrupted = options.interrupt && options.interrupt->load();
-  if (summary->interrupted) {
-    summary->best_z = best.z();
-    summary->best = best.evaluation();
-    return;
+  if (!summary->interrupted) {
+    evaluator.BeginStage("global", budget.global - screening.budget);
+    RunGlobalStage(options, problem, budget.global - screening.budget, leads, &evaluator, summary, &best);
+    summary->interrupted = options.interrupt && options.interrupt->load();
+    if (summary->interrupted) summary->global.termination = "interrupted";
+    summary->global.best_cost = best.evaluation().cost;
+    summary->global.wall_time = evaluator.StageElapsed();
   }
-  evaluator.BeginStage("global", budget.global - screening.budget);
-  RunGlobalStage(options, problem, budget.global - screening.budget, leads, &evaluator, summary, &best);
-  summary->interrupted = options.interrupt && options.interrupt->load();
-  if (summary->interrupted) summary->global.termination = "interrupted";
-  summary->global.best_cost = best.evaluation().cost;
-  summary->global.wall_time = evaluator.StageElapsed();
 
   if (budget.polish > 0 && !summary->interrupted) {
     RunPolishStage(options, problem, budget.polish, &evaluator, summary, &best);

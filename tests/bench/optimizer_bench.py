@@ -129,13 +129,13 @@ def run(tstune, config, entry, seed, budget, threads, out):
     if made_by and made_by != this_build:
         print("note: %s was made by build %s, not by %s (build %s)" % (directory, made_by, tstune, this_build),
               file=sys.stderr, flush=True)
-    return {"final": result["cost"] if result["feasible"] else float("inf"), "curve": feasible_curve(directory)}
+    ratio = document.get("screen", {}).get("cost_ratio", 0.0)
+    return {"final": result["cost"] if result["feasible"] else float("inf"), "curve": feasible_curve(directory, ratio)}
 
 
-def feasible_curve(directory):
-    """(evaluation on the lockstep clock, feasible cost) of every feasible record, in clock order."""
-    with open(os.path.join(directory, "summary.json")) as f:
-        ratio = json.load(f).get("screen", {}).get("cost_ratio", 0.0)
+def feasible_curve(directory, ratio):
+    """(evaluation on the lockstep clock, feasible cost) of every feasible record, in clock order;
+    ratio: what a screening (stand-in) record costs on that clock."""
     records = []
     with open(os.path.join(directory, "history.jsonl")) as f:
         for line in f:

@@ -165,11 +165,11 @@ const nlohmann::json& UninterruptedGains() {
   return gains;
 }
 
-// Starts the resume-test command into out and stops it with sig once history.jsonl has
-// at least min_lines lines. Returns the stopped process's result.
-Result StartAndStop(const TempDir& dir, const std::string& out, int sig, long min_lines) {
-  const pid_t pid = Start(ResumeArguments(out), dir / "bg_stdout.txt",
-                          dir / "bg_stderr.txt");
+// Starts tstune with `arguments` (a run into out) and stops it with sig once
+// out/history.jsonl has at least min_lines lines. Returns the stopped process's result.
+Result StartAndStop(const TempDir& dir, const std::vector<std::string>& arguments, const std::string& out, int sig,
+                    long min_lines) {
+  const pid_t pid = Start(arguments, dir / "bg_stdout.txt", dir / "bg_stderr.txt");
   if (pid < 0) {
     ADD_FAILURE() << "cannot start " << TSTUNE_BINARY;
     return Result();
@@ -201,7 +201,7 @@ nlohmann::json KillAndResume(long min_lines) {
   }
   TempDir dir;
   const std::string out = dir / "run";
-  const Result killed = StartAndStop(dir, out, SIGKILL, min_lines);
+  const Result killed = StartAndStop(dir, ResumeArguments(out), out, SIGKILL, min_lines);
   EXPECT_TRUE(killed.signaled && killed.signal == SIGKILL) << Describe(killed);
   EXPECT_FALSE(fs::exists(fs::path(out) / "gains.json"));
   // The first line is the header (the config the records were written for).
@@ -258,14 +258,7 @@ TEST(TuneCommand, KilledInTheScreeningStageAndResumedEqualsUninterrupted) {
   const std::vector<std::string> reference_arguments = TuneArguments(200, kResumeSeed, 2, dir / "reference");
   ASSERT_EQ(RunTstune(reference_arguments, dir).exit_code, 0);
   const std::string out = dir / "run";
-  const pid_t pid = Start(TuneArguments(200, kResumeSeed, 2, out), dir / "bg_stdout.txt", dir / "bg_stderr.txt");
-  ASSERT_GT(pid, 0);
-  const fs::path history = fs::path(out) / "history.jsonl";
-  for (int poll = 0; poll < 12000 && !(fs::exists(history) && CountNewlines(history) >= 40); ++poll) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  kill(pid, SIGKILL);
-  const Result killed = Wait(pid, dir / "bg_stdout.txt", dir / "bg_stderr.txt");
+  const Result killed = StartAndStop(dir, TuneArguments(200, kResumeSeed, 2, out), out, SIGKILL, 40);
   ASSERT_TRUE(killed.signaled) << Describe(killed);
   const Result resumed = RunTstune({"tune", "--resume", out, "--threads", "1", "--no-report"}, dir);
   ASSERT_EQ(resumed.exit_code, 0) << Describe(resumed);
@@ -281,7 +274,7 @@ TEST(TuneCommand, InterruptedExitsWith130AndResumes) {
   ASSERT_TRUE(reference.is_object());
   TempDir dir;
   const std::string out = dir / "run";
-  const Result interrupted = StartAndStop(dir, out, SIGINT, 8);
+  const Result interrupted = StartAndStop(dir, ResumeArguments(out), out, SIGINT, 8);
   EXPECT_FALSE(interrupted.signaled) << Describe(interrupted);
   EXPECT_EQ(interrupted.exit_code, 130) << Describe(interrupted);
   EXPECT_THAT(interrupted.err, HasSubstr("--resume " + out));
@@ -300,7 +293,7 @@ TEST(TuneCommand, ResumesAHistoryWithATornLastLine) {
   ASSERT_TRUE(reference.is_object());
   TempDir dir;
   const std::string out = dir / "run";
-  const Result killed = StartAndStop(dir, out, SIGKILL, 8);
+  const Result killed = StartAndStop(dir, ResumeArguments(out), out, SIGKILL, 8);
   ASSERT_TRUE(killed.signaled) << Describe(killed);
   const fs::path history = fs::path(out) / "history.jsonl";
   const long complete = CountNewlines(history) - 1;  // records: lines after the header

@@ -28,6 +28,26 @@ using test::TwoBowlProblem;
 
 const Eigen::Vector3d kTarget(2.5, 2.5, 0.8);
 
+// Tune with options on `threads` threads, recording into the history at path (resume:
+// replaying from it).
+TunerSummary TuneLogged(TunerOptions options, const Problem& problem, const std::string& path, bool resume,
+                        int threads) {
+  EvaluationLog log(path, resume);
+  options.log = &log;
+  options.threads = threads;
+  TunerSummary summary;
+  Tune(options, problem, &summary);
+  return summary;
+}
+
+// Leaves the history at path as a kill mid-write would: the first `kept` of its lines,
+// then a third of the next.
+void TearHistoryAfter(const std::string& path, const std::vector<std::string>& lines, size_t kept) {
+  std::ofstream out(path, std::ios::trunc);
+  for (size_t k = 0; k < kept; ++k) out << lines[k] << "\n";
+  out << lines[kept].substr(0, lines[kept].size() / 3);
+}
+
 TunerOptions SmallSearch(EvaluationLog* log) {
   TunerOptions options = test::SyntheticOptions();
   options.evaluations = 60;
@@ -158,30 +178,15 @@ TEST(EvaluationLog, KilledMidBatchEveryAlgorithmResumesToTheSameResult) {
     options.algorithm = algorithm;
     options.evaluations = 300;
     const QuadraticProblem a(kTarget, true);
-    TunerSummary first;
-    {
-      EvaluationLog log(path, false);
-      options.log = &log;
-      Tune(options, a, &first);
-    }
+    const TunerSummary first = TuneLogged(options, a, path, false, options.threads);
     const std::vector<std::string> lines = TextLines(FileText(path));
     // 1 start point + 8 (island 0's first population) + 5: five points into a generation
     // (RBF_DYCORS: into its initial design of 8).
     const size_t kept = 14;
     ASSERT_GT(lines.size(), kept + 1) << algorithm;
-    {
-      std::ofstream out(path, std::ios::trunc);
-      for (size_t k = 0; k < kept; ++k) out << lines[k] << "\n";
-      out << lines[kept].substr(0, lines[kept].size() / 3);
-    }
+    TearHistoryAfter(path, lines, kept);
     const QuadraticProblem b(kTarget, true);
-    TunerSummary second;
-    {
-      EvaluationLog log(path, true);
-      options.log = &log;
-      options.threads = 1;  // and on another thread count
-      Tune(options, b, &second);
-    }
+    const TunerSummary second = TuneLogged(options, b, path, true, 1);  // and on another thread count
     EXPECT_EQ(b.evaluated().size(), a.evaluated().size() - kept) << algorithm;
     EXPECT_EQ(second.best_z, first.best_z) << algorithm;
     EXPECT_EQ(second.best.cost, first.best.cost) << algorithm;
@@ -201,13 +206,7 @@ TEST(EvaluationLog, KilledInTheScreeningOrTheGlobalStageResumesToTheSameResult) 
     TempDir dir;
     const std::string path = dir / "history.jsonl";
     const TwoBowlProblem a(0.45);
-    TunerSummary first;
-    {
-      EvaluationLog log(path, false);
-      options.log = &log;
-      options.threads = 2;
-      Tune(options, a, &first);
-    }
+    const TunerSummary first = TuneLogged(options, a, path, false, 2);
     ASSERT_TRUE(first.screen.ran());
     ASSERT_GE(first.screen_full.evaluations, 2);
     const std::vector<std::string> lines = TextLines(FileText(path));
@@ -221,19 +220,9 @@ TEST(EvaluationLog, KilledInTheScreeningOrTheGlobalStageResumesToTheSameResult) 
     }
     ++kept;
     ASSERT_GT(lines.size(), kept + 1);
-    {
-      std::ofstream out(path, std::ios::trunc);
-      for (size_t k = 0; k < kept; ++k) out << lines[k] << "\n";
-      out << lines[kept].substr(0, lines[kept].size() / 3);
-    }
+    TearHistoryAfter(path, lines, kept);
     const TwoBowlProblem b(0.45);
-    TunerSummary second;
-    {
-      EvaluationLog log(path, true);
-      options.log = &log;
-      options.threads = 1;
-      Tune(options, b, &second);
-    }
+    const TunerSummary second = TuneLogged(options, b, path, true, 1);
     EXPECT_EQ(b.evaluated().size() + b.stand_in_evaluated().size(),
               a.evaluated().size() + a.stand_in_evaluated().size() - kept)
         << in_screening;
@@ -254,29 +243,18 @@ TEST(EvaluationLog, AHistoryWithoutTheScreeningStageIsRefusedUntouched) {
   options.local = false;
   options.screening_share = 0.0;
   const TwoBowlProblem a(0.45);
-  TunerSummary first;
-  {
-    EvaluationLog log(path, false);
-    options.log = &log;
-    Tune(options, a, &first);
-  }
+  const TunerSummary first = TuneLogged(options, a, path, false, options.threads);
   const std::string text = FileText(path);
   {
     const TwoBowlProblem b(0.45);
-    EvaluationLog log(path, true);
-    options.log = &log;
-    options.screening_share = 0.8;
-    TunerSummary summary;
-    EXPECT_THROW(Tune(options, b, &summary), HistoryMismatch);
+    TunerOptions screened = options;
+    screened.screening_share = 0.8;
+    EXPECT_THROW(TuneLogged(screened, b, path, true, options.threads), HistoryMismatch);
     EXPECT_TRUE(b.stand_in_evaluated().empty());
   }
   EXPECT_EQ(FileText(path), text);
   const TwoBowlProblem c(0.45);
-  EvaluationLog log(path, true);
-  options.log = &log;
-  options.screening_share = 0.0;
-  TunerSummary replayed;
-  Tune(options, c, &replayed);
+  const TunerSummary replayed = TuneLogged(options, c, path, true, options.threads);
   EXPECT_EQ(replayed.best_z, first.best_z);
   EXPECT_TRUE(c.evaluated().empty());  // every evaluation answered from the file
 }

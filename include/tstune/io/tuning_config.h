@@ -44,7 +44,7 @@ struct TuningSettings {
   double time_limit = 0.0;         // global-stage wall-time limit [s]; 0: none (a limit breaks reproducibility)
   int islands = 2;                 // independent seeded searches, run in parallel
   int surrogate_batch = TunerOptions().surrogate_batch;  // "batch": points a surrogate island asks at a time
-  // "screening": the global stage's share spent on the scenario subset first (TunerOptions).
+  // "screening": the global stage's share spent first on the coarse-step stand-in (TunerOptions).
   double screening_share = TunerOptions().screening_share;
   std::uint64_t seed = 1;
   // The polish stage (TunerOptions, whose defaults these are): its largest fraction of the
