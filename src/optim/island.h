@@ -50,6 +50,10 @@ struct Island {
   // Surrogate: told of the best point (box coordinates) of each run as the run ends
   // (converged, or `last`, at the end of the budget); it may lower `budget`.
   std::function<void(const Eigen::VectorXd& z, bool last)> run_ended;
+  // Surrogate: a run has converged, and a fresh one starts, once its step (first 0.2 of
+  // the unit box) has halved this many times; the best run, continued to the end of the
+  // budget, refines to 6 halvings (0.2/64) whatever this is.
+  int halvings_to_converge = 6;
   // Filled by the run:
   long count = 0;  // evaluations so far: the next history index
   Incumbent best;

@@ -32,7 +32,7 @@ constexpr int kFitCenters = 240;        // the model fits at most the nearest th
 constexpr int kCandidatesPerGain = 100;  // candidates an iteration: 100 d, at most kMaxCandidates
 constexpr int kMaxCandidates = 2000;
 constexpr double kStepStart = 0.2;      // perturbation sigma, of the unit box
-constexpr double kStepMin = 0.2 / 64.0;  // below it the run has converged: a new one starts
+constexpr double kStepMin = 0.2 / 64.0;  // the finest step: the continued best run's floor
 constexpr int kSuccessesToGrow = 3;
 constexpr double kImprovement = 1e-3;   // a success: the best cost lowered by this fraction
 const double kWeights[] = {0.3, 0.5, 0.8, 0.95};  // on the surrogate value against distance
@@ -320,6 +320,7 @@ struct SurrogateIsland {
     long final_from = -1;  // island->count when the best run was taken up again for the end
     Design(run);
     long run_start = 0;  // island->count when the run began
+    const double converged_step = std::ldexp(kStepStart, -island->halvings_to_converge);  // a run ends below it
     double step = kStepStart;
     if (!island->leads.empty()) step = kFinalStep, final_from = 0;  // refine the leads: no restarts
     int successes = 0, failures = 0, cycle = 0;
@@ -357,7 +358,7 @@ struct SurrogateIsland {
       if (successes >= kSuccessesToGrow) step = std::min(2.0 * step, kStepStart), successes = 0;
       if (failures >= failures_to_shrink) step /= 2.0, failures = 0;
       if (step < kStepMin && final_from >= 0) step = kStepMin;  // the last run: no more restarts
-      if (step < kStepMin && island->count < budget) {  // (converged on the last batch: done)
+      if (step < converged_step && final_from < 0 && island->count < budget) {  // (on the last batch: done)
         RunEnded(false);
         KeepIfBest();
         const double mean_run = static_cast<double>(island->count) / (run + 1);

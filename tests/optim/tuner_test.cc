@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "optim/deb_fitness.h"
+#include "optim/evaluator.h"
+#include "optim/island.h"
 #include "optim/lagrangian_fitness.h"
 #include "optim/synthetic_problem.h"
 #include "tstune/optim/algorithms.h"
@@ -517,6 +519,33 @@ TEST(Tuner, SurrogateIslandRestartsFromAFreshDesignCrossedWithTheBest) {
   EXPECT_GT(inherited, crossed / 4) << inherited << " of " << crossed << " coordinates";
   EXPECT_LT(inherited, 3 * crossed / 4) << inherited << " of " << crossed << " coordinates";
   EXPECT_NEAR(summary.best.cost, 0.0, 1e-3) << summary.BriefReport();
+}
+
+// A run has converged once its step has halved Island::halvings_to_converge times (the
+// screening stage's stand-in runs: 4; every other surrogate island: 6): at one budget,
+// fewer halvings make more, shorter runs (on this bowl 10 against 6).
+TEST(Tuner, SurrogateRunsEndAfterTheirStepHasHalvedAsOften) {
+  constexpr long kBudget = 600;
+  std::vector<int> runs;
+  for (int halvings : {6, 4}) {
+    const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/false);
+    const TunerOptions options = SurrogateAlone(kBudget);
+    Evaluator evaluator(problem, options);
+    evaluator.BeginStage("global", kBudget);
+    StageSummary summary;
+    Island island;
+    island.budget = kBudget;
+    island.evaluator = &evaluator;
+    island.summary = &summary;
+    island.halvings_to_converge = halvings;
+    RunSurrogateIsland(problem, &island);
+    ASSERT_FALSE(island.error);
+    EXPECT_EQ(island.count, kBudget);
+    const size_t open = island.termination.find('(');
+    ASSERT_NE(open, std::string::npos) << halvings << ": " << island.termination;
+    runs.push_back(std::stoi(island.termination.substr(open + 1)));
+  }
+  EXPECT_GE(runs[1], runs[0] + 3) << runs[0] << " runs with 6 halvings, " << runs[1] << " with 4";
 }
 
 // When a run converges with less budget left than the runs so far took on average, no
