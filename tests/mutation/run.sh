@@ -35,6 +35,7 @@ mutations=(
   "surrogate-batch|src/optim/surrogate_island.cc|s/std::min<long>(island->batch, budget - island->count)/std::min<long>(2, budget - island->count)/|surrogate island: tuning.global.batch ignored (always 2)"
   "screening-dt|src/tuning/tuning_cost.cc|s/    coarse.back().dt = s.sample_period();/    coarse.back().dt = s.dt;/|screening: the stand-in integrated at the config's own step, not one step per sample"
   "screening-leads|src/optim/global_stage.cc|s/      if (i == 0) s.leads = leads.points, s.lead_evaluations = leads.evaluations;/      (void)leads;/|screening: island 0 ignores the screening stage's leads and designs its own first run"
+  "surrogate-halvings|src/optim/surrogate_island.cc|s/const double converged_step = std::ldexp(kStepStart, -island->halvings_to_converge);/const double converged_step = kStepMin;/|surrogate: every run converges at 0.2/64, the stand-in's at 0.2/16 ignored"
   "rk4|src/sim/simulation_impl.h|s/x_ += (h \/ 6.0) \* (k1_ + 2.0 \* k2_ + 2.0 \* k3_ + k4_);/x_ += (h \/ 6.0) * (k1_ + 3.0 * k2_ + k3_ + k4_);/|RK4 weights (1,3,1,1)/6 instead of (1,2,2,1)/6"
 )
 
