@@ -41,8 +41,8 @@ std::string Termination(const std::vector<Island>& islands) {
 
 }  // namespace
 
-void RunGlobalStage(const TunerOptions& options, const Problem& problem, long budget, const ScreeningLeads& leads,
-                    Evaluator* evaluator, TunerSummary* summary, Incumbent* best) {
+void RunGlobalStage(const TunerOptions& options, const Problem& problem, long budget, double time_limit,
+                    const ScreeningLeads& leads, Evaluator* evaluator, TunerSummary* summary, Incumbent* best) {
   const int threads = std::max(1, options.threads);
   const std::vector<IslandPlan> plan = PlanIslands(options.algorithm, options.islands);  // throws on a bad name
   const std::vector<long> budgets = IslandBudgets(plan, budget);
@@ -58,7 +58,7 @@ void RunGlobalStage(const TunerOptions& options, const Problem& problem, long bu
       s.batch = options.surrogate_batch;
       s.budget = budgets[i];
       s.seed = options.seed;
-      s.time_limit = options.time_limit;
+      s.time_limit = time_limit;
       s.evaluator = evaluator;
       s.summary = &summary->global;
       s.interrupt = options.interrupt;

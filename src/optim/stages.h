@@ -42,10 +42,11 @@ ScreeningLeads RunScreeningStage(const TunerOptions& options, const ScreeningPla
 
 // The islands of PlanIslands(options.algorithm, options.islands) in parallel, together
 // making at most `budget` evaluations; offers each island's best to *best, in island
-// order; island 0, a surrogate island then, starts from `leads` when there are any. Fills
-// summary->global but for best_cost and wall_time.
-void RunGlobalStage(const TunerOptions& options, const Problem& problem, long budget, const ScreeningLeads& leads,
-                    Evaluator* evaluator, TunerSummary* summary, Incumbent* best);
+// order; island 0, a surrogate island then, starts from `leads` when there are any; each
+// island stops at `time_limit` [s] of the stage (0: none; options.time_limit less what the
+// screening stage took). Fills summary->global but for best_cost and wall_time.
+void RunGlobalStage(const TunerOptions& options, const Problem& problem, long budget, double time_limit,
+                    const ScreeningLeads& leads, Evaluator* evaluator, TunerSummary* summary, Incumbent* best);
 
 // BOBYQA (AUGLAG around it) from best->z(), restarted from its best while a search ends
 // early and gains, making at most `budget` evaluations; offers the stage's best to *best

@@ -56,7 +56,11 @@ void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* sum
   summary->interrupted = options.interrupt && options.interrupt->load();
   if (!summary->interrupted) {
     evaluator.BeginStage("global", budget.global - screening.budget);
-    RunGlobalStage(options, problem, budget.global - screening.budget, leads, &evaluator, summary, &best);
+    // The time limit holds for the screening and the global stage together: the global
+    // stage gets what the screening stage left (a positive remainder, 0 meaning none).
+    double time_limit = options.time_limit;
+    if (time_limit > 0.0 && screening.problem) time_limit = std::max(1e-9, time_limit - summary->screen.wall_time);
+    RunGlobalStage(options, problem, budget.global - screening.budget, time_limit, leads, &evaluator, summary, &best);
     summary->interrupted = options.interrupt && options.interrupt->load();
     if (summary->interrupted) summary->global.termination = "interrupted";
     summary->global.best_cost = best.evaluation().cost;

@@ -7,10 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "optim/deb_fitness.h"
@@ -701,6 +704,49 @@ TEST(Tuner, ScreeningStageSearchesTheStandInThenIslandZeroRefinesItsLeads) {
   EXPECT_LT(summary.best.cost, 1e-3) << summary.BriefReport();
   // The result is one of the problem's own evaluations, not a screening one.
   EXPECT_NE(std::find(points.begin(), points.end(), summary.best_z), points.end());
+}
+
+// A problem that takes `delay` of wall time for each batch it evaluates, its stand-in too.
+class SlowProblem final : public Problem {
+ public:
+  SlowProblem(std::unique_ptr<Problem> inner, std::chrono::milliseconds delay)
+      : inner_(std::move(inner)), delay_(delay) {}
+  Eigen::VectorXd LowerBounds() const override { return inner_->LowerBounds(); }
+  Eigen::VectorXd UpperBounds() const override { return inner_->UpperBounds(); }
+  Eigen::VectorXd StartPoint() const override { return inner_->StartPoint(); }
+  int num_constraints() const override { return inner_->num_constraints(); }
+  int num_residuals() const override { return inner_->num_residuals(); }
+  std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points, int threads) const override {
+    std::this_thread::sleep_for(delay_);
+    return inner_->EvaluateBatch(points, threads);
+  }
+  std::unique_ptr<Problem> Screening(double* cost_ratio) const override {
+    std::unique_ptr<Problem> stand_in = inner_->Screening(cost_ratio);
+    return stand_in ? std::make_unique<SlowProblem>(std::move(stand_in), delay_) : nullptr;
+  }
+
+ private:
+  std::unique_ptr<Problem> inner_;
+  std::chrono::milliseconds delay_;
+};
+
+// tuning.global.time_limit holds for the screening and the global stage together: the
+// global stage gets what the screening stage left, not a limit of its own (with one, this
+// run took twice the limit).
+TEST(Tuner, TimeLimitHoldsForTheScreeningAndTheGlobalStageTogether) {
+  const SlowProblem problem(std::make_unique<TwoBowlProblem>(/*stand_in_bottom=*/-0.1), std::chrono::milliseconds(10));
+  TunerOptions options = SurrogateAlone(100000);  // a budget no stage spends in the limit
+  options.time_limit = 0.5;
+  TunerSummary summary;
+  Tune(options, problem, &summary);
+  ASSERT_TRUE(summary.screen.ran()) << summary.BriefReport();
+  EXPECT_EQ(summary.screen.termination, "time limit reached") << summary.BriefReport();
+  EXPECT_NE(summary.global.termination.find("time limit reached"), std::string::npos) << summary.BriefReport();
+  EXPECT_GE(summary.screen.wall_time, options.time_limit);
+  // Past the limit the global stage makes no more than its first design's evaluations
+  // (2 (d + 1) points, one batch, 10 ms): a bound far below a second half-second.
+  EXPECT_LT(summary.screen.wall_time + summary.global.wall_time, options.time_limit + 0.2)
+      << "screening " << summary.screen.wall_time << " s, global " << summary.global.wall_time << " s";
 }
 
 // No screening stage with a share of 0, for a problem without a stand-in, or when island

@@ -41,7 +41,7 @@ struct TuningSettings {
   CostConstraints constraints;
   std::string algorithm = "auto";  // "auto" or a GlobalAlgorithms() name (tstune/optim/algorithms.h)
   long evaluations = 1200;         // total budget: start point, all islands and the local stage
-  double time_limit = 0.0;         // global-stage wall-time limit [s]; 0: none (a limit breaks reproducibility)
+  double time_limit = 0.0;         // [s] of the screening and global stages together; 0: none (a limit breaks reproducibility)
   int islands = 2;                 // independent seeded searches, run in parallel
   int surrogate_batch = TunerOptions().surrogate_batch;  // "batch": points a surrogate island asks at a time
   // "screening": the global stage's share spent first on the coarse-step stand-in (TunerOptions).

@@ -33,7 +33,7 @@ struct TunerOptions {
   // together never make more evaluations. The local stage takes at most a tenth of it
   // (SplitBudget).
   long evaluations = 1200;
-  double time_limit = 0.0;         // wall-time limit [s]; 0: none (a limit breaks reproducibility)
+  double time_limit = 0.0;         // [s] of the screening and global stages together; 0: none (a limit breaks reproducibility)
   int islands = 2;                 // independent seeded searches, run in parallel
   // Points a surrogate island (RBF_DYCORS, auto's island 0) asks for at a time, evaluated
   // as one batch: more keep more cores or MPI ranks busy. The result depends on it (it is
