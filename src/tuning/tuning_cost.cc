@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "tstune/errors.h"
@@ -93,8 +94,14 @@ std::unique_ptr<Problem> TuningCost::Screening(double* cost_ratio) const {
       cases_->size() != 2 * scenarios_.size()) {
     return nullptr;
   }
-  *cost_ratio = kScreeningCostRatio;
+  long fewest = std::numeric_limits<long>::max();  // steps per sample: the dearest ratio
+  for (const Scenario& s : scenarios_) fewest = std::min(fewest, s.StepsPerSample());
+  *cost_ratio = ScreeningCostRatio(fewest);
   return std::unique_ptr<Problem>(new TuningCost(ScreeningOf{*this}));
+}
+
+double TuningCost::ScreeningCostRatio(long steps_per_sample) {
+  return (1.0 + kScreeningStepCost) / (1.0 + kScreeningStepCost * static_cast<double>(steps_per_sample));
 }
 
 std::vector<Metrics> TuningCost::RunJobs(std::vector<SimulationJob> jobs, int threads) const {

@@ -251,7 +251,10 @@ TEST(TuningCost, ScreeningIsTheCostAtOneStepPerSample) {
   double ratio = 0.0;
   const std::unique_ptr<Problem> screening = cost.Screening(&ratio);
   ASSERT_NE(screening, nullptr);
-  EXPECT_DOUBLE_EQ(ratio, TuningCost::kScreeningCostRatio);
+  EXPECT_DOUBLE_EQ(ratio, TuningCost::ScreeningCostRatio(10));  // dt 1e-4, 1 ms samples
+  EXPECT_DOUBLE_EQ(TuningCost::ScreeningCostRatio(10), 0.2);     // as measured
+  EXPECT_NEAR(TuningCost::ScreeningCostRatio(8), 0.243, 1e-3);
+  EXPECT_DOUBLE_EQ(TuningCost::ScreeningCostRatio(1), 1.0);
   EXPECT_EQ(screening->LowerBounds(), cost.LowerBounds());
   EXPECT_EQ(screening->UpperBounds(), cost.UpperBounds());
   EXPECT_EQ(screening->StartPoint(), cost.StartPoint());

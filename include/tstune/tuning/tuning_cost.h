@@ -100,14 +100,19 @@ class TuningCost final : public Problem {
   // The same cost with every scenario integrated at one RK4 step per controller sample,
   // normalised by this cost's baseline, when every scenario is sampled with at least
   // kScreeningMinStepsPerSample steps per sample (ScreeningScenarios); nullptr otherwise.
-  // Its evaluations count kScreeningCostRatio of one (docs/tuner.md, "screening").
+  // Its evaluations count ScreeningCostRatio(the scenarios' fewest steps per sample) of
+  // one (docs/tuner.md, "screening").
   std::unique_ptr<Problem> Screening(double* cost_ratio) const override;
   static constexpr int kScreeningMinStepsPerSample = 8;
-  // Measured on robust.json (two-link arm, 10 steps per sample): 612 points took 70.0 s
-  // at one step per sample against 349.7 s, 0.20; a per-step and a per-sample part fitted
-  // to that and to 2 steps (0.30) give 0.243 at 8 steps. An arm whose steps cost more
-  // (a URDF chain) has a lower true ratio.
-  static constexpr double kScreeningCostRatio = 0.25;
+  // What a simulation at one RK4 step per controller sample costs, in simulations of the
+  // same scenario at `steps_per_sample` steps: a part per sample (controller, observer,
+  // nominal dynamics, record) and one per step, a step kScreeningStepCost of the sample's
+  // part. Measured on robust.json (two-link arm, 10 steps per sample): 612 points took
+  // 70.0 s at one step per sample against 349.7 s, 0.20, which sets 0.8; at 2 steps
+  // (105.9 s) the model gives 0.69 for the measured 0.66. 0.200 at 10 steps, 0.243 at 8.
+  // An arm whose steps cost more (a URDF chain) has a lower true ratio.
+  static double ScreeningCostRatio(long steps_per_sample);
+  static constexpr double kScreeningStepCost = 0.8;
   // The screening scenarios: each scenario at dt = its sample period; empty when not every
   // scenario is sampled with kScreeningMinStepsPerSample steps per sample or more.
   static std::vector<Scenario> ScreeningScenarios(const std::vector<Scenario>& scenarios);
