@@ -137,9 +137,9 @@ TEST_F(GateTest, ReportRendersPlotsAndTables) {
     const std::string script = std::string(png).substr(0, std::string(png).size() - 4) + ".gp";
     EXPECT_TRUE(fs::exists(dir_ / "run" / "report" / script)) << script;
   }
-  // The budget is the total: 1 for the start point, 4 for the screening stage (12 of the
-  // stand-in at a quarter each and 1 of its run's best on the config's cost), 1 global.
-  EXPECT_THAT(md, HasSubstr("| screen | 12 |"));
+  // The budget is the total: 1 for the start point, 4 for the screening stage (15 of the
+  // stand-in at a fifth each and 1 of its run's best on the config's cost), 1 global.
+  EXPECT_THAT(md, HasSubstr("| screen | 15 |"));
   EXPECT_THAT(md, HasSubstr("| screen_full | 1 |"));
   EXPECT_THAT(md, HasSubstr("| global | 1 |"));
   EXPECT_THAT(md, HasSubstr("| zeta1 | 1 |"));
