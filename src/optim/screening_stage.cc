@@ -23,8 +23,9 @@ namespace {
 constexpr std::uint64_t kScreeningSeedOffset = 0x9e3779b97f4a7c15ULL;
 // A stand-in run has converged at a step of 0.2/16 of the box, not the global stage's
 // 0.2/64: more and shorter runs see more basins, and island 0 refines their bests on the
-// config's cost (robust, seeds 1-3: spread 1.19 % against 7.08 %; paper-sampled, seeds
-// 1-20: median 0.227218 against 0.227183; docs/tuner.md, "shorter stand-in runs").
+// config's cost (measured with the stand-in counted at 0.25: robust seeds 1-3 spread
+// 1.19 % against 7.08 %, paper-sampled seeds 1-20 median 0.227219 against 0.227183;
+// docs/tuner.md, "shorter stand-in runs").
 constexpr int kStandInRunHalvings = 4;
 
 // A full evaluation is paid for with the stand-in evaluations it costs.

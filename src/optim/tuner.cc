@@ -57,9 +57,11 @@ void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* sum
   if (!summary->interrupted) {
     evaluator.BeginStage("global", budget.global - screening.budget);
     // The time limit holds for the screening and the global stage together: the global
-    // stage gets what the screening stage left (a positive remainder, 0 meaning none).
-    double time_limit = options.time_limit;
-    if (time_limit > 0.0 && screening.problem) time_limit = std::max(1e-9, time_limit - summary->screen.wall_time);
+    // stage gets what the screening stage left (kept positive: 0 would mean no limit).
+    constexpr double kNoTimeLeft = 1e-9;  // [s]
+    const double time_limit = options.time_limit > 0.0
+                                  ? std::max(kNoTimeLeft, options.time_limit - summary->screen.wall_time)
+                                  : 0.0;
     RunGlobalStage(options, problem, budget.global - screening.budget, time_limit, leads, &evaluator, summary, &best);
     summary->interrupted = options.interrupt && options.interrupt->load();
     if (summary->interrupted) summary->global.termination = "interrupted";

@@ -1,13 +1,17 @@
 // A synthetic generic problem for the optimizer tests: cost = |z - c|^2 over the box
 // [0.5, 5] x [0.5, 5] x [0.52, 0.98], optionally subject to g(z) = z0 + z1 - 3 <= 0,
 // with residuals sqrt(2) (z - c); it records every point it is asked for. And a kinked
-// variant with smooth stand-ins for the local stage, and one with two bowls.
+// variant with smooth stand-ins for the local stage, one with two bowls, and a wrapper
+// that makes any of them slow.
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -167,6 +171,44 @@ class TwoBowlProblem final : public Problem {
   // The box, and the record of points (their cost unused): the problem's and its stand-in's.
   std::shared_ptr<QuadraticProblem> shape_ = std::make_shared<QuadraticProblem>(kDeep, false);
   std::shared_ptr<QuadraticProblem> stand_in_shape_ = std::make_shared<QuadraticProblem>(kDeep, false);
+};
+
+// A problem that answers as `inner` does: the base of the wrappers below and in the tests,
+// which override what they change.
+class ForwardingProblem : public Problem {
+ public:
+  explicit ForwardingProblem(const Problem& inner) : inner_(inner) {}
+  Eigen::VectorXd LowerBounds() const override { return inner_.LowerBounds(); }
+  Eigen::VectorXd UpperBounds() const override { return inner_.UpperBounds(); }
+  Eigen::VectorXd StartPoint() const override { return inner_.StartPoint(); }
+  int num_constraints() const override { return inner_.num_constraints(); }
+  int num_residuals() const override { return inner_.num_residuals(); }
+  std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points, int threads) const override {
+    return inner_.EvaluateBatch(points, threads);
+  }
+  std::unique_ptr<Problem> Screening(double* cost_ratio) const override { return inner_.Screening(cost_ratio); }
+
+ protected:
+  const Problem& inner_;
+};
+
+// A problem that takes `delay` of wall time for each batch it evaluates, its stand-in too.
+class SlowProblem final : public ForwardingProblem {
+ public:
+  SlowProblem(std::unique_ptr<Problem> inner, std::chrono::milliseconds delay)
+      : ForwardingProblem(*inner), owned_(std::move(inner)), delay_(delay) {}
+  std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points, int threads) const override {
+    std::this_thread::sleep_for(delay_);
+    return inner_.EvaluateBatch(points, threads);
+  }
+  std::unique_ptr<Problem> Screening(double* cost_ratio) const override {
+    std::unique_ptr<Problem> stand_in = inner_.Screening(cost_ratio);
+    return stand_in ? std::make_unique<SlowProblem>(std::move(stand_in), delay_) : nullptr;
+  }
+
+ private:
+  std::unique_ptr<Problem> owned_;  // inner_
+  std::chrono::milliseconds delay_;
 };
 
 inline TunerOptions SyntheticOptions() {

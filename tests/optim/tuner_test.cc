@@ -13,7 +13,6 @@
 #include <set>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "optim/deb_fitness.h"
@@ -27,8 +26,16 @@ namespace tstune {
 namespace {
 
 using test::QuadraticProblem;
+using test::SlowProblem;
 using test::SyntheticOptions;
 using test::TwoBowlProblem;
+
+// The number of runs a surrogate island's termination reports ("... (N runs; ...)").
+int RunsOf(const std::string& termination) {
+  const size_t open = termination.find('(');
+  EXPECT_NE(open, std::string::npos) << termination;
+  return open == std::string::npos ? 0 : std::stoi(termination.substr(open + 1));
+}
 
 void ExpectEveryPointInsideTheBox(const QuadraticProblem& problem) {
   const Eigen::VectorXd lo = problem.LowerBounds(), hi = problem.UpperBounds();
@@ -361,22 +368,14 @@ TEST(LagrangianFitness, ContinuousAcrossTheLimitAndMultiplierFollowsViolation) {
 
 // An exception thrown inside the local stage (a failed history write, a bad replay) must
 // not cross Ceres: Tune rethrows it, with its message, after the solver has stopped.
-class ThrowingInLocalStage final : public Problem {
+class ThrowingInLocalStage final : public test::ForwardingProblem {
  public:
-  explicit ThrowingInLocalStage(const QuadraticProblem& inner) : inner_(inner) {}
-  Eigen::VectorXd LowerBounds() const override { return inner_.LowerBounds(); }
-  Eigen::VectorXd UpperBounds() const override { return inner_.UpperBounds(); }
-  Eigen::VectorXd StartPoint() const override { return inner_.StartPoint(); }
-  int num_constraints() const override { return inner_.num_constraints(); }
-  int num_residuals() const override { return inner_.num_residuals(); }
+  using ForwardingProblem::ForwardingProblem;
   std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points, int threads) const override {
     // The global stage asks one point at a time; the local stage's Jacobian asks 2d + 1.
     if (points.size() > 1) throw std::runtime_error("disk full");
     return inner_.EvaluateBatch(points, threads);
   }
-
- private:
-  const QuadraticProblem& inner_;
 };
 
 TEST(Tuner, ExceptionInTheLocalStageIsRethrownNotLost) {
@@ -544,9 +543,7 @@ TEST(Tuner, SurrogateRunsEndAfterTheirStepHasHalvedAsOften) {
     RunSurrogateIsland(problem, &island);
     ASSERT_FALSE(island.error);
     EXPECT_EQ(island.count, kBudget);
-    const size_t open = island.termination.find('(');
-    ASSERT_NE(open, std::string::npos) << halvings << ": " << island.termination;
-    runs.push_back(std::stoi(island.termination.substr(open + 1)));
+    runs.push_back(RunsOf(island.termination));
   }
   EXPECT_GE(runs[1], runs[0] + 3) << runs[0] << " runs with 6 halvings, " << runs[1] << " with 4";
 }
@@ -568,7 +565,7 @@ TEST(Tuner, SurrogateIslandSpendsTheEndOfItsBudgetInTheBestRun) {
   // The island's evaluation k is the problem's point 1 + k (the tuner's start point first).
   const long from = std::stol(termination.substr(found + marker.size()));
   const long budget = options.evaluations - 1;
-  const int runs = std::stoi(termination.substr(termination.find('(') + 1));
+  const int runs = RunsOf(termination);
   const std::vector<Eigen::VectorXd> points = problem.evaluated();
   ASSERT_EQ(static_cast<long>(points.size()), options.evaluations);
   ASSERT_GT(from, 0);
@@ -705,30 +702,6 @@ TEST(Tuner, ScreeningStageSearchesTheStandInThenIslandZeroRefinesItsLeads) {
   // The result is one of the problem's own evaluations, not a screening one.
   EXPECT_NE(std::find(points.begin(), points.end(), summary.best_z), points.end());
 }
-
-// A problem that takes `delay` of wall time for each batch it evaluates, its stand-in too.
-class SlowProblem final : public Problem {
- public:
-  SlowProblem(std::unique_ptr<Problem> inner, std::chrono::milliseconds delay)
-      : inner_(std::move(inner)), delay_(delay) {}
-  Eigen::VectorXd LowerBounds() const override { return inner_->LowerBounds(); }
-  Eigen::VectorXd UpperBounds() const override { return inner_->UpperBounds(); }
-  Eigen::VectorXd StartPoint() const override { return inner_->StartPoint(); }
-  int num_constraints() const override { return inner_->num_constraints(); }
-  int num_residuals() const override { return inner_->num_residuals(); }
-  std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points, int threads) const override {
-    std::this_thread::sleep_for(delay_);
-    return inner_->EvaluateBatch(points, threads);
-  }
-  std::unique_ptr<Problem> Screening(double* cost_ratio) const override {
-    std::unique_ptr<Problem> stand_in = inner_->Screening(cost_ratio);
-    return stand_in ? std::make_unique<SlowProblem>(std::move(stand_in), delay_) : nullptr;
-  }
-
- private:
-  std::unique_ptr<Problem> inner_;
-  std::chrono::milliseconds delay_;
-};
 
 // tuning.global.time_limit holds for the screening and the global stage together: the
 // global stage gets what the screening stage left, not a limit of its own (with one, this
