@@ -19,6 +19,6 @@ function(tstune_test name)
 endfunction()
 
 # Tests live beside the layer they test, one file per unit; cli/ runs the binary end to end.
-foreach(folder model control sim parallel optim tuning io cli install)
+foreach(folder model control sim parallel optim tuning io cli install docs)
   add_subdirectory(${folder})
 endforeach()
