@@ -80,14 +80,14 @@ add_custom_target(tstune_build_info
   VERBATIM)
 
 # One library per layer, each linking only what it needs, so that a wrong include fails
-# to link (docs/architecture.md):
-#   model    arm models, serial chains from URDF, friction, faults       Eigen, JSON, urdfdom
+# to link (docs/reference.md, "Design and layout"):
+#   model    arm models, serial chains from URDF, friction, faults       Eigen, urdfdom
 #   control  gains, the sliding-mode law, the observer                   model
 #   sim      scenarios, time signals, the simulator, trajectories, metrics control
 #   parallel batches of simulation jobs on threads or MPI ranks           sim, OpenMP, MPI
-#   optim    the generic problem, the tuner, the history                 NLopt, pagmo2, Ceres, JSON
+#   optim    the generic problem, the tuner, the evaluation store        NLopt, pagmo2, Ceres
 #   tuning   parameter space and the tuning cost over scenarios          sim, optim, parallel
-#   io       configs, scenario sets, gains files, outputs                tuning
+#   io       configs, serialization (JSON), history files, outputs      tuning, JSON
 # Public headers are include/tstune/<layer>/; headers under src/ are the layers' own.
 function(tstune_library layer)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
@@ -105,7 +105,7 @@ endfunction()
 tstune_library(model
   SOURCES src/model/arm_model.cc src/model/two_link_arm.cc src/model/friction.cc src/model/actuator_faults.cc
           src/model/serial_chain.cc src/model/urdf_chain.cc src/model/urdf_precheck.cc src/model/chain_arm.cc
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model ${TINYXML_LIBRARY})
 target_include_directories(tstune_model SYSTEM PRIVATE ${TINYXML_INCLUDE_DIR})
 # Lets tests forbid heap allocation inside the step loop (a bool check in Eigen's malloc
@@ -138,12 +138,12 @@ tstune_library(parallel
   PUBLIC tstune::sim
   PRIVATE OpenMP::OpenMP_CXX Threads::Threads ${TSTUNE_MPI_LIBRARY})
 tstune_library(optim
-  SOURCES src/optim/problem.cc src/optim/algorithms.cc src/optim/history.cc src/optim/evaluator.cc
+  SOURCES src/optim/problem.cc src/optim/record.cc src/optim/algorithms.cc src/optim/evaluator.cc
           src/optim/global_stage.cc src/optim/screening_stage.cc src/optim/polish_stage.cc src/optim/nlopt_island.cc src/optim/pagmo_problem.cc src/optim/pagmo_island.cc
           src/optim/cubic_rbf.cc src/optim/surrogate_island.cc
           src/optim/local_evaluations.cc src/optim/multipliers.cc
           src/optim/local_residuals.cc src/optim/local_stage.cc src/optim/tuner.cc
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC Eigen3::Eigen
   PRIVATE NLopt::nlopt Ceres::ceres Pagmo::pagmo Threads::Threads)
 tstune_library(tuning
   SOURCES src/tuning/parameter_space.cc src/tuning/tuning_cost.cc
@@ -151,8 +151,8 @@ tstune_library(tuning
 tstune_library(io
   SOURCES ${TSTUNE_BUILD_INFO_SOURCE} src/io/json_reader.cc src/io/json_text.cc src/io/gains_json.cc src/io/scenario_json.cc
           src/io/scenario_set.cc src/io/config.cc src/io/tuning_config.cc src/io/trajectory_io.cc src/io/run_directory.cc src/io/run_lock.cc
-          src/io/atomic_file.cc src/io/arm_json.cc src/io/file_digest.cc
-  PUBLIC tstune::tuning tstune::sim)
+          src/io/atomic_file.cc src/io/arm_json.cc src/io/file_digest.cc src/io/serialization.cc src/io/history_file.cc
+  PUBLIC tstune::tuning tstune::sim nlohmann_json::nlohmann_json)
 add_dependencies(tstune_io tstune_build_info)
 
 add_executable(tstune
@@ -190,6 +190,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/tstuneConfig.cmake.in [=[
 @PACKAGE_INIT@
 include(CMakeFindDependencyMacro)
 find_dependency(Eigen3 3.3 NO_MODULE)
+# Public dependency of the io library (configs, gains files and histories are JSON).
 find_dependency(nlohmann_json 3.10)
 # Private dependency of the static model library (URDF parsing), needed on its link line.
 find_dependency(urdfdom)

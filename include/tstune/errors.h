@@ -10,6 +10,7 @@
 #pragma once
 
 #include <stdexcept>
+#include <string>
 
 namespace tstune {
 
@@ -28,10 +29,23 @@ class IoError : public std::runtime_error {
 };
 
 // A recorded run does not match the problem it is replayed against (another config, or a
-// build whose search differs). Bad input too: the user resumed the wrong run.
+// build whose search differs). Bad input too: the user resumed the wrong run. The message
+// says what differs; advice() says what would replay it, for the caller to word in its
+// own terms (the command line names its flags and files).
 class HistoryMismatch : public ConfigError {
  public:
-  using ConfigError::ConfigError;
+  enum class Advice {
+    kNone,
+    kSameProblemAndBuild,     // the run's own problem (config) and a build whose search is the same
+    kTheBuildThatWroteIt,     // only the build that wrote the history replays it
+    kAfreshOrExactResiduals,  // search afresh, or fit the exact residuals in the local stage
+  };
+  explicit HistoryMismatch(const std::string& what, Advice advice = Advice::kNone)
+      : ConfigError(what), advice_(advice) {}
+  Advice advice() const { return advice_; }
+
+ private:
+  Advice advice_;
 };
 
 }  // namespace tstune

@@ -83,7 +83,7 @@ std::vector<std::vector<Metrics>> RunScenarios(const std::vector<Config>& config
   const std::vector<Metrics> flat = dispatcher.Run(jobs, ScenarioCases(configs), [&](long finished) {
     if (count < 2) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    progress.Update({"simulate", finished, count, std::nan(""), elapsed});
+    progress.Update(ProgressCount{"simulate", finished, count, std::nan(""), elapsed});
   });
   progress.Finish();
   std::vector<std::vector<Metrics>> out;

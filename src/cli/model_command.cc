@@ -17,6 +17,7 @@
 #include "cli/commands.h"
 #include "io/json_reader.h"
 #include "tstune/io/config.h"
+#include "tstune/io/serialization.h"
 #include "tstune/model/arm_model.h"
 
 namespace tstune::cli {
@@ -95,9 +96,9 @@ int RunModel(const ModelArgs& args) {
   const Config config = LoadConfig(args.config, "", args.overrides, &resolved);
   const ArmModel& arm = *config.arm;
   const int n = arm.dof();
-  const nlohmann::json arm_json = arm.ToJson();
+  const nlohmann::json arm_json = ArmToJson(arm);
   const std::string model = arm_json.value("model", "");
-  const std::string arm_name = model == "urdf" ? arm_json.value("urdf", "") : model;
+  const std::string arm_name = arm.Description().Source();
   const Eigen::VectorXd q = StateFlag("--q", args.q, n, arm_name);
   const Eigen::VectorXd qd = StateFlag("--qd", args.qd, n, arm_name);
   DynamicsTerms terms(n);

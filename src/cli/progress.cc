@@ -1,5 +1,7 @@
 #include "cli/progress.h"
 
+#include "tstune/io/history_file.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -29,36 +31,40 @@ ProgressLine::ProgressLine(std::FILE* out) : out_(out), terminal_(::isatty(::fil
 void ProgressLine::Update(const TunerProgress& p) {
   // One evaluation per screening run, between the stand-in's: the screen line is the
   // stage's progress (and its own rate would promise minutes that are not left).
-  if (p.stage == "screen_full") return;
+  if (p.stage == Stage::kScreenFull) return;
+  Update(ProgressCount{StageName(p.stage), p.evaluations, p.budget, p.best_cost, p.elapsed});
+}
+
+void ProgressLine::Update(const ProgressCount& p) {
   if (p.stage != stage_) {
     Finish();
     stage_ = p.stage;
     last_decile_ = -1;
   }
   if (p.stage == "initial") return;
-  const double rate = p.elapsed > 0 ? p.evaluations / p.elapsed : 0.0;
-  const double left = rate > 0 ? std::max(0L, p.budget - p.evaluations) / rate : NAN;
+  const double rate = p.elapsed > 0 ? p.done / p.elapsed : 0.0;
+  const double left = rate > 0 ? std::max(0L, p.total - p.done) / rate : NAN;
   char line[160];
   // The local stage's budget is an estimate: Ceres decides how many steps it tries.
   const char* about = p.stage == "local" ? "~" : "";
   if (std::isnan(p.best_cost)) {  // plain simulations (check, compare): no cost to show
-    std::snprintf(line, sizeof line, "[%s] %ld/%ld simulations  %.1f /s  %s left", p.stage.c_str(), p.evaluations,
-                  p.budget, rate, Duration(left).c_str());
+    std::snprintf(line, sizeof line, "[%s] %ld/%ld simulations  %.1f /s  %s left", p.stage.c_str(), p.done,
+                  p.total, rate, Duration(left).c_str());
   } else {
     std::snprintf(line, sizeof line, "[%s] %ld/%s%ld evaluations  best cost %.6g  %.1f eval/s  %s%s left",
-                  p.stage.c_str(), p.evaluations, about, p.budget, p.best_cost, rate, about,
+                  p.stage.c_str(), p.done, about, p.total, p.best_cost, rate, about,
                   Duration(left).c_str());
   }
   if (terminal_) {
     const auto now = std::chrono::steady_clock::now();
-    if (drawn_ && now - last_draw_ < std::chrono::milliseconds(200) && p.evaluations < p.budget) return;
+    if (drawn_ && now - last_draw_ < std::chrono::milliseconds(200) && p.done < p.total) return;
     std::fprintf(out_, "\r%-100s", line);
     std::fflush(out_);
     last_draw_ = now;
     drawn_ = true;
     return;
   }
-  const int decile = p.budget > 0 ? static_cast<int>(std::min(10L, 10 * p.evaluations / p.budget)) : 0;
+  const int decile = p.total > 0 ? static_cast<int>(std::min(10L, 10 * p.done / p.total)) : 0;
   if (decile > last_decile_) {
     std::fprintf(out_, "%s\n", line);
     std::fflush(out_);

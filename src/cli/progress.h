@@ -10,9 +10,20 @@
 
 namespace tstune::cli {
 
+// One stage's count: tuner evaluations, or plain simulations (best_cost NaN).
+struct ProgressCount {
+  std::string stage;     // the label in brackets
+  long done = 0;
+  long total = 0;
+  double best_cost = 0.0;
+  double elapsed = 0.0;  // [s] in this stage
+};
+
 class ProgressLine {
  public:
   explicit ProgressLine(std::FILE* out);
+  void Update(const ProgressCount& count);
+  // The tuner's progress, its stage named as history.jsonl names it.
   void Update(const TunerProgress& progress);
   // Ends the current line (after a stage).
   void Finish();

@@ -16,7 +16,7 @@
 #include "io/json_reader.h"
 #include "tstune/io/config.h"
 #include "tstune/io/trajectory_io.h"
-#include "tstune/optim/history.h"
+#include "tstune/io/history_file.h"
 #include "tstune/sim/simulator.h"
 
 namespace tstune::cli {
@@ -168,8 +168,8 @@ std::map<std::string, std::vector<double>> BestCostCurves(const std::string& run
   std::vector<std::pair<EvaluationKey, double>> records;
   while (std::getline(in, line)) {
     try {
-      const nlohmann::json j = nlohmann::json::parse(line);
-      records.push_back({{j.at("stage"), j.at("island"), j.at("index")}, j.at("cost").get<double>()});
+      const EvaluationRecord r = RecordFromJson(nlohmann::json::parse(line));
+      records.push_back({r.key, r.fields.Number("cost")});
     } catch (const std::exception&) {
     }
   }
@@ -179,7 +179,7 @@ std::map<std::string, std::vector<double>> BestCostCurves(const std::string& run
   });
   std::map<std::string, std::vector<double>> costs;
   for (const auto& [key, cost] : records) {
-    std::vector<double>& c = costs[key.stage];
+    std::vector<double>& c = costs[StageName(key.stage)];
     c.push_back(c.empty() ? cost : std::min(c.back(), cost));
   }
   return costs;

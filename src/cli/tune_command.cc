@@ -27,7 +27,8 @@
 #include "tstune/io/run_directory.h"
 #include "tstune/io/run_lock.h"
 #include "tstune/tuning/tuning_cost.h"
-#include "tstune/optim/history.h"
+#include "tstune/io/history_file.h"
+#include "tstune/io/serialization.h"
 #include "tstune/optim/tuner.h"
 #include "tstune/io/tuning_config.h"
 
@@ -253,10 +254,26 @@ std::unique_ptr<RunLock> TakeRunDirectory(const ResolvedRun& run) {
   return lock;
 }
 
+// What would replay a history the search refused, in the command line's terms.
+std::string ReplayAdvice(HistoryMismatch::Advice advice) {
+  switch (advice) {
+    case HistoryMismatch::Advice::kSameProblemAndBuild:
+      return "; resume with the run's own config.json, and a build whose search is the same (summary.json names the "
+             "build that wrote the run)";
+    case HistoryMismatch::Advice::kTheBuildThatWroteIt:
+      return "; replay or resume it with that build (summary.json names it)";
+    case HistoryMismatch::Advice::kAfreshOrExactResiduals:
+      return "; search afresh with this build, or with tuning.local.residuals = \"cost\"";
+    case HistoryMismatch::Advice::kNone:
+      break;
+  }
+  return "";
+}
+
 // The history, checked against the resolved config: what every cost on record depends on.
-std::unique_ptr<EvaluationLog> OpenHistory(const ResolvedRun& run, const std::string& history) {
+std::unique_ptr<HistoryFile> OpenHistory(const ResolvedRun& run, const std::string& history) {
   if (run.dir.replay && !std::ifstream(history)) throw ConfigError(history + ": cannot read the history to resume from");
-  auto log = std::make_unique<EvaluationLog>(history, run.dir.replay, run.resolved);
+  auto log = std::make_unique<HistoryFile>(history, run.dir.replay, run.resolved);
   for (const std::string& warning : log->warnings()) std::fprintf(stderr, "tstune: warning: %s\n", warning.c_str());
   if (run.dir.replay) std::printf("resuming: %zu evaluations on record\n", log->recorded());
   return log;
@@ -281,18 +298,22 @@ int LeadTune(const TuneArgs& args, const ResolvedRun& run, const RankContext& ra
                         settings.constraints, space, threads, &ranks.dispatcher);
   WarnAboutBaseline(config, cost);
   const std::string history = dir + "/history.jsonl";
-  const std::unique_ptr<EvaluationLog> log = OpenHistory(run, history);
+  const std::unique_ptr<HistoryFile> log = OpenHistory(run, history);
 
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   ProgressLine progress(stderr);
   TunerOptions options = ToTunerOptions(settings);
   options.threads = threads;
-  options.log = log.get();
+  options.history = log.get();
   options.interrupt = &g_interrupted;
   options.progress = [&](const TunerProgress& p) { progress.Update(p); };
   TunerSummary summary;
-  Tune(options, cost, &summary);
+  try {
+    Tune(options, cost, &summary);
+  } catch (const HistoryMismatch& e) {
+    throw HistoryMismatch(history + ": " + e.what() + ReplayAdvice(e.advice()), e.advice());
+  }
   progress.Finish();
 
   const bool keep_outputs = NothingNew(dir, summary);

@@ -100,10 +100,4 @@ double ObserverSettlingTime(const Gains& g, double initial_error_norm) {
          (linear * (1.0 - g.beta));
 }
 
-nlohmann::json GainsToJson(const Gains& g) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const char* name : GainNames()) j[name] = GainByName(g, name);
-  return j;
-}
-
 }  // namespace tstune

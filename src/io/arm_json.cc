@@ -66,13 +66,11 @@ std::shared_ptr<const ArmModel> ParseUrdfArm(JsonReader r, const std::string& ba
   r.Finish();
   SerialChain chain = LoadUrdfChainFromText(text, path, root, tip);
   chain.gravity = gravity;
-  nlohmann::json config = {{"model", "urdf"},
-                           {"urdf", urdf},
-                           {"root", root},
-                           {"tip", tip},
-                           {"gravity", {gravity[0], gravity[1], gravity[2]}},
-                           {"urdf_digest", digest}};
-  return std::make_shared<ChainArm>(std::move(chain), std::move(config));
+  ArmDescription description;
+  description.model = "urdf";
+  description.texts = {{"urdf", urdf}, {"root", root}, {"tip", tip}, {"urdf_digest", digest}};
+  description.vectors["gravity"] = gravity;
+  return std::make_shared<ChainArm>(std::move(chain), std::move(description));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/arm_json.h"
+#include "tstune/io/serialization.h"
 #include "io/gains_json.h"
 #include "io/json_reader.h"
 #include "io/json_text.h"
@@ -123,7 +124,7 @@ Config ParseConfig(const nlohmann::json& document, const std::string& base_dir) 
 nlohmann::json ConfigToJson(const Config& c) {
   nlohmann::json j;
   j["name"] = c.name;
-  j["arm"] = c.arm->ToJson();
+  j["arm"] = ArmToJson(*c.arm);
   j["controller"] = {{"law", ControlLawToString(c.controller.law)},
                      {"observer", c.controller.observer},
                      {"gains", GainsToJson(c.controller.gains)}};

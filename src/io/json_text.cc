@@ -68,7 +68,9 @@ nlohmann::json ParseJsonText(const std::string& text, const std::string& source)
     return true;
   };
   try {
-    return nlohmann::json::parse(text, check);
+    // Comments (// and /* */) are allowed, so that a config can explain itself
+    // (configs/template.json); they are not kept in the resolved config.
+    return nlohmann::json::parse(text, check, /*allow_exceptions=*/true, /*ignore_comments=*/true);
   } catch (const nlohmann::json::parse_error& e) {
     throw ConfigError(source + ": invalid JSON, " + WithoutPrefix(e.what()));
   } catch (const nlohmann::json::out_of_range& e) {

@@ -148,17 +148,15 @@ ArmShape ArmShape::OfJoints(int dof) {
 ArmShape ShapeOf(const ArmModel& arm) {
   ArmShape shape;
   shape.dof = arm.dof();
-  const nlohmann::json j = arm.ToJson();
-  const std::string model = j.value("model", "");
-  shape.name = "the " + std::to_string(shape.dof) + "-joint arm " +
-               (model == "urdf" ? j.value("urdf", "") : "'" + model + "'");
+  const ArmDescription d = arm.Description();
+  shape.name = "the " + std::to_string(shape.dof) + "-joint arm " + (d.model == "urdf" ? d.Source() : "'" + d.model + "'");
   shape.effort_limit.resize(shape.dof);
   const std::vector<JointInfo> joints = arm.Joints();
   for (int i = 0; i < shape.dof; ++i) {
     shape.effort_limit[i] = joints[i].effort_limit;
     shape.joint_names.push_back(joints[i].name);
   }
-  shape.takes_payload_offset = model == "urdf";
+  shape.takes_payload_offset = d.model == "urdf";
   return shape;
 }
 

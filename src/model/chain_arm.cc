@@ -97,8 +97,8 @@ struct ChainArm::Impl {
   DynamicsFunction dynamics;
 };
 
-ChainArm::ChainArm(SerialChain chain, nlohmann::json config)
-    : chain_(std::move(chain)), config_(std::move(config)) {
+ChainArm::ChainArm(SerialChain chain, ArmDescription description)
+    : chain_(std::move(chain)), description_(std::move(description)) {
   // Checked in Release too: the dynamics' stack arrays hold kMaxChainJoints joints.
   if (chain_.dof() < 1 || chain_.dof() > kMaxChainJoints || chain_.bodies.size() != chain_.joints.size()) {
     throw std::invalid_argument("ChainArm: a chain of 1 to " + std::to_string(kMaxChainJoints) +
@@ -196,10 +196,10 @@ std::unique_ptr<ArmModel> ChainArm::Perturbed(const PlantPerturbation& perturbat
     last.mass = m;
     last.com = com;
   }
-  return std::make_unique<ChainArm>(std::move(chain), config_);
+  return std::make_unique<ChainArm>(std::move(chain), description_);
 }
 
-nlohmann::json ChainArm::ToJson() const { return config_; }
+ArmDescription ChainArm::Description() const { return description_; }
 
 std::vector<JointInfo> ChainArm::Joints() const {
   std::vector<JointInfo> out;

@@ -75,13 +75,16 @@ std::unique_ptr<ArmModel> TwoLinkArm::Perturbed(const PlantPerturbation& perturb
   return std::make_unique<TwoLinkArm>(p);
 }
 
-nlohmann::json TwoLinkArm::ToJson() const {
-  return {{"model", "two_link"},
-          {"link_mass", p_.link_mass},
-          {"link_length", p_.link_length},
-          {"com_distance", p_.com_distance},
-          {"link_inertia", p_.link_inertia},
-          {"gravity", p_.gravity}};
+ArmDescription TwoLinkArm::Description() const {
+  const auto pair = [](const std::array<double, 2>& v) { return Eigen::Vector2d(v[0], v[1]); };
+  ArmDescription d;
+  d.model = "two_link";
+  d.vectors["link_mass"] = pair(p_.link_mass);
+  d.vectors["link_length"] = pair(p_.link_length);
+  d.vectors["com_distance"] = pair(p_.com_distance);
+  d.vectors["link_inertia"] = pair(p_.link_inertia);
+  d.numbers["gravity"] = p_.gravity;
+  return d;
 }
 
 std::vector<JointInfo> TwoLinkArm::Joints() const {

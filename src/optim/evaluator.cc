@@ -8,47 +8,52 @@ namespace tstune {
 
 namespace {
 
+// "evaluation 3 of island 0 of the global stage": the key in words, for a message.
 std::string Name(const EvaluationKey& key) {
-  return key.stage + "/" + std::to_string(key.island) + "/" + std::to_string(key.index);
+  static const char* const kStages[] = {"the start point", "the screening stage's stand-in",
+                                        "the screening stage's full", "the global stage", "the polish stage",
+                                        "the local stage"};
+  return "evaluation " + std::to_string(key.index) + " of island " + std::to_string(key.island) + " of " +
+         kStages[static_cast<int>(key.stage)];
 }
 
 }  // namespace
 
 bool Evaluator::Replay(const EvaluationKey& key, const Eigen::VectorXd& z, Evaluation* out) const {
-  const EvaluationRecord* record = options_.log ? options_.log->Find(key) : nullptr;
+  const EvaluationRecord* record = options_.history ? options_.history->Find(key) : nullptr;
   if (!record) return false;
   if (record->z.size() != z.size() ||
       (record->z - z).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + z.cwiseAbs().maxCoeff())) {
-    throw HistoryMismatch("--resume: the history does not match this config (evaluation " + Name(key) +
-                          " was at another point); resume with the run's own config.json, and a build whose search "
-                          "is the same (summary.json names the build that wrote the run)");
+    throw HistoryMismatch("the history does not match this problem (" + Name(key) + " was at another point)",
+                          HistoryMismatch::Advice::kSameProblemAndBuild);
   }
+  const auto mismatch = [&](const std::string& what) {
+    return HistoryMismatch("the history's " + Name(key) + " " + what, HistoryMismatch::Advice::kSameProblemAndBuild);
+  };
   try {
     *out = problem_.Restore(record->fields);
-  } catch (const nlohmann::json::exception& e) {
-    throw HistoryMismatch("--resume: evaluation " + Name(key) + " of the history cannot be read: " + e.what());
+  } catch (const RecordError& e) {
+    throw mismatch(std::string("cannot be read: ") + e.what());
   } catch (const HistoryMismatch& e) {
-    throw HistoryMismatch("--resume: evaluation " + Name(key) + " of the history does not match: " + e.what());
+    throw mismatch(std::string("does not match: ") + e.what());
   }
   if (static_cast<int>(out->constraints.size()) != problem_.num_constraints()) {
-    throw HistoryMismatch("--resume: evaluation " + Name(key) + " of the history has " +
-                          std::to_string(out->constraints.size()) + " constraint values; this config has " +
-                          std::to_string(problem_.num_constraints()));
+    throw mismatch("has " + std::to_string(out->constraints.size()) + " constraint values; this problem has " +
+                   std::to_string(problem_.num_constraints()));
   }
   if (static_cast<int>(out->residuals.size()) != problem_.num_residuals()) {
-    throw HistoryMismatch("--resume: evaluation " + Name(key) + " of the history has " +
-                          std::to_string(out->residuals.size()) + " residuals; this config has " +
-                          std::to_string(problem_.num_residuals()));
+    throw mismatch("has " + std::to_string(out->residuals.size()) + " residuals; this problem has " +
+                   std::to_string(problem_.num_residuals()));
   }
   return true;
 }
 
 void Evaluator::Record(const EvaluationKey& key, const Eigen::VectorXd& z, const Evaluation& e) {
-  if (!options_.log) return;
-  options_.log->Append({key, z, problem_.Describe(z, e), StageElapsed()});
+  if (!options_.history) return;
+  options_.history->Append({key, z, problem_.Describe(z, e), StageElapsed()});
 }
 
-std::vector<Evaluation> Evaluator::Run(const std::string& stage, int island, long first_index,
+std::vector<Evaluation> Evaluator::Run(Stage stage, int island, long first_index,
                                        const std::vector<Eigen::VectorXd>& points, int threads,
                                        StageSummary* summary) {
   std::vector<Evaluation> out(points.size());
@@ -82,8 +87,8 @@ std::vector<Evaluation> Evaluator::Run(const std::string& stage, int island, lon
   return out;
 }
 
-void Evaluator::BeginStage(const std::string& stage, long budget) {
-  const double on_record = options_.log ? options_.log->LargestElapsed(stage) : 0.0;
+void Evaluator::BeginStage(Stage stage, long budget) {
+  const double on_record = options_.history ? options_.history->LargestElapsed(stage) : 0.0;
   std::lock_guard<std::mutex> lock(mutex_);
   budget_ = budget;
   best_ = Incumbent();

@@ -1,4 +1,4 @@
-// Evaluates points under history keys: answers recorded ones from the log (checking that
+// Evaluates points under history keys: answers recorded ones from the history (checking that
 // the record is at the same point), evaluates the rest in one batch, records them, keeps
 // the stage's best and reports progress. Thread-safe (the islands share one).
 #pragma once
@@ -22,13 +22,13 @@ class Evaluator {
 
   // The evaluations of points, keyed (stage, island, first_index + p); counts them (and
   // the replayed ones) in *summary. Throws HistoryMismatch for a record at another point.
-  std::vector<Evaluation> Run(const std::string& stage, int island, long first_index,
+  std::vector<Evaluation> Run(Stage stage, int island, long first_index,
                               const std::vector<Eigen::VectorXd>& points, int threads, StageSummary* summary);
 
   // Starts counting a new stage for progress reports. A resumed stage's clock goes on
   // from the largest elapsed time on record for it (all islands' records, replayed or not
   // yet), so that fresh records never get a smaller one.
-  void BeginStage(const std::string& stage, long budget);
+  void BeginStage(Stage stage, long budget);
 
   // The stage's wall time [s] so far: what the replayed records took when they were
   // evaluated, plus this session's time.

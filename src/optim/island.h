@@ -22,7 +22,7 @@
 namespace tstune {
 
 struct Island {
-  std::string stage = "global";  // the history key's stage
+  Stage stage = Stage::kGlobal;  // the history key's stage
   int index = 0;
   int threads = 1;       // evaluations at once within this island
   int batch = TunerOptions().surrogate_batch;  // points a surrogate island asks for at a time

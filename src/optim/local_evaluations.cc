@@ -37,7 +37,7 @@ ProbedEvaluations LocalEvaluations::Evaluate(const Eigen::VectorXd& z_in, bool w
     budget_spent_ = true;
     throw LocalBudgetSpent{};
   }
-  const std::vector<Evaluation> fresh = evaluator_->Run("local", 0, count_, fresh_points, threads_, summary_);
+  const std::vector<Evaluation> fresh = evaluator_->Run(Stage::kLocal, 0, count_, fresh_points, threads_, summary_);
   count_ += static_cast<long>(fresh_points.size());
   for (size_t p = 0; p < fresh_points.size(); ++p) best_.Offer(fresh_points[p], fresh[p]);
   if (known) out.evaluations.push_back(*known);

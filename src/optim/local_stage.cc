@@ -116,7 +116,7 @@ void RunLocalStage(const TunerOptions& options, const Problem& problem, long bud
                    TunerSummary* summary, Incumbent* best) {
   const int d = problem.dimension();
   const int constraints = problem.num_constraints();
-  evaluator->BeginStage("local", budget);
+  evaluator->BeginStage(Stage::kLocal, budget);
   const Eigen::VectorXd lo = problem.LowerBounds(), hi = problem.UpperBounds();
   Eigen::VectorXd z = best->z().cwiseMax(lo).cwiseMin(hi);  // a start Ceres accepts as feasible
   LocalEvaluations evaluations(problem, evaluator, &summary->local, options.fd_step, std::max(1, options.threads), budget);

@@ -46,8 +46,8 @@ class LocalView {
   static void Check(const Evaluation& e) {
     if (e.smooth_residuals.empty()) {
       throw HistoryMismatch(
-          "--resume: the history's local stage was searched by an earlier build (its evaluations carry no smooth "
-          "residuals); search afresh with this build, or with tuning.local.residuals = \"cost\"");
+          "the history's local stage was searched by an earlier build (its evaluations carry no smooth residuals)",
+          HistoryMismatch::Advice::kAfreshOrExactResiduals);
     }
   }
 

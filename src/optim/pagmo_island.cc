@@ -83,7 +83,7 @@ struct PagmoIsland {
       throw std::logic_error("pagmo island: a batch past the island's budget");
     }
     std::vector<Evaluation> out =
-        island->evaluator->Run("global", island->index, island->count, points, island->threads, island->summary);
+        island->evaluator->Run(island->stage, island->index, island->count, points, island->threads, island->summary);
     island->count += static_cast<long>(points.size());
     for (size_t p = 0; p < points.size(); ++p) island->best.Offer(points[p], out[p]);
     return out;

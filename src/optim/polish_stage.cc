@@ -15,9 +15,9 @@ namespace tstune {
 
 void RunPolishStage(const TunerOptions& options, const Problem& problem, long budget, Evaluator* evaluator,
                     TunerSummary* summary, Incumbent* best) {
-  evaluator->BeginStage("polish", budget);
+  evaluator->BeginStage(Stage::kPolish, budget);
   Island s;
-  s.stage = "polish";
+  s.stage = Stage::kPolish;
   s.threads = std::max(1, options.threads);
   s.budget = budget;
   s.seed = options.seed;

@@ -16,23 +16,26 @@ bool IsBetter(const Evaluation& a, const Evaluation& b) {
   return a.cost < b.cost;
 }
 
-nlohmann::json Problem::Describe(const Eigen::VectorXd& /*z*/, const Evaluation& e) const {
-  nlohmann::json j = {{"cost", e.cost}, {"constraints", e.constraints}, {"residuals", e.residuals}};
+RecordFields Problem::Describe(const Eigen::VectorXd& /*z*/, const Evaluation& e) const {
+  RecordFields fields;
+  fields.numbers["cost"] = e.cost;
+  fields.lists["constraints"] = e.constraints;
+  fields.lists["residuals"] = e.residuals;
   if (!e.smooth_residuals.empty()) {
-    j["smooth_residuals"] = e.smooth_residuals;
-    j["smooth_constraints"] = e.smooth_constraints;
+    fields.lists["smooth_residuals"] = e.smooth_residuals;
+    fields.lists["smooth_constraints"] = e.smooth_constraints;
   }
-  return j;
+  return fields;
 }
 
-Evaluation Problem::Restore(const nlohmann::json& record) const {
+Evaluation Problem::Restore(const RecordFields& record) const {
   Evaluation e;
-  e.cost = record.at("cost").get<double>();
-  e.constraints = record.at("constraints").get<std::vector<double>>();
-  e.residuals = record.at("residuals").get<std::vector<double>>();
-  if (record.contains("smooth_residuals")) {
-    e.smooth_residuals = record.at("smooth_residuals").get<std::vector<double>>();
-    e.smooth_constraints = record.at("smooth_constraints").get<std::vector<double>>();
+  e.cost = record.Number("cost");
+  e.constraints = record.List("constraints");
+  e.residuals = record.List("residuals");
+  if (record.Has("smooth_residuals")) {
+    e.smooth_residuals = record.List("smooth_residuals");
+    e.smooth_constraints = record.List("smooth_constraints");
   }
   return e;
 }

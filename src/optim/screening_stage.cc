@@ -52,11 +52,10 @@ ScreeningPlan PlanScreening(const TunerOptions& options, const Problem& problem,
   // share 0 resumes with its config's 0 and plans none) has global records and no
   // screening ones: replaying it would append a screening stage to it and then fail at
   // its first global record. Refused before anything is written.
-  const EvaluationLog* log = options.log;
-  if (log && log->Find({"global", 0, 0}) && !log->Find({"screen", 0, 0})) {
-    throw HistoryMismatch(
-        "--resume: the history was written without a screening stage, by a build before it; replay or resume it "
-        "with that build (summary.json names it)");
+  const EvaluationStore* history = options.history;
+  if (history && history->Find({Stage::kGlobal, 0, 0}) && !history->Find({Stage::kScreen, 0, 0})) {
+    throw HistoryMismatch("the history was written without a screening stage, by a build before it",
+                          HistoryMismatch::Advice::kTheBuildThatWroteIt);
   }
   return plan;
 }
@@ -65,10 +64,10 @@ ScreeningLeads RunScreeningStage(const TunerOptions& options, const ScreeningPla
                                  TunerSummary* summary, Incumbent* best) {
   const long full_cost = FullEvaluationCost(plan);
   Evaluator screening_evaluator(*plan.problem, options);  // its records are the stand-in's
-  screening_evaluator.BeginStage("screen", plan.evaluations);
-  evaluator->BeginStage("screen_full", plan.budget);
+  screening_evaluator.BeginStage(Stage::kScreen, plan.evaluations);
+  evaluator->BeginStage(Stage::kScreenFull, plan.budget);
   Island s;
-  s.stage = "screen";
+  s.stage = Stage::kScreen;
   s.threads = std::max(1, options.threads);
   s.batch = options.surrogate_batch;
   s.budget = plan.evaluations - full_cost;  // the last run's full evaluation is reserved
@@ -89,7 +88,7 @@ ScreeningLeads RunScreeningStage(const TunerOptions& options, const ScreeningPla
     }
     const long index = static_cast<long>(leads.evaluations.size());
     leads.points.push_back(z);
-    leads.evaluations.push_back(evaluator->Run("screen_full", 0, index, {z}, s.threads, &summary->screen_full).front());
+    leads.evaluations.push_back(evaluator->Run(Stage::kScreenFull, 0, index, {z}, s.threads, &summary->screen_full).front());
     best->Offer(z, leads.evaluations.back());
   };
   if (s.budget > 0) RunSurrogateIsland(*plan.problem, &s);

@@ -43,9 +43,9 @@ void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* sum
   // The start point: the reference every stage must beat.
   StageSummary initial_stage;
   summary->initial_z = problem.StartPoint();
-  evaluator.BeginStage("initial", 1);
+  evaluator.BeginStage(Stage::kInitial, 1);
   summary->initial =
-      evaluator.Run("initial", 0, 0, {summary->initial_z}, std::max(1, options.threads), &initial_stage).front();
+      evaluator.Run(Stage::kInitial, 0, 0, {summary->initial_z}, std::max(1, options.threads), &initial_stage).front();
   Incumbent best;
   best.Offer(summary->initial_z, summary->initial);
 
@@ -55,7 +55,7 @@ void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* sum
   if (screening.problem) leads = RunScreeningStage(options, screening, &evaluator, summary, &best);
   summary->interrupted = options.interrupt && options.interrupt->load();
   if (!summary->interrupted) {
-    evaluator.BeginStage("global", budget.global - screening.budget);
+    evaluator.BeginStage(Stage::kGlobal, budget.global - screening.budget);
     // The time limit holds for the screening and the global stage together: the global
     // stage gets what the screening stage left (kept positive: 0 would mean no limit).
     constexpr double kNoTimeLeft = 1e-9;  // [s]

@@ -12,14 +12,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
-nlohmann::json Numbers(const Eigen::VectorXd& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(Number(v[i]));
-  return a;
-}
-
 // T_i on samples [0, last] of joint i, or +inf when the joint is outside its band at the end.
 double ConvergenceTime(const Trajectory& tr, int joint, long last, double band) {
   long k = last;
@@ -142,34 +134,6 @@ long LastSampleInWindow(const Trajectory& tr, double window_end) {
   long last = -1;
   while (last + 1 < tr.size() && tr.time[last + 1] <= window_end + 1e-12) ++last;
   return last;
-}
-
-nlohmann::json MetricsToJson(const Metrics& m) {
-  nlohmann::json j;
-  j["status"] = SimulationStatusToString(m.status);
-  j["failure_time"] = Number(m.failure_time);
-  j["iae"] = Numbers(m.iae);
-  j["iae_total"] = m.TotalIae();
-  j["ise"] = Numbers(m.ise);
-  j["itae"] = Numbers(m.itae);
-  j["convergence_window_end"] = m.window_end;
-  j["convergence_time"] = Numbers(m.convergence_time);
-  nlohmann::json status = nlohmann::json::array();
-  for (ConvergenceStatus s : m.convergence) status.push_back(ConvergenceStatusToString(s));
-  j["convergence_status"] = status;
-  j["sync_spread"] = Number(m.sync_spread);
-  j["sliding_time"] = Number(m.sliding_time);
-  j["direction_drift"] = m.direction_drift;
-  j["torque_effort"] = m.torque_effort;
-  j["torque_peak"] = Numbers(m.torque_peak);
-  j["torque_tv"] = Numbers(m.torque_tv);
-  nlohmann::json faults = nlohmann::json::array();
-  for (const PostFaultError& p : m.post_fault) {
-    faults.push_back({{"time", p.time}, {"max_error", Numbers(p.max_error)}});
-  }
-  j["post_fault"] = faults;
-  j["post_fault_max_error"] = Number(m.post_fault_max_error);
-  return j;
 }
 
 }  // namespace tstune

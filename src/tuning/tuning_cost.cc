@@ -281,37 +281,67 @@ const CostEvaluation& CostDetail(const Evaluation& evaluation) {
   return std::any_cast<const CostEvaluation&>(evaluation.detail);
 }
 
-nlohmann::json TuningCost::Describe(const Eigen::VectorXd& z, const Evaluation& evaluation) const {
+namespace {
+
+std::vector<RecordFields::Row> TermsTable(const std::vector<std::array<double, kNumCostTerms>>& rows) {
+  std::vector<RecordFields::Row> table;
+  table.reserve(rows.size());
+  for (const auto& row : rows) table.emplace_back(row.begin(), row.end());
+  return table;
+}
+
+std::vector<std::array<double, kNumCostTerms>> TermsRows(const RecordFields& record, const std::string& name) {
+  std::vector<std::array<double, kNumCostTerms>> rows;
+  for (const RecordFields::Row& row : record.Table(name)) {
+    if (row.size() != kNumCostTerms) {
+      throw RecordError("field \"" + name + "\" has rows of " + std::to_string(row.size()) + " terms, not " +
+                        std::to_string(kNumCostTerms));
+    }
+    std::array<double, kNumCostTerms> terms{};
+    std::copy(row.begin(), row.end(), terms.begin());
+    rows.push_back(terms);
+  }
+  return rows;
+}
+
+}  // namespace
+
+RecordFields TuningCost::Describe(const Eigen::VectorXd& z, const Evaluation& evaluation) const {
   const CostEvaluation& e = CostDetail(evaluation);
-  nlohmann::json terms = nlohmann::json::object();
-  for (int k = 0; k < kNumCostTerms; ++k) terms[CostTermNames()[k]] = e.terms[k];
-  nlohmann::json record = {{"gains", GainsToJson(space_.ToGains(z))},
-                           {"cost", e.cost},
-                           {"terms", terms},
-                           {"constraints", e.constraints},
-                           {"failures", e.failures},
-                           {"nonconverged", e.nonconverged},
-                           {"scenario_costs", e.scenario_costs},
-                           {"scenario_terms", e.scenario_terms}};
+  RecordFields record;
+  const Gains gains = space_.ToGains(z);
+  for (const char* name : GainNames()) record.groups["gains"][name] = GainByName(gains, name);
+  for (int k = 0; k < kNumCostTerms; ++k) record.groups["terms"][CostTermNames()[k]] = e.terms[k];
+  record.numbers["cost"] = e.cost;
+  record.lists["constraints"] = e.constraints;
+  record.integers["failures"] = e.failures;
+  record.integers["nonconverged"] = e.nonconverged;
+  record.lists["scenario_costs"] = e.scenario_costs;
+  record.tables["scenario_terms"] = TermsTable(e.scenario_terms);
   if (!e.smooth_scenario_terms.empty()) {
-    record["smooth_scenario_terms"] = e.smooth_scenario_terms;
-    record["smooth_constraints"] = e.smooth_constraints;
+    record.tables["smooth_scenario_terms"] = TermsTable(e.smooth_scenario_terms);
+    record.lists["smooth_constraints"] = e.smooth_constraints;
   }
   return record;
 }
 
-Evaluation TuningCost::Restore(const nlohmann::json& j) const {
+Evaluation TuningCost::Restore(const RecordFields& record) const {
   CostEvaluation e;
-  e.cost = j.at("cost").get<double>();
-  for (int k = 0; k < kNumCostTerms; ++k) e.terms[k] = j.at("terms").at(CostTermNames()[k]).get<double>();
-  e.constraints = j.at("constraints").get<std::vector<double>>();
-  e.failures = j.at("failures").get<int>();
-  e.nonconverged = j.at("nonconverged").get<int>();
-  e.scenario_costs = j.at("scenario_costs").get<std::vector<double>>();
-  e.scenario_terms = j.at("scenario_terms").get<std::vector<std::array<double, kNumCostTerms>>>();
-  if (j.contains("smooth_scenario_terms")) {
-    e.smooth_scenario_terms = j.at("smooth_scenario_terms").get<std::vector<std::array<double, kNumCostTerms>>>();
-    e.smooth_constraints = j.at("smooth_constraints").get<std::vector<double>>();
+  e.cost = record.Number("cost");
+  const RecordFields::Group& terms = record.GroupOf("terms");
+  for (int k = 0; k < kNumCostTerms; ++k) {
+    const auto term = terms.find(CostTermNames()[k]);
+    if (term == terms.end()) throw RecordError(std::string("field \"terms\" has no \"") + CostTermNames()[k] + "\"");
+    e.terms[k] = term->second;
+  }
+  e.constraints = record.List("constraints");
+  e.failures = static_cast<int>(record.Integer("failures"));
+  e.nonconverged = static_cast<int>(record.Integer("nonconverged"));
+  e.scenario_costs = record.List("scenario_costs");
+  e.scenario_terms = TermsRows(record, "scenario_terms");
+  if (record.Has("smooth_scenario_terms")) {
+    e.smooth_scenario_terms = TermsRows(record, "smooth_scenario_terms");
+    e.smooth_constraints = record.List("smooth_constraints");
     if (e.smooth_scenario_terms.size() != scenarios_.size() || e.smooth_constraints.size() != e.constraints.size()) {
       throw HistoryMismatch("its smooth terms are not of this config's scenarios and constraints");
     }

@@ -25,7 +25,7 @@
 #include "support/temp_dir.h"
 #include "tstune/control/gains.h"
 #include "tstune/io/config.h"
-#include "tstune/optim/history.h"
+#include "tstune/io/history_file.h"
 
 namespace tstune {
 namespace {
@@ -313,7 +313,7 @@ TEST(TuneCommand, ResumesAHistoryWithATornLastLine) {
   ASSERT_FALSE(lines.empty());
   EXPECT_TRUE(nlohmann::json::parse(lines.front()).contains("header"));
   for (size_t k = 1; k < lines.size(); ++k) {
-    EXPECT_NO_THROW(EvaluationRecordFromJson(nlohmann::json::parse(lines[k]))) << lines[k];
+    EXPECT_NO_THROW(RecordFromJson(nlohmann::json::parse(lines[k]))) << lines[k];
   }
 }
 

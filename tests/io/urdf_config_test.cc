@@ -10,6 +10,7 @@
 #include "support/config_error.h"
 #include "support/temp_dir.h"
 #include "tstune/io/config.h"
+#include "tstune/io/serialization.h"
 #include "tstune/sim/metrics.h"
 #include "tstune/sim/simulator.h"
 
@@ -46,7 +47,7 @@ TEST_P(UrdfConfig, TwoLinkUrdfGivesTheClosedFormsMetrics) {
   const nlohmann::json document = LoadJsonFile(kConfigs + "/" + GetParam() + ".json");
   const Config closed = ParseConfig(document, kConfigs);
   const Config urdf = ParseConfig(WithTwoLinkUrdf(document), kConfigs);
-  ASSERT_EQ(urdf.arm->ToJson().value("model", ""), "urdf");
+  ASSERT_EQ(urdf.arm->Description().model, "urdf");
   const Metrics a = Evaluate(Simulate(closed.arm, closed.controller, closed.scenario), closed.metrics);
   const Metrics b = Evaluate(Simulate(urdf.arm, urdf.controller, urdf.scenario), urdf.metrics);
   ASSERT_EQ(a.status, SimulationStatus::kCompleted);
@@ -72,7 +73,7 @@ TEST(UrdfConfigPath, IsReadRelativeToTheConfigFile) {
   const std::string error = test::ErrorOf([&] { ParseConfig(document, kConfigs); });
   EXPECT_NE(error.find("robots/arm.urdf"), std::string::npos) << error;
   // The resolved config reads back to the same arm.
-  EXPECT_EQ(ParseConfig(resolved, dir.path().string()).arm->ToJson(), c.arm->ToJson());
+  EXPECT_EQ(ArmToJson(*ParseConfig(resolved, dir.path().string()).arm), ArmToJson(*c.arm));
 }
 
 TEST(UrdfConfigPath, AChangedFileIsRefusedByItsDigest) {

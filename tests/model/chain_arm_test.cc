@@ -37,7 +37,12 @@ SerialChain LoadChain(const Bundled& arm) {
   chain.gravity = arm.gravity;
   return chain;
 }
-nlohmann::json ConfigOf(const Bundled& arm) { return {{"model", "urdf"}, {"urdf", arm.file}}; }
+ArmDescription ConfigOf(const Bundled& arm) {
+  ArmDescription d;
+  d.model = "urdf";
+  d.texts["urdf"] = arm.file;
+  return d;
+}
 
 ChainArm TwoLink() { return ChainArm(LoadChain(kTwoLink), ConfigOf(kTwoLink)); }
 ChainArm Planar3() { return ChainArm(LoadChain(kPlanar3), ConfigOf(kPlanar3)); }
@@ -109,7 +114,7 @@ PlantPerturbation Heavier(const Eigen::Vector3d& offset = Eigen::Vector3d::Zero(
 TEST(ChainArm, BundledArmsHaveTheStructureTheControllerNeeds) {
   for (const std::unique_ptr<ChainArm>& bundled : BundledArms()) {
     const ChainArm& arm = *bundled;
-    SCOPED_TRACE(arm.ToJson().dump());
+    SCOPED_TRACE(arm.Description().Source());
     ExpectStructure(arm, 41);
     ExpectStructure(*arm.Perturbed(Heavier(Eigen::Vector3d(0.02, -0.01, 0.05))), 42);
   }
@@ -259,8 +264,9 @@ TEST(ChainArm, JointsDescribeTheChain) {
   EXPECT_EQ(joints[5].body, "wrist_3_link");
   EXPECT_EQ(joints[5].body_mass, 0.1879);
   EXPECT_EQ(TwoLink().Joints()[1].type, "continuous");
-  const nlohmann::json config = {{"model", "urdf"}, {"urdf", "two_link.urdf"}};
-  EXPECT_EQ(TwoLink().ToJson(), config);
+  const ArmDescription description = TwoLink().Description();
+  EXPECT_EQ(description.model, "urdf");
+  EXPECT_EQ(description.Source(), "two_link.urdf");
 }
 
 }  // namespace

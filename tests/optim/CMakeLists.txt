@@ -1,7 +1,5 @@
 # The optimizers on synthetic generic problems; the optim layer alone.
 tstune_test(tuner_test LAYER optim)
-# history.jsonl: round trip, torn last line, resume, mismatch.
-tstune_test(history_test LAYER optim)
 # The central-difference probe set.
 tstune_test(probe_set_test LAYER optim)
 # The cubic RBF interpolant of the surrogate island.

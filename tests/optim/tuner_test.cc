@@ -533,7 +533,7 @@ TEST(Tuner, SurrogateRunsEndAfterTheirStepHasHalvedAsOften) {
     const QuadraticProblem problem(kBeyondTheConstraint, /*constrained=*/false);
     const TunerOptions options = SurrogateAlone(kBudget);
     Evaluator evaluator(problem, options);
-    evaluator.BeginStage("global", kBudget);
+    evaluator.BeginStage(Stage::kGlobal, kBudget);
     StageSummary summary;
     Island island;
     island.budget = kBudget;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "tstune/io/config.h"
+#include "tstune/io/serialization.h"
 #include "tstune/sim/simulation_case.h"
 
 namespace tstune {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "tstune/io/config.h"
+#include "tstune/io/serialization.h"
 
 namespace tstune {
 namespace {

@@ -208,34 +208,5 @@ TEST(Metrics, ForScenarioUsesTheFirstFaultAsTheWindowEnd) {
   EXPECT_TRUE(base.ForScenario(s).fault_times.empty());
 }
 
-TEST(MetricsToJson, InfinityAndNaNBecomeNull) {
-  const Trajectory tr = MakeTrajectory(
-      3, 10.0, 1e-3,
-      [](double t) {
-        return Eigen::Vector3d(0.5 * std::exp(-t), 1e-10 * std::exp(-t), 0.4 * std::exp(-0.1 * t)).eval();
-      },
-      Zero(3), [](double) { return Eigen::Vector3d(1.0, 0.0, 0.0).eval(); });
-  const Metrics m = Evaluate(tr, Window(10.0));  // completed, no faults, never sliding
-  ASSERT_EQ(m.sync_spread, kInf);
-  const nlohmann::json j = MetricsToJson(m);
-  EXPECT_TRUE(j["sync_spread"].is_null());
-  EXPECT_TRUE(j["failure_time"].is_null());
-  EXPECT_TRUE(j["sliding_time"].is_null());
-  EXPECT_TRUE(j["post_fault_max_error"].is_null());
-  ASSERT_EQ(j["convergence_time"].size(), 3u);
-  EXPECT_TRUE(j["convergence_time"][0].is_number());
-  EXPECT_NEAR(j["convergence_time"][0].get<double>(), std::log(100.0), 1e-6);
-  EXPECT_TRUE(j["convergence_time"][1].is_null()) << "excluded: NaN";
-  EXPECT_TRUE(j["convergence_time"][2].is_null()) << "not converged: +inf";
-  EXPECT_EQ(j["convergence_status"], nlohmann::json({"converged", "excluded", "not_converged"}));
-  EXPECT_EQ(j["status"], "completed");
-  EXPECT_NEAR(j["iae"][0].get<double>(), m.iae[0], 0.0);
-  // The text form is valid JSON with no "inf"/"nan" tokens.
-  const std::string text = j.dump();
-  EXPECT_EQ(text.find("inf"), std::string::npos);
-  EXPECT_EQ(text.find("nan"), std::string::npos);
-  EXPECT_NO_THROW(nlohmann::json::parse(text));
-}
-
 }  // namespace
 }  // namespace tstune

@@ -38,7 +38,7 @@ class ThreeUnitMasses final : public ArmModel {
   std::unique_ptr<ArmModel> Perturbed(const PlantPerturbation&) const override {
     return std::make_unique<ThreeUnitMasses>();
   }
-  nlohmann::json ToJson() const override { return {{"model", "three_unit_masses"}}; }
+  ArmDescription Description() const override { return {"three_unit_masses", {}, {}, {}}; }
 };
 
 class Preconditions : public ::testing::Test {

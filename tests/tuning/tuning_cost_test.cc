@@ -21,7 +21,8 @@
 #include "tstune/errors.h"
 #include "tstune/io/config.h"
 #include "tstune/io/tuning_config.h"
-#include "tstune/optim/history.h"
+#include "tstune/io/history_file.h"
+#include "tstune/io/serialization.h"
 #include "tstune/optim/tuner.h"
 #include "tstune/tuning/parameter_space.h"
 
@@ -61,13 +62,13 @@ TEST(TunerOnTheRealCost, EveryEvaluatedGainSetIsAdmissible) {
   ASSERT_FALSE(dir.path().empty());
   TunerSummary summary;
   {
-    EvaluationLog log(dir / "history.jsonl", /*resume=*/false);
+    HistoryFile log(dir / "history.jsonl", /*resume=*/false);
     TunerOptions options;
     options.evaluations = settings.evaluations;
     options.local = true;  // every stage's points are checked
     options.local_iterations = settings.local_iterations;
     options.threads = 2;
-    options.log = &log;
+    options.history = &log;
     Tune(options, cost, &summary);
   }
   const Eigen::VectorXd lo = space.LowerBounds(), hi = space.UpperBounds();
@@ -124,15 +125,15 @@ TEST(TunerOnTheRealCost, SmoothLocalStageReplaysFromItsHistory) {
   options.threads = 2;
   TunerSummary first, again;
   {
-    EvaluationLog log(dir / "history.jsonl", /*resume=*/false);
-    options.log = &log;
+    HistoryFile log(dir / "history.jsonl", /*resume=*/false);
+    options.history = &log;
     Tune(options, cost, &first);
   }
   EXPECT_GT(first.local.evaluations, 0);
   EXPECT_LE(first.best.cost, first.global.best_cost);
   {
-    EvaluationLog log(dir / "history.jsonl", /*resume=*/true);
-    options.log = &log;
+    HistoryFile log(dir / "history.jsonl", /*resume=*/true);
+    options.history = &log;
     Tune(options, cost, &again);
   }
   EXPECT_EQ(again.local.replayed, first.local.evaluations);
@@ -301,14 +302,14 @@ TEST(TuningCost, HistoryRecordsRoundTrip) {
   const Eigen::VectorXd z = cost.StartPoint();
   const Evaluation e = cost.EvaluateBatch({z}, 2).front();
   const nlohmann::json line =
-      EvaluationRecordToJson({{"global", 1, 3}, z, cost.Describe(z, e), 0.5});
+      RecordToJson({{Stage::kGlobal, 1, 3}, z, cost.Describe(z, e), 0.5});
   std::vector<std::string> keys;
   for (const auto& item : line.items()) keys.push_back(item.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"constraints", "cost", "elapsed", "failures", "gains", "index",
                                             "island", "nonconverged", "scenario_costs", "scenario_terms",
                                             "smooth_constraints", "smooth_scenario_terms", "stage", "terms", "z"}));
   EXPECT_EQ(line.at("gains"), GainsToJson(cost.space().ToGains(z)));
-  const EvaluationRecord record = EvaluationRecordFromJson(nlohmann::json::parse(line.dump()));
+  const EvaluationRecord record = RecordFromJson(nlohmann::json::parse(line.dump()));
   const Evaluation back = cost.Restore(record.fields);
   EXPECT_EQ(back.cost, e.cost);
   EXPECT_EQ(back.constraints, e.constraints);
@@ -328,16 +329,16 @@ TEST(TuningCost, HistoryRecordsRoundTrip) {
   EXPECT_NEAR(half_square, e.cost, 1e-12 * e.cost);
 
   // A record of a build before the smooth terms reads back without them.
-  nlohmann::json older = record.fields;
-  older.erase("smooth_scenario_terms");
-  older.erase("smooth_constraints");
+  RecordFields older = record.fields;
+  older.tables.erase("smooth_scenario_terms");
+  older.lists.erase("smooth_constraints");
   const Evaluation old_back = cost.Restore(older);
   EXPECT_EQ(old_back.residuals, e.residuals);
   EXPECT_TRUE(old_back.smooth_residuals.empty());
 
   // A record of another scenario set is refused.
-  nlohmann::json other = record.fields;
-  other["scenario_terms"].push_back(other["scenario_terms"][0]);
+  RecordFields other = record.fields;
+  other.tables["scenario_terms"].push_back(other.tables["scenario_terms"][0]);
   EXPECT_THROW(cost.Restore(other), HistoryMismatch);
 }
 

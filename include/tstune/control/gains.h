@@ -5,8 +5,6 @@
 #include <array>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 namespace tstune {
 
 struct Gains {
@@ -25,8 +23,6 @@ const std::array<const char*, kNumGains>& GainNames();
 // The field called name, or nullptr for an unknown name.
 double* GainByName(Gains* gains, const std::string& name);
 double GainByName(const Gains& gains, const std::string& name);
-// {"zeta1": ..., ...}: every gain by name (the form of a gains file's "gains").
-nlohmann::json GainsToJson(const Gains& gains);
 
 // The admissible set of docs/equations.md#gains-and-constraints. On failure *error names the gain and the rule,
 // e.g. "p1 = 1.2: must satisfy 0.5 < p1 < 1", and the function returns false.

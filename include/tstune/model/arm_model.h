@@ -5,12 +5,12 @@
 #pragma once
 
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 namespace tstune {
 
@@ -50,6 +50,20 @@ struct JointInfo {
   double body_mass = 0.0;                           // [kg], merged links included
 };
 
+// What a model is made of, in the config's terms and no file format: its model name and
+// its named parameters (io writes them back as the config's "arm" object).
+struct ArmDescription {
+  std::string model;                               // "two_link", "urdf", ...
+  std::map<std::string, std::string> texts;        // e.g. "urdf", "root", "tip", "urdf_digest"
+  std::map<std::string, double> numbers;           // e.g. "gravity" [m/s^2] of the two-link arm
+  std::map<std::string, Eigen::VectorXd> vectors;  // e.g. "link_mass" [kg], "gravity" [m/s^2] of a chain
+  // The file the model was read from ("urdf/ur5.urdf"), or its model name.
+  std::string Source() const {
+    const auto file = texts.find("urdf");
+    return file == texts.end() ? model : file->second;
+  }
+};
+
 class ArmModel {
  public:
   virtual ~ArmModel() = default;
@@ -78,8 +92,9 @@ class ArmModel {
   virtual double PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const = 0;
   // A new model of the same arm with a perturbation applied (the plant of a scenario).
   virtual std::unique_ptr<ArmModel> Perturbed(const PlantPerturbation& perturbation) const = 0;
-  // The parameters as the config's "arm" object, "model" key included.
-  virtual nlohmann::json ToJson() const = 0;
+  // The parameters as the config gives them (the nominal model's; a perturbed model
+  // describes the arm it was made from).
+  virtual ArmDescription Description() const = 0;
   // The joints root to tip, dof() entries.
   virtual std::vector<JointInfo> Joints() const = 0;
 

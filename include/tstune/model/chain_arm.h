@@ -5,8 +5,6 @@
 
 #include <memory>
 
-#include <nlohmann/json.hpp>
-
 #include "tstune/model/arm_model.h"
 #include "tstune/model/serial_chain.h"
 
@@ -14,8 +12,9 @@ namespace tstune {
 
 class ChainArm final : public ArmModel {
  public:
-  // config: what ToJson() returns, the config's "arm" object that made this chain.
-  ChainArm(SerialChain chain, nlohmann::json config);
+  // description: what Description() returns, the config's "arm" object that made this
+  // chain (the URDF file as written, root, tip, gravity, digest).
+  ChainArm(SerialChain chain, ArmDescription description);
   ~ChainArm() override;
 
   int dof() const override;
@@ -29,7 +28,7 @@ class ChainArm final : public ArmModel {
   double PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const override;
   // Payload: a point mass at payload_offset in the tip frame, added to the last body.
   std::unique_ptr<ArmModel> Perturbed(const PlantPerturbation& perturbation) const override;
-  nlohmann::json ToJson() const override;
+  ArmDescription Description() const override;
   std::vector<JointInfo> Joints() const override;
 
   const SerialChain& chain() const { return chain_; }
@@ -37,7 +36,7 @@ class ChainArm final : public ArmModel {
  private:
   struct Impl;
   SerialChain chain_;
-  nlohmann::json config_;
+  ArmDescription description_;
   std::unique_ptr<const Impl> impl_;  // precomputed spatial quantities
 };
 

@@ -39,7 +39,7 @@ class TwoLinkArm final : public ArmModel {
                           Eigen::Ref<Eigen::MatrixXd> coriolis) const override;
   double PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const override;
   std::unique_ptr<ArmModel> Perturbed(const PlantPerturbation& perturbation) const override;
-  nlohmann::json ToJson() const override;
+  ArmDescription Description() const override;
   // Joints "1" and "2" (the paper's numbering): about z, no limits; bodies link1, link2.
   std::vector<JointInfo> Joints() const override;
 

@@ -10,7 +10,8 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
+
+#include "tstune/optim/record.h"
 
 namespace tstune {
 
@@ -63,13 +64,13 @@ class Problem {
     return nullptr;
   }
 
-  // The history's hooks. Describe gives the fields of a point's history record besides
-  // the ones the history writes itself (stage, island, index, z, elapsed); Restore reads
-  // an evaluation back from such a record (throwing nlohmann::json::exception when a
-  // field is missing). The defaults write and read "cost", "constraints" and "residuals"
-  // (and "smooth_residuals", "smooth_constraints" where an evaluation has them).
-  virtual nlohmann::json Describe(const Eigen::VectorXd& z, const Evaluation& evaluation) const;
-  virtual Evaluation Restore(const nlohmann::json& record) const;
+  // The history's hooks (tstune/optim/evaluation_store.h). Describe gives the problem's
+  // fields of a point's record; Restore reads an evaluation back from them (throwing
+  // RecordError when a field is missing, HistoryMismatch when they are of another
+  // problem). The defaults write and read "cost", "constraints" and "residuals" (and
+  // "smooth_residuals", "smooth_constraints" where an evaluation has them).
+  virtual RecordFields Describe(const Eigen::VectorXd& z, const Evaluation& evaluation) const;
+  virtual Evaluation Restore(const RecordFields& record) const;
 };
 
 }  // namespace tstune

@@ -13,13 +13,13 @@
 
 #include <Eigen/Core>
 
-#include "tstune/optim/history.h"
+#include "tstune/optim/evaluation_store.h"
 #include "tstune/optim/problem.h"
 
 namespace tstune {
 
 struct TunerProgress {
-  std::string stage;
+  Stage stage = Stage::kInitial;
   long evaluations = 0;  // so far in this stage (replayed ones included)
   long budget = 0;       // of this stage (the most it may make)
   double best_cost = 0.0;
@@ -66,7 +66,7 @@ struct TunerOptions {
   bool local_smooth = false;
   // Running.
   int threads = 2;                                     // evaluations at once
-  EvaluationLog* log = nullptr;                        // records, and replays on resume
+  EvaluationStore* history = nullptr;                  // records, and replays on resume
   std::function<void(const TunerProgress&)> progress;  // called after each evaluation (serialised)
   const std::atomic<bool>* interrupt = nullptr;        // set to stop early (Ctrl-C)
 };

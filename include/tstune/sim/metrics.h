@@ -6,7 +6,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "tstune/sim/scenario.h"
 #include "tstune/sim/smooth_metrics.h"
@@ -63,8 +62,5 @@ long LastSampleInWindow(const Trajectory& trajectory, double window_end);
 // The smooth stand-ins of a run whose exact metrics (all but .smooth) are `exact`
 // (src/sim/smooth_metrics.cc); Evaluate fills Metrics::smooth with it.
 SmoothMetrics EvaluateSmooth(const Trajectory& trajectory, const MetricOptions& options, const Metrics& exact);
-
-// metrics.json's body: numbers, with null for infinity and NaN (the *_status keys say which).
-nlohmann::json MetricsToJson(const Metrics& metrics);
 
 }  // namespace tstune

@@ -13,7 +13,6 @@
 
 #include <Eigen/Core>
 
-#include <nlohmann/json.hpp>
 
 #include "tstune/control/controller.h"
 #include "tstune/model/arm_model.h"
@@ -95,8 +94,8 @@ class TuningCost final : public Problem {
                                         int threads) const override;
   // A history record's fields: gains, cost, terms, constraints, failures, nonconverged,
   // scenario_costs, scenario_terms; and back.
-  nlohmann::json Describe(const Eigen::VectorXd& z, const Evaluation& evaluation) const override;
-  Evaluation Restore(const nlohmann::json& record) const override;
+  RecordFields Describe(const Eigen::VectorXd& z, const Evaluation& evaluation) const override;
+  Evaluation Restore(const RecordFields& record) const override;
   // The same cost with every scenario integrated at one RK4 step per controller sample,
   // normalised by this cost's baseline, when every scenario is sampled with at least
   // kScreeningMinStepsPerSample steps per sample (ScreeningScenarios); nullptr otherwise.

@@ -1,43 +1,35 @@
-#include "tstune/optim/history.h"
-
-#include "tstune/errors.h"
+#include "tstune/io/history_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <stdexcept>
+#include <optional>
 
+#include "io/enum_names.h"
+#include "tstune/errors.h"
 
 namespace tstune {
-
-nlohmann::json EvaluationRecordToJson(const EvaluationRecord& r) {
-  nlohmann::json line = r.fields;
-  line["stage"] = r.key.stage;
-  line["island"] = r.key.island;
-  line["index"] = r.key.index;
-  line["z"] = std::vector<double>(r.z.data(), r.z.data() + r.z.size());
-  line["elapsed"] = std::isfinite(r.elapsed) ? nlohmann::json(r.elapsed) : nlohmann::json();
-  return line;
-}
-
-EvaluationRecord EvaluationRecordFromJson(const nlohmann::json& j) {
-  EvaluationRecord r;
-  r.key.stage = j.at("stage").get<std::string>();
-  r.key.island = j.at("island").get<int>();
-  r.key.index = j.at("index").get<long>();
-  const std::vector<double> z = j.at("z").get<std::vector<double>>();
-  r.z = Eigen::Map<const Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(z.size()));
-  if (const auto it = j.find("elapsed"); it != j.end() && it->is_number()) r.elapsed = it->get<double>();
-  r.fields = j;
-  for (const char* own : {"stage", "island", "index", "z", "elapsed"}) r.fields.erase(own);
-  return r;
-}
-
 namespace {
+
+constexpr EnumName<Stage> kStageNames[] = {
+    {Stage::kInitial, "initial"}, {Stage::kScreen, "screen"}, {Stage::kScreenFull, "screen_full"},
+    {Stage::kGlobal, "global"},   {Stage::kPolish, "polish"}, {Stage::kLocal, "local"},
+};
+
+// The keys the history writes itself; the problem's fields use none of them.
+constexpr const char* kOwnKeys[] = {"stage", "island", "index", "z", "elapsed"};
+
+bool IsNumberArray(const nlohmann::json& array) {
+  for (const nlohmann::json& v : array) {
+    if (!v.is_number()) return false;
+  }
+  return true;
+}
 
 // "tuning.weights.iae: 1 here, 2 in the history" for the first difference of two values.
 std::string FirstDifference(const nlohmann::json& here, const nlohmann::json& there) {
@@ -58,7 +50,70 @@ std::string FirstDifference(const nlohmann::json& here, const nlohmann::json& th
 
 }  // namespace
 
-long EvaluationLog::Load(const std::string& path, const nlohmann::json& identity) {
+const char* StageName(Stage stage) { return NameOf(kStageNames, stage); }
+
+nlohmann::json FieldsToJson(const RecordFields& fields) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, value] : fields.numbers) j[name] = value;
+  for (const auto& [name, value] : fields.integers) j[name] = value;
+  for (const auto& [name, value] : fields.lists) j[name] = value;
+  for (const auto& [name, value] : fields.tables) j[name] = value;
+  for (const auto& [name, value] : fields.groups) j[name] = value;
+  return j;
+}
+
+RecordFields FieldsFromJson(const nlohmann::json& object) {
+  if (!object.is_object()) throw RecordError("a record is not a JSON object");
+  RecordFields fields;
+  for (const auto& [name, value] : object.items()) {
+    if (value.is_number_integer()) {
+      fields.integers[name] = value.get<long>();
+    } else if (value.is_number()) {
+      fields.numbers[name] = value.get<double>();
+    } else if (value.is_array() && IsNumberArray(value)) {
+      fields.lists[name] = value.get<std::vector<double>>();
+    } else if (value.is_array() && std::all_of(value.begin(), value.end(), [](const nlohmann::json& row) {
+                 return row.is_array() && IsNumberArray(row);
+               })) {
+      fields.tables[name] = value.get<std::vector<std::vector<double>>>();
+    } else if (value.is_object() && std::all_of(value.begin(), value.end(),
+                                                [](const nlohmann::json& v) { return v.is_number(); })) {
+      fields.groups[name] = value.get<std::map<std::string, double>>();
+    } else {
+      throw RecordError("field \"" + name + "\" is not a number, a list, a table or a group of numbers");
+    }
+  }
+  return fields;
+}
+
+nlohmann::json RecordToJson(const EvaluationRecord& r) {
+  nlohmann::json line = FieldsToJson(r.fields);
+  line["stage"] = StageName(r.key.stage);
+  line["island"] = r.key.island;
+  line["index"] = r.key.index;
+  line["z"] = std::vector<double>(r.z.data(), r.z.data() + r.z.size());
+  line["elapsed"] = std::isfinite(r.elapsed) ? nlohmann::json(r.elapsed) : nlohmann::json();
+  return line;
+}
+
+EvaluationRecord RecordFromJson(const nlohmann::json& j) {
+  EvaluationRecord r;
+  const std::string stage = j.at("stage").get<std::string>();
+  const std::optional<Stage> known = ValueOf(kStageNames, stage);
+  if (!known) throw RecordError("stage \"" + stage + "\" is none of " + NamesOf(kStageNames));
+  r.key.stage = *known;
+  r.key.island = j.at("island").get<int>();
+  r.key.index = j.at("index").get<long>();
+  const std::vector<double> z = j.at("z").get<std::vector<double>>();
+  r.z = Eigen::Map<const Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(z.size()));
+  if (const auto it = j.find("elapsed"); it != j.end() && it->is_number()) r.elapsed = it->get<double>();
+  nlohmann::json fields = j;
+  for (const char* own : kOwnKeys) fields.erase(own);
+  r.fields = FieldsFromJson(fields);
+  return r;
+}
+
+long HistoryFile::Load(const std::string& path, const nlohmann::json& identity) {
   std::ifstream in(path);
   if (!in) throw IoError(path + ": cannot read the history to resume from (" + std::strerror(errno) + ")");
   std::string line;
@@ -82,7 +137,7 @@ long EvaluationLog::Load(const std::string& path, const nlohmann::json& identity
         valid_bytes = offset;
         continue;
       }
-      EvaluationRecord r = EvaluationRecordFromJson(parsed);
+      EvaluationRecord r = RecordFromJson(parsed);
       records_[r.key] = std::move(r);
       valid_bytes = offset;
     } catch (const HistoryMismatch&) {
@@ -105,7 +160,7 @@ long EvaluationLog::Load(const std::string& path, const nlohmann::json& identity
   return valid_bytes;
 }
 
-EvaluationLog::EvaluationLog(const std::string& path, bool resume, const nlohmann::json& identity) : path_(path) {
+HistoryFile::HistoryFile(const std::string& path, bool resume, const nlohmann::json& identity) : path_(path) {
   const long valid_bytes = resume ? Load(path, identity) : 0;
   // Append mode: every write lands at the end, whoever else has the file open.
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | (resume ? 0 : O_TRUNC), 0644);
@@ -120,17 +175,17 @@ EvaluationLog::EvaluationLog(const std::string& path, bool resume, const nlohman
   }
 }
 
-EvaluationLog::~EvaluationLog() {
+HistoryFile::~HistoryFile() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-const EvaluationRecord* EvaluationLog::Find(const EvaluationKey& key) const {
+const EvaluationRecord* HistoryFile::Find(const EvaluationKey& key) const {
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = records_.find(key);
   return it == records_.end() ? nullptr : &it->second;
 }
 
-double EvaluationLog::LargestElapsed(const std::string& stage) const {
+double HistoryFile::LargestElapsed(Stage stage) const {
   std::lock_guard<std::mutex> lock(mutex_);
   double largest = 0.0;
   for (const auto& [key, record] : records_) {
@@ -139,8 +194,8 @@ double EvaluationLog::LargestElapsed(const std::string& stage) const {
   return largest;
 }
 
-void EvaluationLog::Append(const EvaluationRecord& record) {
-  const std::string line = EvaluationRecordToJson(record).dump() + "\n";
+void HistoryFile::Append(const EvaluationRecord& record) {
+  const std::string line = RecordToJson(record).dump() + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
   size_t done = 0;
   while (done < line.size()) {

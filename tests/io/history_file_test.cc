@@ -1,7 +1,8 @@
 // history.jsonl: records round-trip, a torn last line is cut and evaluated again, a
 // resumed search answers from the file and ends where the uninterrupted one did, and a
-// history of another search throws HistoryMismatch. Links only the optim layer.
-#include "tstune/optim/history.h"
+// history of another search throws HistoryMismatch. The optim layer's searches on
+// synthetic problems, kept by the io layer's history file.
+#include "tstune/io/history_file.h"
 
 #include <gtest/gtest.h>
 
@@ -32,8 +33,8 @@ const Eigen::Vector3d kTarget(2.5, 2.5, 0.8);
 // replaying from it).
 TunerSummary TuneLogged(TunerOptions options, const Problem& problem, const std::string& path, bool resume,
                         int threads) {
-  EvaluationLog log(path, resume);
-  options.log = &log;
+  HistoryFile log(path, resume);
+  options.history = &log;
   options.threads = threads;
   TunerSummary summary;
   Tune(options, problem, &summary);
@@ -48,55 +49,107 @@ void TearHistoryAfter(const std::string& path, const std::vector<std::string>& l
   out << lines[kept].substr(0, lines[kept].size() / 3);
 }
 
-TunerOptions SmallSearch(EvaluationLog* log) {
+TunerOptions SmallSearch(HistoryFile* log) {
   TunerOptions options = test::SyntheticOptions();
   options.evaluations = 60;
   options.local_iterations = 4;
-  options.log = log;
+  options.history = log;
   return options;
 }
 
 // A small search on the constrained quadratic, recorded into a fresh history at path.
 void RecordSmallSearch(const std::string& path, const nlohmann::json& identity = nullptr) {
   const QuadraticProblem problem(kTarget, true);
-  EvaluationLog log(path, /*resume=*/false, identity);
+  HistoryFile log(path, /*resume=*/false, identity);
   TunerSummary summary;
   Tune(SmallSearch(&log), problem, &summary);
 }
 
 TEST(EvaluationRecord, RoundTripsThroughJson) {
   EvaluationRecord r;
-  r.key = {"global", 1, 7};
+  r.key = {Stage::kGlobal, 1, 7};
   r.z = Eigen::Vector3d(0.1, -2.0, 1.0 / 3.0);
-  r.fields = {{"cost", 1.25}, {"constraints", {-0.5}}, {"anything", {{"nested", true}}}};
+  r.fields.numbers["cost"] = 1.25;
+  r.fields.integers["failures"] = 2;
+  r.fields.lists["constraints"] = {-0.5};
+  r.fields.tables["terms_by_case"] = {{1.0, 2.0}, {3.0, 4.0}};
+  r.fields.groups["gains"] = {{"a", 0.5}, {"b", 1e-300}};
   r.elapsed = 0.75;
-  const nlohmann::json line = EvaluationRecordToJson(r);
+  const nlohmann::json line = RecordToJson(r);
   EXPECT_EQ(line.at("stage"), "global");
   EXPECT_EQ(line.at("island"), 1);
   EXPECT_EQ(line.at("index"), 7);
   EXPECT_EQ(line.at("cost"), 1.25);
-  const EvaluationRecord back = EvaluationRecordFromJson(nlohmann::json::parse(line.dump()));
+  const EvaluationRecord back = RecordFromJson(nlohmann::json::parse(line.dump()));
   EXPECT_EQ(back.key.stage, r.key.stage);
   EXPECT_EQ(back.key.island, r.key.island);
   EXPECT_EQ(back.key.index, r.key.index);
   EXPECT_EQ(back.z, r.z);
   EXPECT_EQ(back.fields, r.fields);
   EXPECT_EQ(back.elapsed, r.elapsed);
-  EXPECT_EQ(EvaluationRecordToJson(back), line);
+  EXPECT_EQ(RecordToJson(back), line);
 }
 
 TEST(EvaluationRecord, WithoutElapsedIsNull) {
   EvaluationRecord r;
   r.z = Eigen::Vector2d(1.0, 2.0);
-  EXPECT_TRUE(EvaluationRecordToJson(r).at("elapsed").is_null());
-  EXPECT_TRUE(std::isnan(EvaluationRecordFromJson(EvaluationRecordToJson(r)).elapsed));
+  EXPECT_TRUE(RecordToJson(r).at("elapsed").is_null());
+  EXPECT_TRUE(std::isnan(RecordFromJson(RecordToJson(r)).elapsed));
+}
+
+// The record's accessors read what the problem wrote and name a field that is missing or
+// of another kind; an empty list and an empty table are one JSON value, so each reads as
+// the other.
+TEST(RecordFields, AccessorsNameAMissingOrMistypedField) {
+  RecordFields f;
+  f.numbers["cost"] = 2.0;
+  f.integers["failures"] = 3;
+  f.lists["none"] = {};
+  EXPECT_EQ(f.Number("failures"), 3.0);
+  EXPECT_EQ(f.Integer("cost"), 2);
+  EXPECT_TRUE(f.Table("none").empty());
+  EXPECT_TRUE(f.Has("none"));
+  EXPECT_FALSE(f.Has("absent"));
+  f.numbers["fraction"] = 0.5;
+  try {
+    f.Integer("fraction");
+    ADD_FAILURE() << "a fraction read as a whole number";
+  } catch (const RecordError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"fraction\""), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(f.List("cost"), RecordError);
+  EXPECT_THROW(f.GroupOf("gains"), RecordError);
+  EXPECT_THROW(f.Number("absent"), RecordError);
+}
+
+// history.jsonl holds numbers only: a field of another kind, or a stage the tuner does not
+// have, makes the line unreadable (a corrupt line, evaluated again), naming what is wrong.
+TEST(HistoryRecord, AFieldOrStageOfAnotherKindIsRefusedNamingIt) {
+  EvaluationRecord r;
+  r.z = Eigen::Vector2d(1.0, 2.0);
+  nlohmann::json line = RecordToJson(r);
+  line["note"] = "text";
+  try {
+    RecordFromJson(line);
+    ADD_FAILURE() << "a text field was read";
+  } catch (const RecordError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"note\""), std::string::npos) << e.what();
+  }
+  line.erase("note");
+  line["stage"] = "warmup";
+  EXPECT_THROW(RecordFromJson(line), RecordError);
+  for (Stage stage : {Stage::kInitial, Stage::kScreen, Stage::kScreenFull, Stage::kGlobal, Stage::kPolish, Stage::kLocal}) {
+    r.key.stage = stage;
+    EXPECT_EQ(RecordFromJson(RecordToJson(r)).key.stage, stage) << StageName(stage);
+  }
 }
 
 // The generic problem's own record fields, and their restoration.
 TEST(Problem, DefaultDescribeAndRestoreRoundTrip) {
   const QuadraticProblem problem(kTarget, /*constrained=*/true);
   const Evaluation e = problem.At(Eigen::Vector3d(1.0, 1.5, 0.6));
-  const Evaluation back = problem.Restore(nlohmann::json::parse(problem.Describe(Eigen::Vector3d::Zero(), e).dump()));
+  const Evaluation back =
+      problem.Restore(FieldsFromJson(nlohmann::json::parse(FieldsToJson(problem.Describe(Eigen::Vector3d::Zero(), e)).dump())));
   EXPECT_EQ(back.cost, e.cost);
   EXPECT_EQ(back.constraints, e.constraints);
   EXPECT_EQ(back.residuals, e.residuals);
@@ -104,13 +157,13 @@ TEST(Problem, DefaultDescribeAndRestoreRoundTrip) {
 
 // A run recorded to a file, and the same run resumed from it: every evaluation is
 // answered from the file, nothing is evaluated, and the result is the same.
-TEST(EvaluationLog, ResumeAnswersFromTheFile) {
+TEST(HistoryFile, ResumeAnswersFromTheFile) {
   TempDir dir;
   const std::string path = dir / "history.jsonl";
   TunerSummary first;
   const QuadraticProblem a(kTarget, true);
   {
-    EvaluationLog log(path, /*resume=*/false);
+    HistoryFile log(path, /*resume=*/false);
     Tune(SmallSearch(&log), a, &first);
   }
   const long recorded = static_cast<long>(TextLines(FileText(path)).size());
@@ -120,7 +173,7 @@ TEST(EvaluationLog, ResumeAnswersFromTheFile) {
   const QuadraticProblem b(kTarget, true);
   TunerSummary second;
   {
-    EvaluationLog log(path, /*resume=*/true);
+    HistoryFile log(path, /*resume=*/true);
     EXPECT_EQ(static_cast<long>(log.recorded()), recorded);
     Tune(SmallSearch(&log), b, &second);
   }
@@ -131,13 +184,13 @@ TEST(EvaluationLog, ResumeAnswersFromTheFile) {
   EXPECT_EQ(static_cast<long>(TextLines(FileText(path)).size()), recorded) << "nothing appended";
 }
 
-TEST(EvaluationLog, TornLastLineIsCutAndEvaluatedAgain) {
+TEST(HistoryFile, TornLastLineIsCutAndEvaluatedAgain) {
   TempDir dir;
   const std::string path = dir / "history.jsonl";
   const QuadraticProblem a(kTarget, true);
   TunerSummary first;
   {
-    EvaluationLog log(path, false);
+    HistoryFile log(path, false);
     Tune(SmallSearch(&log), a, &first);
   }
   // Keep the first 10 lines, and half of the 11th without its newline.
@@ -151,7 +204,7 @@ TEST(EvaluationLog, TornLastLineIsCutAndEvaluatedAgain) {
   const QuadraticProblem b(kTarget, true);
   TunerSummary second;
   {
-    EvaluationLog log(path, true);
+    HistoryFile log(path, true);
     EXPECT_EQ(log.recorded(), 10u);
     Tune(SmallSearch(&log), b, &second);
   }
@@ -161,7 +214,7 @@ TEST(EvaluationLog, TornLastLineIsCutAndEvaluatedAgain) {
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
   for (const std::string& line : TextLines(text)) {
-    EXPECT_NO_THROW(EvaluationRecordFromJson(nlohmann::json::parse(line))) << line;
+    EXPECT_NO_THROW(RecordFromJson(nlohmann::json::parse(line))) << line;
   }
   EXPECT_EQ(TextLines(text).size(), lines.size());
 }
@@ -169,7 +222,7 @@ TEST(EvaluationLog, TornLastLineIsCutAndEvaluatedAgain) {
 // Killed in the middle of a generation (the history ends part-way through a batch, its
 // last line torn), a resumed search with any algorithm, batch ones included, replays what
 // is on record, evaluates the rest, and ends where the uninterrupted one did.
-TEST(EvaluationLog, KilledMidBatchEveryAlgorithmResumesToTheSameResult) {
+TEST(HistoryFile, KilledMidBatchEveryAlgorithmResumesToTheSameResult) {
   for (const char* algorithm :
        {"auto", "PAGMO_CMAES", "PAGMO_CMAES_IPOP", "PAGMO_CMAES_IPOP_AL", "PAGMO_SADE", "GN_CRS2_LM", "RBF_DYCORS"}) {
     TempDir dir;
@@ -198,7 +251,7 @@ TEST(EvaluationLog, KilledMidBatchEveryAlgorithmResumesToTheSameResult) {
 // "screen_full", its runs' bests on the problem) replay like the others: killed in the
 // screening stage or in the global stage after it, a resumed search ends where the
 // uninterrupted one did.
-TEST(EvaluationLog, KilledInTheScreeningOrTheGlobalStageResumesToTheSameResult) {
+TEST(HistoryFile, KilledInTheScreeningOrTheGlobalStageResumesToTheSameResult) {
   TunerOptions options = test::SyntheticOptions();
   options.evaluations = 200;
   options.local = false;
@@ -235,7 +288,7 @@ TEST(EvaluationLog, KilledInTheScreeningOrTheGlobalStageResumesToTheSameResult) 
 
 // A history written without a screening stage (as by a build before it) is refused by a
 // search with one before anything is appended to it, and replays with the share 0.
-TEST(EvaluationLog, AHistoryWithoutTheScreeningStageIsRefusedUntouched) {
+TEST(HistoryFile, AHistoryWithoutTheScreeningStageIsRefusedUntouched) {
   TempDir dir;
   const std::string path = dir / "history.jsonl";
   TunerOptions options = test::SyntheticOptions();
@@ -259,14 +312,14 @@ TEST(EvaluationLog, AHistoryWithoutTheScreeningStageIsRefusedUntouched) {
   EXPECT_TRUE(c.evaluated().empty());  // every evaluation answered from the file
 }
 
-TEST(EvaluationLog, AnotherSearchThrowsHistoryMismatch) {
+TEST(HistoryFile, AnotherSearchThrowsHistoryMismatch) {
   TempDir dir;
   const std::string path = dir / "history.jsonl";
   RecordSmallSearch(path);
   // Another seed: island 1 starts elsewhere.
   {
     const QuadraticProblem b(kTarget, true);
-    EvaluationLog log(path, true);
+    HistoryFile log(path, true);
     TunerOptions options = SmallSearch(&log);
     options.seed = 4;
     TunerSummary summary;
@@ -275,38 +328,38 @@ TEST(EvaluationLog, AnotherSearchThrowsHistoryMismatch) {
   // The same points without the constraint: the records have one constraint value too many.
   {
     const QuadraticProblem c(kTarget, false);
-    EvaluationLog log(path, true);
+    HistoryFile log(path, true);
     TunerSummary summary;
     EXPECT_THROW(Tune(SmallSearch(&log), c, &summary), HistoryMismatch);
   }
 }
 
-TEST(EvaluationLog, ARecordTheProblemCannotReadThrowsHistoryMismatch) {
+TEST(HistoryFile, ARecordTheProblemCannotReadThrowsHistoryMismatch) {
   TempDir dir;
   const std::string path = dir / "history.jsonl";
   const QuadraticProblem problem(kTarget, true);
   {
     EvaluationRecord r;
-    r.key = {"initial", 0, 0};
+    r.key = {Stage::kInitial, 0, 0};
     r.z = problem.StartPoint();
-    r.fields = {{"cost", 1.0}};  // no constraints, no residuals
-    std::ofstream(path) << EvaluationRecordToJson(r).dump() << "\n";
+    r.fields.numbers["cost"] = 1.0;  // no constraints, no residuals
+    std::ofstream(path) << RecordToJson(r).dump() << "\n";
   }
-  EvaluationLog log(path, true);
+  HistoryFile log(path, true);
   TunerSummary summary;
   EXPECT_THROW(Tune(SmallSearch(&log), problem, &summary), HistoryMismatch);
 }
 
-TEST(EvaluationLog, AHistoryOfAnotherIdentityIsRefusedNamingTheDifference) {
+TEST(HistoryFile, AHistoryOfAnotherIdentityIsRefusedNamingTheDifference) {
   TempDir dir;
   const std::string path = dir / "history.jsonl";
   const nlohmann::json identity = {{"tuning", {{"weights", {{"iae", 1.0}, {"torque_tv", 0.1}}}}}};
   RecordSmallSearch(path, identity);
-  EXPECT_NO_THROW(EvaluationLog(path, true, identity));
+  EXPECT_NO_THROW(HistoryFile(path, true, identity));
   nlohmann::json other = identity;
   other["tuning"]["weights"]["iae"] = 2.0;
   try {
-    EvaluationLog log(path, true, other);
+    HistoryFile log(path, true, other);
     FAIL() << "replayed a history written for another config";
   } catch (const HistoryMismatch& e) {
     EXPECT_NE(std::string(e.what()).find("tuning.weights.iae: 2.0 here, 1.0 in the history"), std::string::npos)
@@ -315,10 +368,10 @@ TEST(EvaluationLog, AHistoryOfAnotherIdentityIsRefusedNamingTheDifference) {
   // A history without a header cannot say what it was written for.
   const std::string bare = dir / "bare.jsonl";
   RecordSmallSearch(bare);
-  EXPECT_THROW(EvaluationLog(bare, true, identity), HistoryMismatch);
+  EXPECT_THROW(HistoryFile(bare, true, identity), HistoryMismatch);
 }
 
-TEST(EvaluationLog, ACorruptMiddleLineIsReportedWithItsNumber) {
+TEST(HistoryFile, ACorruptMiddleLineIsReportedWithItsNumber) {
   TempDir dir;
   const std::string path = dir / "history.jsonl";
   RecordSmallSearch(path);
@@ -329,7 +382,7 @@ TEST(EvaluationLog, ACorruptMiddleLineIsReportedWithItsNumber) {
     std::ofstream out(path, std::ios::trunc);
     for (const std::string& line : lines) out << line << "\n";
   }
-  EvaluationLog log(path, true);
+  HistoryFile log(path, true);
   EXPECT_EQ(log.recorded(), 9u);
   ASSERT_EQ(log.warnings().size(), 1u);
   EXPECT_NE(log.warnings()[0].find("line 10 is corrupt; it and the " + std::to_string(lines.size() - 10) +
@@ -338,9 +391,9 @@ TEST(EvaluationLog, ACorruptMiddleLineIsReportedWithItsNumber) {
       << log.warnings()[0];
 }
 
-TEST(EvaluationLog, MissingFileToResumeFromThrows) {
+TEST(HistoryFile, MissingFileToResumeFromThrows) {
   TempDir dir;
-  EXPECT_THROW(EvaluationLog(dir / "none.jsonl", true), std::runtime_error);
+  EXPECT_THROW(HistoryFile(dir / "none.jsonl", true), std::runtime_error);
 }
 
 }  // namespace

@@ -1,0 +1,46 @@
+// One table of an enum's values and their names in files and messages, read both ways, in
+// place of a hand-written switch and a chain of string comparisons for each enum.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+namespace tstune {
+
+template <typename Enum>
+struct EnumName {
+  Enum value;
+  const char* name;
+};
+
+// The name of value in table; every value of the enum must be in it.
+template <typename Enum, std::size_t N>
+const char* NameOf(const EnumName<Enum> (&table)[N], Enum value) {
+  for (const EnumName<Enum>& entry : table) {
+    if (entry.value == value) return entry.name;
+  }
+  return "?";
+}
+
+// The value called name, or nothing.
+template <typename Enum, std::size_t N>
+std::optional<Enum> ValueOf(const EnumName<Enum> (&table)[N], const std::string& name) {
+  for (const EnumName<Enum>& entry : table) {
+    if (name == entry.name) return entry.value;
+  }
+  return std::nullopt;
+}
+
+// "a", "b" or "c": the names a value may take, for a message.
+template <typename Enum, std::size_t N>
+std::string NamesOf(const EnumName<Enum> (&table)[N]) {
+  std::string names;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i > 0) names += i + 1 == N ? " or " : ", ";
+    names += std::string("\"") + table[i].name + "\"";
+  }
+  return names;
+}
+
+}  // namespace tstune
