@@ -152,6 +152,7 @@ tstune_library(io
   SOURCES ${TSTUNE_BUILD_INFO_SOURCE} src/io/json_reader.cc src/io/json_text.cc src/io/gains_json.cc src/io/scenario_json.cc
           src/io/scenario_set.cc src/io/config.cc src/io/tuning_config.cc src/io/trajectory_io.cc src/io/run_directory.cc src/io/run_lock.cc
           src/io/atomic_file.cc src/io/arm_json.cc src/io/file_digest.cc src/io/serialization.cc src/io/history_file.cc
+          src/io/tuner_report.cc
   PUBLIC tstune::tuning tstune::sim nlohmann_json::nlohmann_json)
 add_dependencies(tstune_io tstune_build_info)
 
@@ -217,6 +218,10 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tstuneConfig.cmake ${CMAKE_CURRENT_BIN
 if(TSTUNE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+option(TSTUNE_BUILD_EXAMPLES "Build the C++ API examples (examples/)" ON)
+if(TSTUNE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
 endif()
 if(TSTUNE_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)

@@ -29,6 +29,7 @@
 #include "tstune/tuning/tuning_cost.h"
 #include "tstune/io/history_file.h"
 #include "tstune/io/serialization.h"
+#include "tstune/io/tuner_report.h"
 #include "tstune/optim/tuner.h"
 #include "tstune/io/tuning_config.h"
 
@@ -50,14 +51,6 @@ struct TuneArgs {
   bool no_report = false;
 };
 
-nlohmann::json StageToJson(const StageSummary& s) {
-  return {{"termination", s.termination},
-          {"evaluations", s.evaluations},
-          {"replayed", s.replayed},
-          {"best_cost", std::isfinite(s.best_cost) ? nlohmann::json(s.best_cost) : nlohmann::json()},
-          {"wall_time", s.wall_time}};
-}
-
 nlohmann::json EvaluationToJson(const Evaluation& evaluation) {
   const CostEvaluation& e = CostDetail(evaluation);
   nlohmann::json terms = nlohmann::json::object();
@@ -68,24 +61,6 @@ nlohmann::json EvaluationToJson(const Evaluation& evaluation) {
 
 // The tuner's options from the config's tuning settings (the cost's own settings went to
 // the TuningCost).
-TunerOptions ToTunerOptions(const TuningSettings& settings) {
-  TunerOptions options;
-  options.algorithm = settings.algorithm;
-  options.evaluations = settings.evaluations;
-  options.time_limit = settings.time_limit;
-  options.islands = settings.islands;
-  options.surrogate_batch = settings.surrogate_batch;
-  options.screening_share = settings.screening_share;
-  options.seed = settings.seed;
-  options.polish_share = settings.polish_share;
-  options.polish_after_per_gain = settings.polish_after_per_gain;
-  options.polish_step = settings.polish_step;
-  options.local = settings.local;
-  options.local_iterations = settings.local_iterations;
-  options.local_smooth = settings.local_smooth;
-  options.fd_step = settings.fd_step;
-  return options;
-}
 
 // A whole number flag, exactly as written: no sign, no fraction, no silent wrap-around.
 long WholeNumberFlag(const std::string& flag, const std::string& text, long min, long max) {
@@ -166,12 +141,12 @@ void WarnAboutBaseline(const Config& config, const TuningCost& cost) {
 
 nlohmann::json SummaryToJson(const TuningSettings& settings, const RankContext& ranks, const TunerSummary& summary) {
   nlohmann::json json = {
-      {"seed", settings.seed},
+      {"seed", settings.tuner.seed},
       {"threads", ranks.threads},
       {"ranks", ranks.ranks},
       {"interrupted", summary.interrupted},
-      {"global", StageToJson(summary.global)},
-      {"local", StageToJson(summary.local)},
+      {"global", StageSummaryToJson(summary.global)},
+      {"local", StageSummaryToJson(summary.local)},
       {"baseline", EvaluationToJson(summary.initial)},
       {"result", EvaluationToJson(summary.best)},
       // From where the local stage started: the polish stage's best (which holds the
@@ -181,11 +156,11 @@ nlohmann::json SummaryToJson(const TuningSettings& settings, const RankContext& 
                                             summary.best.cost)
                            : nlohmann::json()}};
   // Only when it ran: a run too small for it writes the summary it wrote before it existed.
-  if (summary.polish.ran()) json["polish"] = StageToJson(summary.polish);
+  if (summary.polish.ran()) json["polish"] = StageSummaryToJson(summary.polish);
   if (summary.screen.ran()) {
-    json["screen"] = StageToJson(summary.screen);
+    json["screen"] = StageSummaryToJson(summary.screen);
     json["screen"]["cost_ratio"] = summary.screen_cost_ratio;
-    json["screen_full"] = StageToJson(summary.screen_full);
+    json["screen_full"] = StageSummaryToJson(summary.screen_full);
   }
   json.update(BuildStamp());
   return json;
@@ -204,7 +179,7 @@ nlohmann::json GainsFileToJson(const ResolvedRun& run, const TuningCost& cost, c
                           {"gains", GainsToJson(tuned)},
                           {"baseline_gains", GainsToJson(config.controller.gains)},
                           {"config_name", config.name},
-                          {"seed", run.settings.seed},
+                          {"seed", run.settings.tuner.seed},
                           {"cost", {{"baseline", summary.initial.cost}, {"tuned", summary.best.cost}}},
                           {"feasible", summary.best.feasible()},
                           {"scenarios", scenarios}};
@@ -291,7 +266,7 @@ int LeadTune(const TuneArgs& args, const ResolvedRun& run, const RankContext& ra
   const std::string ranks_text = ranks.ranks > 1 ? " over " + std::to_string(ranks.ranks) + " MPI ranks" : "";
   std::printf("tstune tune: %s, %zu scenario(s), %d gains, seed %llu, %d thread(s)%s, output %s\n",
               config.name.c_str(), config.scenarios.size(), static_cast<int>(settings.parameters.size()),
-              static_cast<unsigned long long>(settings.seed), threads, ranks_text.c_str(), dir.c_str());
+              static_cast<unsigned long long>(settings.tuner.seed), threads, ranks_text.c_str(), dir.c_str());
   std::fflush(stdout);
   const ParameterSpace space(settings.parameters, config.controller.gains);
   const TuningCost cost(config.arm, config.controller, config.scenarios, config.metrics, settings.cost,
@@ -303,7 +278,7 @@ int LeadTune(const TuneArgs& args, const ResolvedRun& run, const RankContext& ra
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   ProgressLine progress(stderr);
-  TunerOptions options = ToTunerOptions(settings);
+  TunerOptions options = settings.tuner;
   options.threads = threads;
   options.history = log.get();
   options.interrupt = &g_interrupted;
@@ -328,7 +303,7 @@ int LeadTune(const TuneArgs& args, const ResolvedRun& run, const RankContext& ra
   if (!keep_outputs) {
     WriteFileAtomically(dir + "/gains.json", GainsFileToJson(run, cost, summary, tuned, after).dump(2) + "\n");
   }
-  std::printf("\n%s\n\n", summary.BriefReport().c_str());
+  std::printf("\n%s\n\n", BriefReport(summary).c_str());
   std::printf("%s", FormatBeforeAfter(config.scenarios, cost.baseline(), after).c_str());
   if (keep_outputs) {
     std::printf("\nevery evaluation replayed from %s: its outputs are kept as they are\n", history.c_str());

@@ -92,50 +92,50 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
   c.Finish();
 
   JsonReader g = r.Object("global");
-  t.algorithm = g.String("algorithm", t.algorithm);
-  Require(FindGlobalAlgorithm(t.algorithm) != nullptr, g.Field("algorithm"), t.algorithm,
+  t.tuner.algorithm = g.String("algorithm", t.tuner.algorithm);
+  Require(FindGlobalAlgorithm(t.tuner.algorithm) != nullptr, g.Field("algorithm"), t.tuner.algorithm,
           "be \"auto\" or one of " + GlobalAlgorithmNames());
-  t.evaluations = g.Integer("evaluations", t.evaluations);
-  Require(t.evaluations >= 1 && t.evaluations <= kMaxEvaluations, g.Field("evaluations"), t.evaluations,
+  t.tuner.evaluations = g.Integer("evaluations", t.tuner.evaluations);
+  Require(t.tuner.evaluations >= 1 && t.tuner.evaluations <= kMaxEvaluations, g.Field("evaluations"), t.tuner.evaluations,
           "satisfy 1 <= evaluations <= " + std::to_string(kMaxEvaluations));
-  t.time_limit = g.Number("time_limit", t.time_limit);
-  Require(t.time_limit >= 0.0, g.Field("time_limit"), t.time_limit, "be >= 0 [s] (0: none)");
-  t.islands = g.Int("islands", t.islands);
-  Require(t.islands >= 1 && t.islands <= 64, g.Field("islands"), t.islands, "satisfy 1 <= islands <= 64");
-  Require(t.evaluations >= t.islands, g.Field("evaluations"), t.evaluations,
-          "be >= tuning.global.islands " + std::to_string(t.islands));
-  t.surrogate_batch = g.Int("batch", t.surrogate_batch);
-  Require(t.surrogate_batch >= 1 && t.surrogate_batch <= kMaxSurrogateBatch, g.Field("batch"), t.surrogate_batch,
+  t.tuner.time_limit = g.Number("time_limit", t.tuner.time_limit);
+  Require(t.tuner.time_limit >= 0.0, g.Field("time_limit"), t.tuner.time_limit, "be >= 0 [s] (0: none)");
+  t.tuner.islands = g.Int("islands", t.tuner.islands);
+  Require(t.tuner.islands >= 1 && t.tuner.islands <= 64, g.Field("islands"), t.tuner.islands, "satisfy 1 <= islands <= 64");
+  Require(t.tuner.evaluations >= t.tuner.islands, g.Field("evaluations"), t.tuner.evaluations,
+          "be >= tuning.global.islands " + std::to_string(t.tuner.islands));
+  t.tuner.surrogate_batch = g.Int("batch", t.tuner.surrogate_batch);
+  Require(t.tuner.surrogate_batch >= 1 && t.tuner.surrogate_batch <= kMaxSurrogateBatch, g.Field("batch"), t.tuner.surrogate_batch,
           "satisfy 1 <= batch <= " + std::to_string(kMaxSurrogateBatch));
-  t.screening_share = g.Number("screening", t.screening_share);
-  Require(t.screening_share >= 0.0 && t.screening_share <= 0.9, g.Field("screening"), t.screening_share,
+  t.tuner.screening_share = g.Number("screening", t.tuner.screening_share);
+  Require(t.tuner.screening_share >= 0.0 && t.tuner.screening_share <= 0.9, g.Field("screening"), t.tuner.screening_share,
           "satisfy 0 <= screening <= 0.9 (0: no screening stage)");
   g.Finish();
 
   JsonReader p = r.Object("polish");
-  t.polish_share = p.Number("share", t.polish_share);
-  Require(t.polish_share >= 0.0 && t.polish_share <= 0.9, p.Field("share"), t.polish_share,
+  t.tuner.polish_share = p.Number("share", t.tuner.polish_share);
+  Require(t.tuner.polish_share >= 0.0 && t.tuner.polish_share <= 0.9, p.Field("share"), t.tuner.polish_share,
           "satisfy 0 <= share <= 0.9");
-  t.polish_after_per_gain = p.Int("after_per_gain", t.polish_after_per_gain);
-  Require(t.polish_after_per_gain >= 0 && t.polish_after_per_gain <= 100000, p.Field("after_per_gain"),
-          t.polish_after_per_gain, "satisfy 0 <= after_per_gain <= 100000");
-  t.polish_step = p.Number("step", t.polish_step);
-  Require(t.polish_step >= 0.0 && t.polish_step <= 0.5, p.Field("step"), t.polish_step,
+  t.tuner.polish_after_per_gain = p.Int("after_per_gain", t.tuner.polish_after_per_gain);
+  Require(t.tuner.polish_after_per_gain >= 0 && t.tuner.polish_after_per_gain <= 100000, p.Field("after_per_gain"),
+          t.tuner.polish_after_per_gain, "satisfy 0 <= after_per_gain <= 100000");
+  t.tuner.polish_step = p.Number("step", t.tuner.polish_step);
+  Require(t.tuner.polish_step >= 0.0 && t.tuner.polish_step <= 0.5, p.Field("step"), t.tuner.polish_step,
           "satisfy 0 <= step <= 0.5 (0: NLopt's default)");
   p.Finish();
 
   JsonReader l = r.Object("local");
-  t.local = l.Boolean("enabled", t.local);
-  t.local_iterations = l.Int("iterations", t.local_iterations);
-  Require(t.local_iterations >= 1, l.Field("iterations"), t.local_iterations, "be >= 1");
-  t.fd_step = l.Number("fd_step", t.fd_step);
-  Require(t.fd_step > 0.0 && t.fd_step < 0.25, l.Field("fd_step"), t.fd_step, "satisfy 0 < fd_step < 0.25");
-  const std::string residuals = l.String("residuals", t.local_smooth ? "smooth" : "cost");
+  t.tuner.local = l.Boolean("enabled", t.tuner.local);
+  t.tuner.local_iterations = l.Int("iterations", t.tuner.local_iterations);
+  Require(t.tuner.local_iterations >= 1, l.Field("iterations"), t.tuner.local_iterations, "be >= 1");
+  t.tuner.fd_step = l.Number("fd_step", t.tuner.fd_step);
+  Require(t.tuner.fd_step > 0.0 && t.tuner.fd_step < 0.25, l.Field("fd_step"), t.tuner.fd_step, "satisfy 0 < fd_step < 0.25");
+  const std::string residuals = l.String("residuals", t.tuner.local_smooth ? "smooth" : "cost");
   Require(residuals == "smooth" || residuals == "cost", l.Field("residuals"), residuals, "be \"smooth\" or \"cost\"");
-  t.local_smooth = residuals == "smooth";
+  t.tuner.local_smooth = residuals == "smooth";
   l.Finish();
 
-  t.seed = r.Seed("seed", t.seed);
+  t.tuner.seed = r.Seed("seed", t.tuner.seed);
   r.Finish();
   return t;
 }
@@ -149,10 +149,10 @@ nlohmann::json TuningSettingsToJson(const TuningSettings& t) {
   nlohmann::json weights = nlohmann::json::object();
   for (int k = 0; k < kNumCostTerms; ++k) weights[CostTermNames()[k]] = t.cost.weights[k];
   auto limit = [](double v) { return v > 0.0 ? nlohmann::json(v) : nlohmann::json(); };
-  nlohmann::json local = {{"enabled", t.local}, {"iterations", t.local_iterations}, {"fd_step", t.fd_step}};
+  nlohmann::json local = {{"enabled", t.tuner.local}, {"iterations", t.tuner.local_iterations}, {"fd_step", t.tuner.fd_step}};
   // Written only when not the default: resolved configs of runs made before it existed stay the same.
   const TuningSettings defaults;
-  if (t.local_smooth != defaults.local_smooth) local["residuals"] = t.local_smooth ? "smooth" : "cost";
+  if (t.tuner.local_smooth != defaults.tuner.local_smooth) local["residuals"] = t.tuner.local_smooth ? "smooth" : "cost";
   nlohmann::json json = {
       {"parameters", parameters},
       {"weights", weights},
@@ -166,21 +166,21 @@ nlohmann::json TuningSettingsToJson(const TuningSettings& t) {
         {"torque_peak_max_relative", limit(t.constraints.torque_peak_max_relative)},
         {"sync_spread_max", limit(t.constraints.sync_spread_max)}}},
       {"global",
-       {{"algorithm", t.algorithm},
-        {"evaluations", t.evaluations},
-        {"time_limit", t.time_limit},
-        {"islands", t.islands}}},
+       {{"algorithm", t.tuner.algorithm},
+        {"evaluations", t.tuner.evaluations},
+        {"time_limit", t.tuner.time_limit},
+        {"islands", t.tuner.islands}}},
       {"local", local},
-      {"seed", t.seed}};
+      {"seed", t.tuner.seed}};
   // Written only when not the default, like the polish stage below: the resolved configs
   // (history identities) of runs made before it existed stay the same.
-  if (t.surrogate_batch != defaults.surrogate_batch) json["global"]["batch"] = t.surrogate_batch;
-  if (t.screening_share != defaults.screening_share) json["global"]["screening"] = t.screening_share;
+  if (t.tuner.surrogate_batch != defaults.tuner.surrogate_batch) json["global"]["batch"] = t.tuner.surrogate_batch;
+  if (t.tuner.screening_share != defaults.tuner.screening_share) json["global"]["screening"] = t.tuner.screening_share;
   // The same for the polish stage: a run made before it existed, or at a budget too small
   // for it, keeps its resolved config (the history's identity) and replays unchanged.
-  if (t.polish_share != defaults.polish_share || t.polish_after_per_gain != defaults.polish_after_per_gain ||
-      t.polish_step != defaults.polish_step) {
-    json["polish"] = {{"share", t.polish_share}, {"after_per_gain", t.polish_after_per_gain}, {"step", t.polish_step}};
+  if (t.tuner.polish_share != defaults.tuner.polish_share || t.tuner.polish_after_per_gain != defaults.tuner.polish_after_per_gain ||
+      t.tuner.polish_step != defaults.tuner.polish_step) {
+    json["polish"] = {{"share", t.tuner.polish_share}, {"after_per_gain", t.tuner.polish_after_per_gain}, {"step", t.tuner.polish_step}};
   }
   return json;
 }

@@ -29,14 +29,12 @@ std::vector<long> IslandBudgets(const std::vector<IslandPlan>& plan, long total)
 }
 
 // The islands' terminations, each distinct one once, in island order.
-std::string Termination(const std::vector<Island>& islands) {
-  std::vector<std::string> reasons;
+std::vector<Termination> Terminations(const std::vector<Island>& islands) {
+  std::vector<Termination> distinct;
   for (const Island& s : islands) {
-    if (std::find(reasons.begin(), reasons.end(), s.termination) == reasons.end()) reasons.push_back(s.termination);
+    if (std::find(distinct.begin(), distinct.end(), s.termination) == distinct.end()) distinct.push_back(s.termination);
   }
-  std::string termination;
-  for (const std::string& r : reasons) termination += (termination.empty() ? "" : "; ") + r;
-  return termination;
+  return distinct;
 }
 
 }  // namespace
@@ -63,10 +61,7 @@ void RunGlobalStage(const TunerOptions& options, const Problem& problem, long bu
       s.summary = &summary->global;
       s.interrupt = options.interrupt;
       if (i == 0) s.leads = leads.points, s.lead_evaluations = leads.evaluations;
-      if (s.budget == 0) {
-        s.termination = "evaluation budget reached";
-        continue;
-      }
+      if (s.budget == 0) continue;  // its termination says: budget reached
       try {
         if (plan[i].algorithm->library == AlgorithmLibrary::kNlopt) {
           RunNloptIsland(*plan[i].algorithm, problem, &s);
@@ -88,7 +83,7 @@ void RunGlobalStage(const TunerOptions& options, const Problem& problem, long bu
     if (s.error) std::rethrow_exception(s.error);
     best->Offer(s.best);
   }
-  summary->global.termination = Termination(islands);
+  summary->global.terminations = Terminations(islands);
 }
 
 }  // namespace tstune

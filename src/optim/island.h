@@ -57,7 +57,7 @@ struct Island {
   // Filled by the run:
   long count = 0;  // evaluations so far: the next history index
   Incumbent best;
-  std::string termination = "not run";
+  Termination termination;
   std::exception_ptr error;
   // Surrogate: where a search of the problem itself should start (at most 2 (d + 1)
   // points, best first): the best point of each run, then the best run's other points by
@@ -70,11 +70,11 @@ struct Island {
   // the time limit.
   bool StopRequested() {
     if (Interrupted()) {
-      termination = "interrupted";
+      termination.reason = Termination::Reason::kInterrupted;
       return true;
     }
     if (OutOfTime()) {
-      termination = "time limit reached";
+      termination.reason = Termination::Reason::kTimeLimit;
       return true;
     }
     return false;

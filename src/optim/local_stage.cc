@@ -150,12 +150,18 @@ void RunLocalStage(const TunerOptions& options, const Problem& problem, long bud
   }
 
   summary->interrupted = options.interrupt && options.interrupt->load();
-  const std::string brief = ceres::TerminationTypeToString(last.termination_type) + std::string(": ") + last.message;
-  summary->local.termination =
-      summary->interrupted           ? "interrupted"
-      : evaluations.budget_spent()   ? "evaluation budget reached after " + std::to_string(rounds) + " round(s)"
-      : constraints > 0              ? "augmented Lagrangian, " + std::to_string(rounds) + " round(s); last: " + brief
-                                     : brief;
+  Termination termination;
+  if (summary->interrupted) {
+    termination.reason = Termination::Reason::kInterrupted;
+  } else if (evaluations.budget_spent()) {
+    termination.reason = Termination::Reason::kBudgetReached;
+    termination.rounds = rounds;
+  } else {
+    termination.reason = Termination::Reason::kSolver;
+    termination.detail = ceres::TerminationTypeToString(last.termination_type) + std::string(": ") + last.message;
+    if (constraints > 0) termination.rounds = rounds;
+  }
+  summary->local.terminations = {termination};
   best->Offer(evaluations.best());
   summary->local.best_cost = evaluations.best().empty() ? best->evaluation().cost : evaluations.best().evaluation().cost;
   summary->local.wall_time = evaluator->StageElapsed();

@@ -77,16 +77,21 @@ double Callback(unsigned n, const double* x, double* /*gradient*/, void* data) {
   }
 }
 
-std::string DescribeResult(nlopt_result r) {
+Termination TerminationOf(nlopt_result r) {
+  using Reason = Termination::Reason;
   switch (r) {
-    case NLOPT_MAXEVAL_REACHED: return "evaluation budget reached";
-    case NLOPT_MAXTIME_REACHED: return "time limit reached";
-    case NLOPT_FORCED_STOP: return "stopped";
-    case NLOPT_STOPVAL_REACHED: return "target cost reached";
-    case NLOPT_FTOL_REACHED: return "converged (cost tolerance)";
-    case NLOPT_XTOL_REACHED: return "converged (parameter tolerance)";
-    case NLOPT_SUCCESS: return "converged";
-    default: return std::string("NLopt failure (") + nlopt_result_to_string(r) + ")";
+    case NLOPT_MAXEVAL_REACHED: return {Reason::kBudgetReached};
+    case NLOPT_MAXTIME_REACHED: return {Reason::kTimeLimit};
+    case NLOPT_FORCED_STOP: return {Reason::kStopped};
+    case NLOPT_STOPVAL_REACHED: return {Reason::kTargetReached};
+    case NLOPT_FTOL_REACHED: return {Reason::kConvergedCost};
+    case NLOPT_XTOL_REACHED: return {Reason::kConvergedParameters};
+    case NLOPT_SUCCESS: return {Reason::kConverged};
+    default: {
+      Termination failure{Reason::kFailure};
+      failure.detail = std::string("NLopt failure (") + nlopt_result_to_string(r) + ")";
+      return failure;
+    }
   }
 }
 
@@ -150,7 +155,7 @@ void RunNloptIsland(const GlobalAlgorithm& algorithm, const Problem& problem, Is
   }
   s.opt = nullptr;
   if (s.budget_reached && result == NLOPT_FORCED_STOP) result = NLOPT_MAXEVAL_REACHED;
-  island->termination = DescribeResult(result);
+  island->termination = TerminationOf(result);
 }
 
 }  // namespace tstune

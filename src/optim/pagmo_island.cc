@@ -142,7 +142,7 @@ struct PagmoIsland {
       if (left < std::min(population, kMinimumPopulation)) {
         // Too little for a population: the rest on seeded random points.
         if (left > 0) EvaluateBatch(udp, RandomPoints(left, restart + 1000));
-        island->termination = "evaluation budget reached";
+        island->termination.reason = Termination::Reason::kBudgetReached;
         return;
       }
       pagmo::population pop = InitialPopulation(std::min(population, left), restart);
@@ -154,7 +154,7 @@ struct PagmoIsland {
         if (island->StopRequested()) return;
         const long remaining = island->budget - island->count;
         if (remaining <= 0) {
-          island->termination = "evaluation budget reached";
+          island->termination.reason = Termination::Reason::kBudgetReached;
           return;
         }
         evaluations->BeginLookAhead();
@@ -165,7 +165,7 @@ struct PagmoIsland {
         std::vector<Eigen::VectorXd> asked = evaluations->asked();
         if (asked.empty()) {  // converged: the algorithm stopped before asking
           if (!algorithm.restarts) {
-            island->termination = "converged";
+            island->termination.reason = Termination::Reason::kConverged;
             return;
           }
           restart_now = true;
@@ -176,7 +176,7 @@ struct PagmoIsland {
           // The last generation: as far as the budget goes.
           asked.resize(static_cast<size_t>(remaining));
           EvaluateBatch(pop.get_problem(), asked);
-          island->termination = "evaluation budget reached";
+          island->termination.reason = Termination::Reason::kBudgetReached;
           return;
         }
         EvaluateBatch(pop.get_problem(), asked);

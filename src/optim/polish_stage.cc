@@ -36,13 +36,13 @@ void RunPolishStage(const TunerOptions& options, const Problem& problem, long bu
     ++searches;
     if (s.error) std::rethrow_exception(s.error);
     if (s.Interrupted()) {
-      s.termination = "interrupted";
+      s.termination.reason = Termination::Reason::kInterrupted;
       break;
     }
     if (s.count >= s.budget || !IsBetter(s.best.evaluation(), before)) break;
   }
-  summary->polish.termination =
-      searches == 1 ? s.termination : s.termination + " (" + std::to_string(searches) + " searches)";
+  s.termination.searches = searches;
+  summary->polish.terminations = {s.termination};
   if (!s.best.empty()) summary->polish.best_cost = s.best.evaluation().cost;
   summary->polish.wall_time = evaluator->StageElapsed();
   best->Offer(s.best);

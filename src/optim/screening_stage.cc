@@ -93,9 +93,9 @@ ScreeningLeads RunScreeningStage(const TunerOptions& options, const ScreeningPla
   };
   if (s.budget > 0) RunSurrogateIsland(*plan.problem, &s);
   if (s.error) std::rethrow_exception(s.error);
-  summary->screen.termination = s.termination;
+  summary->screen.terminations = {s.termination};
   summary->screen.wall_time = screening_evaluator.StageElapsed();
-  summary->screen_full.termination = s.termination;
+  summary->screen_full.terminations = {s.termination};
   summary->screen_full.wall_time = evaluator->StageElapsed();
   summary->screen_cost_ratio = plan.cost_ratio;
   // The runs' bests by their full evaluations, then the stand-in's other leads.

@@ -386,22 +386,17 @@ struct SurrogateIsland {
     RunEnded(true);
     KeepIfBest();
     FindLeads();
-    island->termination = "evaluation budget reached";
-    if (run > 0) {
-      island->termination += " (" + std::to_string(run + 1) + " runs" +
-                             (final_from >= 0 ? "; the best one continued from evaluation " + std::to_string(final_from) : "") +
-                             ")";
-    }
+    island->termination.reason = Termination::Reason::kBudgetReached;
+    island->termination.runs = run + 1;
+    // A single run has nothing to continue from: its last stretch is the run itself.
+    island->termination.continued_from = run > 0 ? final_from : -1;
   }
 };
 
 }  // namespace
 
 void RunSurrogateIsland(const Problem& problem, Island* island) {
-  if (island->budget <= 0) {
-    island->termination = "evaluation budget reached";
-    return;
-  }
+  if (island->budget <= 0) return;  // its termination says: budget reached
   SurrogateIsland(problem, island).Run();
 }
 

@@ -64,7 +64,7 @@ void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* sum
                                   : 0.0;
     RunGlobalStage(options, problem, budget.global - screening.budget, time_limit, leads, &evaluator, summary, &best);
     summary->interrupted = options.interrupt && options.interrupt->load();
-    if (summary->interrupted) summary->global.termination = "interrupted";
+    if (summary->interrupted) summary->global.terminations = {{Termination::Reason::kInterrupted}};
     summary->global.best_cost = best.evaluation().cost;
     summary->global.wall_time = evaluator.StageElapsed();
   }
@@ -80,26 +80,5 @@ void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* sum
   summary->best = best.evaluation();
 }
 
-std::string TunerSummary::BriefReport() const {
-  std::ostringstream out;
-  out << "baseline cost " << initial.cost << "; ";
-  if (screen.ran()) {
-    out << "screening: " << screen.evaluations << " evaluations of the stand-in (" << screen_cost_ratio
-        << " each), best " << screen.best_cost << " (" << screen.termination << "), its runs' best "
-        << screen_full.best_cost << " in " << screen_full.evaluations << " evaluations; ";
-  }
-  out << "global: " << global.evaluations << " evaluations, best "
-      << global.best_cost << " (" << global.termination << ")";
-  if (polish.ran()) {
-    out << "; polish: " << polish.evaluations << " evaluations, best " << polish.best_cost << " ("
-        << polish.termination << ")";
-  }
-  if (local.ran()) {
-    out << "; local: " << local.evaluations << " evaluations, best " << local.best_cost << " ("
-        << local.termination << ")";
-  }
-  out << "; result " << best.cost << (best.feasible() ? "" : " (infeasible)");
-  return out.str();
-}
 
 }  // namespace tstune

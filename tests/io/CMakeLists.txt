@@ -8,5 +8,6 @@ tstune_test(run_lock_test LAYER io)
 tstune_test(config_fuzz_test LAYER io)
 tstune_test(urdf_config_test LAYER io)
 tstune_test(serialization_test LAYER io)
+tstune_test(tuner_report_test LAYER io)
 # history.jsonl: round trip, torn last line, resume, mismatch.
 tstune_test(history_file_test LAYER io)

@@ -40,16 +40,20 @@ void ExpectSameSettings(const TuningSettings& a, const TuningSettings& b) {
   EXPECT_EQ(a.constraints.torque_peak_max, b.constraints.torque_peak_max);
   EXPECT_EQ(a.constraints.torque_peak_max_relative, b.constraints.torque_peak_max_relative);
   EXPECT_EQ(a.constraints.sync_spread_max, b.constraints.sync_spread_max);
-  EXPECT_EQ(a.algorithm, b.algorithm);
-  EXPECT_EQ(a.evaluations, b.evaluations);
-  EXPECT_EQ(a.time_limit, b.time_limit);
-  EXPECT_EQ(a.islands, b.islands);
-  EXPECT_EQ(a.surrogate_batch, b.surrogate_batch);
-  EXPECT_EQ(a.screening_share, b.screening_share);
-  EXPECT_EQ(a.seed, b.seed);
-  EXPECT_EQ(a.local, b.local);
-  EXPECT_EQ(a.local_iterations, b.local_iterations);
-  EXPECT_EQ(a.fd_step, b.fd_step);
+  EXPECT_EQ(a.tuner.algorithm, b.tuner.algorithm);
+  EXPECT_EQ(a.tuner.evaluations, b.tuner.evaluations);
+  EXPECT_EQ(a.tuner.time_limit, b.tuner.time_limit);
+  EXPECT_EQ(a.tuner.islands, b.tuner.islands);
+  EXPECT_EQ(a.tuner.surrogate_batch, b.tuner.surrogate_batch);
+  EXPECT_EQ(a.tuner.screening_share, b.tuner.screening_share);
+  EXPECT_EQ(a.tuner.seed, b.tuner.seed);
+  EXPECT_EQ(a.tuner.local, b.tuner.local);
+  EXPECT_EQ(a.tuner.local_iterations, b.tuner.local_iterations);
+  EXPECT_EQ(a.tuner.fd_step, b.tuner.fd_step);
+  EXPECT_EQ(a.tuner.local_smooth, b.tuner.local_smooth);
+  EXPECT_EQ(a.tuner.polish_share, b.tuner.polish_share);
+  EXPECT_EQ(a.tuner.polish_after_per_gain, b.tuner.polish_after_per_gain);
+  EXPECT_EQ(a.tuner.polish_step, b.tuner.polish_step);
 }
 
 TEST(ParseTuningSettings, AbsentOrEmptyGivesTheDefaults) {
@@ -71,12 +75,12 @@ TEST(ParseTuningSettings, ReadsWhatItIsGiven) {
   EXPECT_EQ(t.parameters[0].upper, 5.0);
   EXPECT_EQ(t.parameters[1].name, "p1");
   EXPECT_EQ(t.cost.aggregate, CostAggregate::kWorst);
-  EXPECT_EQ(t.evaluations, 40);
-  EXPECT_EQ(t.islands, 4);
-  EXPECT_EQ(t.surrogate_batch, 6);
-  EXPECT_TRUE(t.local);  // off by default
-  EXPECT_EQ(t.local_iterations, 3);
-  EXPECT_EQ(t.seed, 9u);
+  EXPECT_EQ(t.tuner.evaluations, 40);
+  EXPECT_EQ(t.tuner.islands, 4);
+  EXPECT_EQ(t.tuner.surrogate_batch, 6);
+  EXPECT_TRUE(t.tuner.local);  // off by default
+  EXPECT_EQ(t.tuner.local_iterations, 3);
+  EXPECT_EQ(t.tuner.seed, 9u);
 }
 
 TEST(TuningSettingsToJson, RoundTrips) {
@@ -100,7 +104,7 @@ TEST(TuningSettingsToJson, WritesTheSurrogateBatchOnlyWhenItIsNotTheDefault) {
 TEST(TuningSettingsToJson, WritesTheScreeningShareOnlyWhenItIsNotTheDefault) {
   EXPECT_FALSE(TuningSettingsToJson(TuningSettings()).at("global").contains("screening"));
   const TuningSettings t = ParseTuningSettings({{"global", {{"screening", 0.0}}}});
-  EXPECT_EQ(t.screening_share, 0.0);
+  EXPECT_EQ(t.tuner.screening_share, 0.0);
   EXPECT_EQ(TuningSettingsToJson(t).at("global").at("screening"), 0.0);
   ExpectSameSettings(ParseTuningSettings(TuningSettingsToJson(t)), t);
 }

@@ -19,6 +19,7 @@
 #include "optim/evaluator.h"
 #include "optim/island.h"
 #include "optim/lagrangian_fitness.h"
+#include "optim/summary_brief.h"
 #include "optim/synthetic_problem.h"
 #include "tstune/optim/algorithms.h"
 
@@ -30,11 +31,12 @@ using test::SlowProblem;
 using test::SyntheticOptions;
 using test::TwoBowlProblem;
 
-// The number of runs a surrogate island's termination reports ("... (N runs; ...)").
-int RunsOf(const std::string& termination) {
-  const size_t open = termination.find('(');
-  EXPECT_NE(open, std::string::npos) << termination;
-  return open == std::string::npos ? 0 : std::stoi(termination.substr(open + 1));
+using Reason = Termination::Reason;
+
+// True when one of the stage's terminations (or its islands') is for reason.
+bool StoppedFor(const StageSummary& stage, Reason reason) {
+  return std::any_of(stage.terminations.begin(), stage.terminations.end(),
+                     [&](const Termination& t) { return t.reason == reason; });
 }
 
 void ExpectEveryPointInsideTheBox(const QuadraticProblem& problem) {
@@ -66,12 +68,11 @@ TEST(Tuner, FindsTheConstrainedOptimumOfASyntheticProblem) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(summary.best_z[i], kConstrainedOptimum[i], 1e-2) << i;
   EXPECT_TRUE(summary.best.feasible()) << "g = " << summary.best.constraints.at(0);
   EXPECT_LE(summary.best_z[0] + summary.best_z[1] - 3.0, 0.0);
-  EXPECT_NEAR(summary.best.cost, 2.0, 2e-3) << summary.BriefReport();
+  EXPECT_NEAR(summary.best.cost, 2.0, 2e-3) << test::Brief(summary);
   EXPECT_LT(summary.best.cost, summary.initial.cost);
   EXPECT_FALSE(summary.interrupted);
-  EXPECT_EQ(summary.global.termination.find("NLopt failure"), std::string::npos)
-      << summary.global.termination;
-  EXPECT_NE(summary.local.termination, "not run");
+  EXPECT_FALSE(StoppedFor(summary.global, Reason::kFailure)) << test::Brief(summary);
+  EXPECT_TRUE(summary.local.ran());
   EXPECT_GT(summary.local.evaluations, 0);
   // The budget is the total: the start point, the islands, the polish and the local stage.
   EXPECT_LE(1 + summary.global.evaluations + summary.polish.evaluations + summary.local.evaluations,
@@ -95,7 +96,7 @@ TEST(Tuner, LocalStageRefinesOntoAnActiveConstraint) {
   ASSERT_EQ(summary.best_z.size(), 3);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(summary.best_z[i], kConstrainedOptimum[i], 1e-2) << i;
   EXPECT_TRUE(summary.best.feasible());
-  EXPECT_LT(summary.best.cost, summary.global.best_cost - 1e-3) << summary.BriefReport();
+  EXPECT_LT(summary.best.cost, summary.global.best_cost - 1e-3) << test::Brief(summary);
 }
 
 TEST(Tuner, LocalStageRefinesWhenTheConstraintIsInactive) {
@@ -130,12 +131,12 @@ TEST(Tuner, LocalStageFitsSmoothStandInsAndRanksByTheExactCost) {
     TunerSummary& summary = use_smooth ? smooth : exact;
     Tune(options, problem, &summary);
     ASSERT_EQ(summary.best_z.size(), 3);
-    EXPECT_TRUE(summary.best.feasible()) << summary.BriefReport();
+    EXPECT_TRUE(summary.best.feasible()) << test::Brief(summary);
     EXPECT_EQ(summary.best.cost, problem.At(summary.best_z).cost);  // the exact cost, not the stand-in's
   }
-  EXPECT_LT(smooth.best.cost, smooth.global.best_cost) << smooth.BriefReport();
-  EXPECT_NEAR(smooth.best.cost, 2.0, 1e-3) << smooth.BriefReport();
-  EXPECT_LT(smooth.best.cost, exact.best.cost) << smooth.BriefReport() << "\n" << exact.BriefReport();
+  EXPECT_LT(smooth.best.cost, smooth.global.best_cost) << test::Brief(smooth);
+  EXPECT_NEAR(smooth.best.cost, 2.0, 1e-3) << test::Brief(smooth);
+  EXPECT_LT(smooth.best.cost, exact.best.cost) << test::Brief(smooth) << "\n" << test::Brief(exact);
 }
 
 // The polish stage (BOBYQA from the global best) descends from where a short global
@@ -150,14 +151,14 @@ TEST(Tuner, PolishStageDescendsFromTheGlobalBest) {
   options.local = false;
   TunerSummary summary;
   Tune(options, problem, &summary);
-  EXPECT_GT(summary.global.best_cost, 2.01) << summary.BriefReport();
-  EXPECT_NE(summary.polish.termination, "not run");
+  EXPECT_GT(summary.global.best_cost, 2.01) << test::Brief(summary);
+  EXPECT_TRUE(summary.polish.ran());
   EXPECT_LE(summary.polish.evaluations, 139);  // 0.7 * 199
   EXPECT_GT(summary.polish.evaluations, 0);
   ASSERT_EQ(summary.best_z.size(), 3);
   EXPECT_TRUE(summary.best.feasible());
   // From ISRES's 2.17 to within 0.5 % of the optimum (2.00509 with the default first step).
-  EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << summary.BriefReport();
+  EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << test::Brief(summary);
   EXPECT_EQ(summary.best.cost, summary.polish.best_cost);
   EXPECT_EQ(static_cast<long>(problem.evaluated().size()), 1 + summary.global.evaluations + summary.polish.evaluations);
   ExpectEveryPointInsideTheBox(problem);
@@ -175,9 +176,10 @@ TEST(Tuner, PolishStageRestartsWhileItGains) {
   options.local = false;
   TunerSummary summary;
   Tune(options, problem, &summary);
-  EXPECT_NE(summary.polish.termination.find("searches)"), std::string::npos) << summary.BriefReport();
-  EXPECT_LT(summary.polish.evaluations, 1799) << summary.BriefReport();  // stopped before its budget
-  EXPECT_LT(summary.best.cost, 1e-8) << summary.BriefReport();
+  ASSERT_TRUE(summary.polish.ran());
+  EXPECT_GT(summary.polish.terminations[0].searches, 1) << test::Brief(summary);
+  EXPECT_LT(summary.polish.evaluations, 1799) << test::Brief(summary);  // stopped before its budget
+  EXPECT_LT(summary.best.cost, 1e-8) << test::Brief(summary);
   EXPECT_EQ(static_cast<long>(problem.evaluated().size()), 1 + summary.global.evaluations + summary.polish.evaluations);
 }
 
@@ -202,7 +204,7 @@ TEST(Tuner, PolishStageStepsFirstByItsShareOfTheBox) {
     options.polish_step = step;
     TunerSummary summary;
     Tune(options, problem, &summary);
-    ASSERT_GT(summary.polish.evaluations, 3) << summary.BriefReport();
+    ASSERT_GT(summary.polish.evaluations, 3) << test::Brief(summary);
     const std::vector<Eigen::VectorXd> points = problem.evaluated();
     const Eigen::VectorXd width = problem.UpperBounds() - problem.LowerBounds();
     const size_t first = 1 + static_cast<size_t>(summary.global.evaluations);
@@ -235,9 +237,9 @@ TEST(Tuner, PolishStageSpendsItsBudgetOnNewPointsInOneSearch) {
   const TunerOptions options = IsresThenPolish(200);  // 100 for the global stage, 99 for the polish stage
   TunerSummary summary;
   Tune(options, problem, &summary);
-  EXPECT_EQ(summary.polish.evaluations, 99) << summary.BriefReport();
-  EXPECT_EQ(summary.polish.termination, "evaluation budget reached") << summary.BriefReport();
-  EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << summary.BriefReport();
+  EXPECT_EQ(summary.polish.evaluations, 99) << test::Brief(summary);
+  EXPECT_EQ(summary.polish.terminations, std::vector<Termination>{{Reason::kBudgetReached}}) << test::Brief(summary);
+  EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << test::Brief(summary);
 }
 
 // The budget is the total, never passed, whatever the algorithm (NLopt's AUGLAG used to
@@ -265,8 +267,8 @@ TEST(Tuner, TotalBudgetIsNeverPassed) {
             EXPECT_LE(total, budget) << what;
             // The global stage spends its share (none of these converges that early).
             if (budget >= 40) EXPECT_GE(total, budget / 2) << what;
-            if (!local) EXPECT_EQ(summary.local.termination, "not run") << what;
-            if (polish == 0.0) EXPECT_EQ(summary.polish.termination, "not run") << what;
+            if (!local) EXPECT_FALSE(summary.local.ran()) << what;
+            if (polish == 0.0) EXPECT_FALSE(summary.polish.ran()) << what;
           }
         }
       }
@@ -405,12 +407,11 @@ TEST(Tuner, EveryAlgorithmSolvesTheConstrainedProblem) {
     options.algorithm = name;
     TunerSummary summary;
     Tune(options, problem, &summary);
-    EXPECT_EQ(summary.global.termination.find("NLopt failure"), std::string::npos)
-        << name << ": " << summary.global.termination;
+    EXPECT_FALSE(StoppedFor(summary.global, Reason::kFailure)) << name << ": " << test::Brief(summary);
     ASSERT_EQ(summary.best_z.size(), 3) << name;
     EXPECT_TRUE(summary.best.feasible()) << name;
     // Solved: within 0.5 % of the optimal cost, and 0.05 of the optimum in each coordinate.
-    EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << name << ": " << summary.BriefReport();
+    EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << name << ": " << test::Brief(summary);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(summary.best_z[i], kConstrainedOptimum[i], 5e-2) << name << " " << i;
     EXPECT_LE(static_cast<long>(problem.evaluated().size()), options.evaluations) << name;
     ExpectEveryPointInsideTheBox(problem);
@@ -431,7 +432,7 @@ TEST(Tuner, EveryPagmoAndSurrogateAlgorithmSolvesTheConstrainedProblemAlone) {
     TunerSummary summary;
     Tune(options, problem, &summary);
     EXPECT_TRUE(summary.best.feasible()) << algorithm.name;
-    EXPECT_NEAR(summary.best.cost, 2.0, 0.04) << algorithm.name << ": " << summary.BriefReport();
+    EXPECT_NEAR(summary.best.cost, 2.0, 0.04) << algorithm.name << ": " << test::Brief(summary);
     ExpectEveryPointInsideTheBox(problem);
   }
 }
@@ -462,7 +463,7 @@ TEST(Tuner, SurrogateIslandKeepsMostPointsFeasible) {
   for (size_t k = design; k < points.size(); ++k) infeasible += problem.At(points[k]).feasible() ? 0 : 1;
   const double share = static_cast<double>(infeasible) / static_cast<double>(points.size() - design);
   EXPECT_LT(share, 0.3) << infeasible << " of " << points.size() - design;
-  EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << summary.BriefReport();
+  EXPECT_NEAR(summary.best.cost, 2.0, 1e-2) << test::Brief(summary);
 }
 
 // A surrogate run that has converged (its step shrunk six times) gives way to a fresh one:
@@ -474,7 +475,8 @@ TEST(Tuner, SurrogateIslandRestartsFromAFreshDesignCrossedWithTheBest) {
   TunerOptions options = SurrogateAlone(600);
   TunerSummary summary;
   Tune(options, problem, &summary);
-  EXPECT_NE(summary.global.termination.find(" runs"), std::string::npos) << summary.global.termination;
+  ASSERT_FALSE(summary.global.terminations.empty());
+  EXPECT_GT(summary.global.terminations[0].runs, 1) << test::Brief(summary);
   const std::vector<Eigen::VectorXd> points = problem.evaluated();
   const std::vector<int> sizes = problem.batch_sizes();
   const int design = 2 * (problem.dimension() + 1);
@@ -520,7 +522,7 @@ TEST(Tuner, SurrogateIslandRestartsFromAFreshDesignCrossedWithTheBest) {
   ASSERT_GE(restarts, 3) << "too few fresh designs after the first run";
   EXPECT_GT(inherited, crossed / 4) << inherited << " of " << crossed << " coordinates";
   EXPECT_LT(inherited, 3 * crossed / 4) << inherited << " of " << crossed << " coordinates";
-  EXPECT_NEAR(summary.best.cost, 0.0, 1e-3) << summary.BriefReport();
+  EXPECT_NEAR(summary.best.cost, 0.0, 1e-3) << test::Brief(summary);
 }
 
 // A run has converged once its step has halved Island::halvings_to_converge times (the
@@ -543,7 +545,7 @@ TEST(Tuner, SurrogateRunsEndAfterTheirStepHasHalvedAsOften) {
     RunSurrogateIsland(problem, &island);
     ASSERT_FALSE(island.error);
     EXPECT_EQ(island.count, kBudget);
-    runs.push_back(RunsOf(island.termination));
+    runs.push_back(island.termination.runs);
   }
   EXPECT_GE(runs[1], runs[0] + 3) << runs[0] << " runs with 6 halvings, " << runs[1] << " with 4";
 }
@@ -558,14 +560,12 @@ TEST(Tuner, SurrogateIslandSpendsTheEndOfItsBudgetInTheBestRun) {
   options.seed = 6;  // chosen for the premise below (of seeds 1-10 at 300 and 400, only 6 at 400 has it)
   TunerSummary summary;
   Tune(options, problem, &summary);
-  const std::string& termination = summary.global.termination;
-  const std::string marker = "the best one continued from evaluation ";
-  const size_t found = termination.find(marker);
-  ASSERT_NE(found, std::string::npos) << termination;
+  ASSERT_FALSE(summary.global.terminations.empty());
+  const Termination& termination = summary.global.terminations[0];
   // The island's evaluation k is the problem's point 1 + k (the tuner's start point first).
-  const long from = std::stol(termination.substr(found + marker.size()));
+  const long from = termination.continued_from;
   const long budget = options.evaluations - 1;
-  const int runs = RunsOf(termination);
+  const int runs = termination.runs;
   const std::vector<Eigen::VectorXd> points = problem.evaluated();
   ASSERT_EQ(static_cast<long>(points.size()), options.evaluations);
   ASSERT_GT(from, 0);
@@ -628,7 +628,7 @@ TEST(Tuner, SurrogateIslandAsksForItsBatchAtATime) {
       full += sizes[k] == batch ? 1 : 0;
     }
     EXPECT_GT(full, static_cast<int>(sizes.size()) / 2) << batch;
-    EXPECT_NEAR(first.best.cost, 2.0, 2e-2) << batch << ": " << first.BriefReport();
+    EXPECT_NEAR(first.best.cost, 2.0, 2e-2) << batch << ": " << test::Brief(first);
   }
   // Batches of 2 and of 5 search differently.
   const QuadraticProblem two(kBeyondTheConstraint, true), five(kBeyondTheConstraint, true);
@@ -662,7 +662,7 @@ TEST(Tuner, ScreeningStageSearchesTheStandInThenIslandZeroRefinesItsLeads) {
   // One full evaluation per screening run that ended somewhere new (the continued best
   // run counts again when it gained).
   const long runs = summary.screen_full.evaluations;
-  ASSERT_GE(runs, 2) << summary.screen.termination;
+  ASSERT_GE(runs, 2) << test::Brief(summary);
   EXPECT_EQ(summary.screen.evaluations, static_cast<long>(screened.size()));
   // The last run's full evaluation is reserved; unspent when it ended where an earlier run did.
   EXPECT_LE(summary.screen.evaluations + per_full * runs, screening_budget * per_full);
@@ -698,7 +698,7 @@ TEST(Tuner, ScreeningStageSearchesTheStandInThenIslandZeroRefinesItsLeads) {
   for (long k = 1; k <= runs; ++k) deep_run = deep_run || problem.InDeepBowl(points[k]);
   ASSERT_TRUE(deep_run) << "the premise: a screening run ended in the deep bowl";
   EXPECT_TRUE(problem.InDeepBowl(summary.best_z));
-  EXPECT_LT(summary.best.cost, 1e-3) << summary.BriefReport();
+  EXPECT_LT(summary.best.cost, 1e-3) << test::Brief(summary);
   // The result is one of the problem's own evaluations, not a screening one.
   EXPECT_NE(std::find(points.begin(), points.end(), summary.best_z), points.end());
 }
@@ -712,9 +712,10 @@ TEST(Tuner, TimeLimitHoldsForTheScreeningAndTheGlobalStageTogether) {
   options.time_limit = 0.5;
   TunerSummary summary;
   Tune(options, problem, &summary);
-  ASSERT_TRUE(summary.screen.ran()) << summary.BriefReport();
-  EXPECT_EQ(summary.screen.termination, "time limit reached") << summary.BriefReport();
-  EXPECT_NE(summary.global.termination.find("time limit reached"), std::string::npos) << summary.BriefReport();
+  ASSERT_TRUE(summary.screen.ran()) << test::Brief(summary);
+  EXPECT_EQ(summary.screen.terminations.size(), 1u) << test::Brief(summary);
+  EXPECT_TRUE(StoppedFor(summary.screen, Reason::kTimeLimit)) << test::Brief(summary);
+  EXPECT_TRUE(StoppedFor(summary.global, Reason::kTimeLimit)) << test::Brief(summary);
   EXPECT_GE(summary.screen.wall_time, options.time_limit);
   // Past the limit the global stage makes no more than its first design's evaluations
   // (2 (d + 1) points, one batch, 10 ms): a bound far below a second half-second.

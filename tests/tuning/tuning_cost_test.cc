@@ -53,8 +53,8 @@ TEST(TunerOnTheRealCost, EveryEvaluatedGainSetIsAdmissible) {
   const Config config = SampledConfig({"scenario.duration=3"});
   TuningSettings settings = ParseTuningSettings(config.tuning);
   settings.parameters = ParameterSpace::DefaultParameters();
-  settings.evaluations = 300;  // a tenth, 29, for the local stage: one Jacobian (2 * 14 + 1)
-  settings.local_iterations = 2;
+  settings.tuner.evaluations = 300;  // a tenth, 29, for the local stage: one Jacobian (2 * 14 + 1)
+  settings.tuner.local_iterations = 2;
   const ParameterSpace space(settings.parameters, config.controller.gains);
   const TuningCost cost(config.arm, config.controller, config.scenarios, config.metrics, settings.cost,
                         settings.constraints, space, 2);
@@ -64,9 +64,9 @@ TEST(TunerOnTheRealCost, EveryEvaluatedGainSetIsAdmissible) {
   {
     HistoryFile log(dir / "history.jsonl", /*resume=*/false);
     TunerOptions options;
-    options.evaluations = settings.evaluations;
+    options.evaluations = settings.tuner.evaluations;
     options.local = true;  // every stage's points are checked
-    options.local_iterations = settings.local_iterations;
+    options.local_iterations = settings.tuner.local_iterations;
     options.threads = 2;
     options.history = &log;
     Tune(options, cost, &summary);
@@ -419,7 +419,7 @@ TEST(TuningCost, SmoothResidualsHaveConsistentSlopesInTheGains) {
   const Eigen::VectorXd width = cost.UpperBounds() - cost.LowerBounds();
   // zeta1, zeta2, p1, p2, gamma1: the gains the spread and the torque peak move most with.
   const std::vector<int> all_coordinates = {0, 1, 4, 5, 9};
-  const double step = 0.5 * settings.fd_step;  // in units of the box width
+  const double step = 0.5 * settings.tuner.fd_step;  // in units of the box width
   bool exact_spread_kinked = false;
   for (const Eigen::VectorXd& z : {cost.StartPoint(), cost.space().FromGains(tuned)}) {
     // The coordinates whose probes stay inside the box (the tuned p1 sits on its bound).

@@ -39,26 +39,11 @@ struct TuningSettings {
   std::vector<TunedParameter> parameters = ParameterSpace::DefaultParameters();
   CostOptions cost;
   CostConstraints constraints;
-  std::string algorithm = "auto";  // "auto" or a GlobalAlgorithms() name (tstune/optim/algorithms.h)
-  long evaluations = 1200;         // total budget: start point, all islands and the local stage
-  double time_limit = 0.0;         // [s] of the screening and global stages together; 0: none (a limit breaks reproducibility)
-  int islands = 2;                 // independent seeded searches, run in parallel
-  int surrogate_batch = TunerOptions().surrogate_batch;  // "batch": points a surrogate island asks at a time
-  // "screening": the global stage's share spent first on the coarse-step stand-in (TunerOptions).
-  double screening_share = TunerOptions().screening_share;
-  std::uint64_t seed = 1;
-  // The polish stage (TunerOptions, whose defaults these are): its largest fraction of the
-  // budget, the global evaluations per tuned gain before it gets any, BOBYQA's first step.
-  double polish_share = TunerOptions().polish_share;
-  int polish_after_per_gain = TunerOptions().polish_after_per_gain;
-  double polish_step = TunerOptions().polish_step;
-  bool local = TunerOptions().local;  // the local stage (Ceres) runs; off by default
-  int local_iterations = 15;       // Ceres trust-region iterations
-  double fd_step = 0.005;          // central-difference step, as a fraction of each box width
-  // The local stage fits the problem's smooth stand-ins for its residuals and constraints
-  // ("smooth"), or the cost's own ("cost", the default: measured better, docs/tuner.md);
-  // it ranks points by the exact cost either way.
-  bool local_smooth = false;
+  // The "global", "polish" and "local" objects and "seed": the tuner's own options, with
+  // its defaults (the running fields, threads, history, progress and interrupt, are the
+  // caller's to set). "global.batch" is surrogate_batch, "global.screening"
+  // screening_share, "local.enabled" local, "local.residuals" local_smooth.
+  TunerOptions tuner;
 };
 
 // Throws ConfigError naming "tuning.<field>".

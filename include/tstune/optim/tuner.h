@@ -10,6 +10,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -71,13 +72,41 @@ struct TunerOptions {
   const std::atomic<bool>* interrupt = nullptr;        // set to stop early (Ctrl-C)
 };
 
+// Why a stage or one of its islands stopped, in numbers: tstune/io/tuner_report.h words it.
+struct Termination {
+  enum class Reason {
+    kBudgetReached,        // its evaluations are spent
+    kTimeLimit,            // TunerOptions::time_limit
+    kInterrupted,          // TunerOptions::interrupt
+    kStopped,              // the library stopped without saying why
+    kTargetReached,        // a target cost
+    kConverged,            // the search's own convergence test
+    kConvergedCost,        // NLopt: the cost tolerance
+    kConvergedParameters,  // NLopt: the parameter tolerance
+    kSolver,               // the local solver's own report, in detail
+    kFailure,              // the library failed, in detail
+  };
+  Reason reason = Reason::kBudgetReached;
+  int runs = 1;              // surrogate island: the runs it made
+  long continued_from = -1;  // surrogate island: the evaluation its best run continued from (-1: none)
+  int searches = 1;          // polish stage: the BOBYQA searches it made
+  int rounds = -1;           // local stage: augmented-Lagrangian rounds (-1: none)
+  std::string detail;        // kSolver, kFailure: the library's own words
+  bool operator==(const Termination& o) const {
+    return reason == o.reason && runs == o.runs && continued_from == o.continued_from && searches == o.searches &&
+           rounds == o.rounds && detail == o.detail;
+  }
+};
+
 struct StageSummary {
-  std::string termination = "not run";
+  // Each distinct way the stage (or its islands, in island order) stopped; empty: the
+  // stage did not run.
+  std::vector<Termination> terminations;
   long evaluations = 0;  // including replayed
   long replayed = 0;     // answered from the history
   double best_cost = std::numeric_limits<double>::infinity();
   double wall_time = 0.0;  // [s]
-  bool ran() const { return termination != "not run"; }
+  bool ran() const { return !terminations.empty(); }
 };
 
 struct TunerSummary {
@@ -90,7 +119,6 @@ struct TunerSummary {
   Eigen::VectorXd initial_z, best_z;
   Evaluation initial, best;  // at the problem's start point and at the result
   bool interrupted = false;
-  std::string BriefReport() const;
 };
 
 // Minimises the problem's cost (feasible points first) over its box, starting from its
