@@ -63,7 +63,7 @@ endif()
 if(revision STREQUAL "")
   set(revision "unknown")
 endif()
-set(content "// Generated at build time.\n#include \"tstune/build_info.h\"\nnamespace tstune {\nconst char* BuildRevision() { return \"${revision}\"; }\n}  // namespace tstune\n")
+set(content "// Generated at build time.\n#include \"cli/build_info.h\"\nnamespace tstune {\nconst char* BuildRevision() { return \"${revision}\"; }\n}  // namespace tstune\n")
 if(EXISTS "${OUTPUT}")
   file(READ "${OUTPUT}" previous)
 endif()
@@ -149,15 +149,16 @@ tstune_library(tuning
   SOURCES src/tuning/parameter_space.cc src/tuning/tuning_cost.cc
   PUBLIC tstune::sim tstune::optim tstune::parallel)
 tstune_library(io
-  SOURCES ${TSTUNE_BUILD_INFO_SOURCE} src/io/json_reader.cc src/io/json_text.cc src/io/gains_json.cc src/io/scenario_json.cc
-          src/io/scenario_set.cc src/io/config.cc src/io/tuning_config.cc src/io/trajectory_io.cc src/io/run_directory.cc src/io/run_lock.cc
-          src/io/atomic_file.cc src/io/arm_json.cc src/io/file_digest.cc src/io/serialization.cc src/io/history_file.cc
-          src/io/tuner_report.cc
+  SOURCES src/io/json_reader.cc src/io/json_text.cc src/io/gains_json.cc src/io/scenario_json.cc
+          src/io/scenario_set.cc src/io/config.cc src/io/tuning_config.cc src/io/arm_json.cc src/io/file_digest.cc
+          src/io/serialization.cc src/io/history_file.cc src/io/tuner_report.cc
   PUBLIC tstune::tuning tstune::sim nlohmann_json::nlohmann_json)
-add_dependencies(tstune_io tstune_build_info)
 
-add_executable(tstune
-  src/cli/main.cc
+# The command line: its commands and plumbing (run directories and their lock, atomic
+# files, trajectory CSV, the build's revision) in a library of its own, not installed,
+# that sees only the installed headers and its own (src/cli/); main.cc on top.
+add_library(tstune_cli STATIC
+  ${TSTUNE_BUILD_INFO_SOURCE}
   src/cli/simulate_command.cc
   src/cli/cli_common.cc
   src/cli/tune_command.cc
@@ -167,10 +168,19 @@ add_executable(tstune
   src/cli/compare_command.cc
   src/cli/model_command.cc
   src/cli/ranks.cc
-)
-target_link_libraries(tstune PRIVATE tstune::io CLI11::CLI11 OpenMP::OpenMP_CXX)
-target_include_directories(tstune PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_definitions(tstune PRIVATE TSTUNE_VERSION="${PROJECT_VERSION}")
+  src/cli/run_directory.cc
+  src/cli/run_lock.cc
+  src/cli/atomic_file.cc
+  src/cli/trajectory_io.cc)
+add_library(tstune::cli ALIAS tstune_cli)
+add_dependencies(tstune_cli tstune_build_info)
+target_link_libraries(tstune_cli PUBLIC tstune::io CLI11::CLI11 OpenMP::OpenMP_CXX)
+# src/ for "cli/..." only: the layers' own headers stay theirs (a check keeps it so).
+target_include_directories(tstune_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(tstune_cli PUBLIC TSTUNE_VERSION="${PROJECT_VERSION}")
+target_compile_options(tstune_cli PRIVATE -Wall -Wextra -Wpedantic)
+add_executable(tstune src/cli/main.cc)
+target_link_libraries(tstune PRIVATE tstune::cli)
 target_compile_options(tstune PRIVATE -Wall -Wextra -Wpedantic)
 
 # Installed: the command, the layer libraries, their public headers, and a package

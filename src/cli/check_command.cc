@@ -2,6 +2,7 @@
 //                     [--max-post-fault-error E] [--max-torque T] [--junit FILE]
 // A CI gate: exit 0 when every threshold holds on every scenario, 1 when any fails,
 // 2 for bad input. Thresholds come from the flags, else from the config's "check" object.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,9 +17,8 @@
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "cli/ranks.h"
-#include "io/atomic_file.h"
+#include "cli/atomic_file.h"
 #include "tstune/io/config.h"
-#include "io/json_reader.h"
 #include "tstune/sim/simulator.h"
 
 namespace tstune::cli {
@@ -82,24 +82,24 @@ std::string JUnit(const std::string& suite, const std::vector<Case>& cases, doub
 // table, the JUnit file; each step is a few lines and reads the one before.
 // The thresholds: flags first, then the config's "check" object.
 std::vector<Threshold> Thresholds(const CheckArgs& args, const Config& config) {
-  JsonReader from_config(config.check, "check");
-  auto pick = [&](const std::optional<double>& flag, const char* key) {
-    const double from_file = from_config.Number(key, NAN);  // read (and validated) either way
-    const double v = flag ? *flag : from_file;
-    if (flag || !std::isnan(v)) {
-      std::string name = flag ? std::string("--") + key : std::string("check.") + key;
-      for (char& c : name) c = flag && c == '_' ? '-' : c;
-      Require(std::isfinite(v) && v > 0.0, name, std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(std::to_string(v)),
-              "be a finite number > 0");
+  // A flag, checked here, or the config's value (checked when the config was read).
+  auto pick = [&](const std::optional<double>& flag, const char* key, double from_config) {
+    if (!flag) return from_config;
+    const double v = *flag;
+    if (!(std::isfinite(v) && v > 0.0)) {
+      std::string name = std::string("--") + key;
+      std::replace(name.begin(), name.end(), '_', '-');
+      throw ConfigError(name + " = " + (std::isfinite(v) ? nlohmann::json(v).dump() : std::to_string(v)) +
+                        ": must be a finite number > 0");
     }
     return v;
   };
   std::vector<Threshold> thresholds;
-  const double spread = pick(args.max_spread, "max_spread");
-  const double iae = pick(args.max_iae, "max_iae");
-  const double fault = pick(args.max_post_fault_error, "max_post_fault_error");
-  const double torque = pick(args.max_torque, "max_torque");
-  from_config.Finish();
+  const CheckThresholds& c = config.check_thresholds;
+  const double spread = pick(args.max_spread, "max_spread", c.max_spread);
+  const double iae = pick(args.max_iae, "max_iae", c.max_iae);
+  const double fault = pick(args.max_post_fault_error, "max_post_fault_error", c.max_post_fault_error);
+  const double torque = pick(args.max_torque, "max_torque", c.max_torque);
   if (!std::isnan(spread)) thresholds.push_back({"sync_spread", spread, [](const Metrics& m) { return m.sync_spread; }});
   if (!std::isnan(iae)) thresholds.push_back({"iae_total", iae, [](const Metrics& m) { return m.TotalIae(); }});
   if (!std::isnan(fault)) {

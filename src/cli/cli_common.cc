@@ -12,9 +12,9 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/progress.h"
-#include "io/json_reader.h"
-#include "tstune/build_info.h"
-#include "tstune/io/trajectory_io.h"
+#include "tstune/io/json_file.h"
+#include "cli/build_info.h"
+#include "cli/trajectory_io.h"
 #include "tstune/parallel/mpi_world.h"
 #include "tstune/sim/simulator.h"
 

@@ -14,7 +14,7 @@
 #include "cli/commands.h"
 #include "cli/ranks.h"
 #include "cli/report.h"
-#include "io/atomic_file.h"
+#include "cli/atomic_file.h"
 #include "tstune/io/config.h"
 #include "tstune/sim/simulator.h"
 

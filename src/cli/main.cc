@@ -8,7 +8,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
-#include "tstune/build_info.h"
+#include "cli/build_info.h"
 #include "tstune/parallel/mpi_world.h"
 
 int main(int argc, char** argv) {

@@ -15,7 +15,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
-#include "io/json_reader.h"
+#include "tstune/io/json_file.h"
 #include "tstune/io/config.h"
 #include "tstune/io/serialization.h"
 #include "tstune/model/arm_model.h"

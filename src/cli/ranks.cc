@@ -4,8 +4,8 @@
 #include <numeric>
 
 #include "cli/cli_common.h"
-#include "io/file_digest.h"
-#include "tstune/build_info.h"
+#include "tstune/io/file_digest.h"
+#include "cli/build_info.h"
 #include "tstune/parallel/mpi_world.h"
 
 namespace tstune::cli {

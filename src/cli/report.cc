@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "cli/cli_common.h"
-#include "io/atomic_file.h"
-#include "io/json_reader.h"
+#include "cli/atomic_file.h"
+#include "tstune/io/json_file.h"
 #include "tstune/io/config.h"
-#include "tstune/io/trajectory_io.h"
+#include "cli/trajectory_io.h"
 #include "tstune/io/history_file.h"
 #include "tstune/sim/simulator.h"
 

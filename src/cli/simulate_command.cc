@@ -9,11 +9,11 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
-#include "io/atomic_file.h"
+#include "cli/atomic_file.h"
 #include "tstune/io/serialization.h"
 #include "tstune/io/config.h"
 #include "tstune/sim/simulator.h"
-#include "tstune/io/trajectory_io.h"
+#include "cli/trajectory_io.h"
 
 namespace tstune::cli {
 namespace {

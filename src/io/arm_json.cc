@@ -1,8 +1,10 @@
 #include "io/arm_json.h"
 
+#include "tstune/io/config.h"
+
 #include <filesystem>
 
-#include "io/file_digest.h"
+#include "tstune/io/file_digest.h"
 #include "tstune/model/chain_arm.h"
 #include "tstune/model/two_link_arm.h"
 #include "tstune/model/urdf_chain.h"

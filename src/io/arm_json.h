@@ -16,7 +16,6 @@ namespace tstune {
 // the file's bytes; an object that carries a digest must match the file.
 std::shared_ptr<const ArmModel> ParseArm(JsonReader reader, const std::string& base_dir);
 
-// The file a URDF arm reads (base_dir joined with its "urdf"), or "" for other models.
-std::string UrdfPathOf(const nlohmann::json& arm, const std::string& base_dir);
+// UrdfPathOf (tstune/io/config.h) is defined with these.
 
 }  // namespace tstune

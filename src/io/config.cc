@@ -29,13 +29,21 @@ RunLimits ParseLimits(JsonReader r) {
   return limits;
 }
 
-void ValidateCheckThresholds(const nlohmann::json& check) {
+CheckThresholds ParseCheckThresholds(const nlohmann::json& check) {
+  CheckThresholds t;
   JsonReader r(check, "check");
-  for (const char* key : {"max_spread", "max_iae", "max_post_fault_error", "max_torque"}) {
-    const double v = r.Number(key, 1.0);
-    Require(v > 0.0, r.Field(key), v, "be > 0");
+  for (auto [key, value] : {std::pair{"max_spread", &t.max_spread}, std::pair{"max_iae", &t.max_iae},
+                            std::pair{"max_post_fault_error", &t.max_post_fault_error},
+                            std::pair{"max_torque", &t.max_torque}}) {
+    if (!r.Has(key)) {
+      r.Get(key);
+      continue;
+    }
+    *value = r.Number(key, 1.0);
+    Require(*value > 0.0, r.Field(key), *value, "be > 0");
   }
   r.Finish();
+  return t;
 }
 
 std::string Count(double value) {
@@ -116,7 +124,7 @@ Config ParseConfig(const nlohmann::json& document, const std::string& base_dir) 
   // Sections that every command copies into its outputs are validated here, whichever
   // command reads them: a simulate never passes on what it did not check.
   ParseTuningSettings(c.tuning);
-  ValidateCheckThresholds(c.check);
+  c.check_thresholds = ParseCheckThresholds(c.check);
   CheckLimits(c);
   return c;
 }

@@ -1,4 +1,4 @@
-#include "io/file_digest.h"
+#include "tstune/io/file_digest.h"
 
 #include <cstdint>
 #include <cstdio>

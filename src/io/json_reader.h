@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "tstune/io/json_file.h"
 #include "tstune/errors.h"
 
 namespace tstune {
@@ -61,9 +62,6 @@ class JsonReader {
   std::string arm_;
   mutable std::set<std::string> used_;
 };
-
-// Reads and parses a JSON file; ConfigError names the file and what went wrong.
-nlohmann::json LoadJsonFile(const std::string& path);
 
 // Turns a numeric JSON value into a double at a field, or throws naming it.
 double AsNumber(const nlohmann::json& value, const std::string& field);

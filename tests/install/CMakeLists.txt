@@ -8,4 +8,5 @@ add_test(NAME Install.ConsumerBuildsAgainstAnInstallAndLinksNoOptimizer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consume_install.cmake)

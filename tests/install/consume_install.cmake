@@ -1,6 +1,8 @@
 # Installs the build into a prefix, builds tests/install/consumer against it, runs the
-# consumer, and checks that simulating links none of the optimizers' libraries.
+# consumer, and checks that simulating links none of the optimizers' libraries; then tunes
+# a few evaluations through the installed API.
 # -DBUILD_DIR=<tstune build> -DCONSUMER_SOURCE=<consumer dir> -DWORK_DIR=<scratch>
+# -DSOURCE_DIR=<tstune source: its examples/ and configs/>
 file(REMOVE_RECURSE "${WORK_DIR}")
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -11,7 +13,7 @@ function(run)
 endfunction()
 run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix")
 run(${CMAKE_COMMAND} -S "${CONSUMER_SOURCE}" -B "${WORK_DIR}/build" -DCMAKE_BUILD_TYPE=Release
-    "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix")
+    "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" "-DEXAMPLES_DIR=${SOURCE_DIR}/examples")
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/paper_run")
 message(STATUS "consumer: ${last_output}")
@@ -24,3 +26,22 @@ foreach(text IN ITEMS "${link_line}" "${last_output}")
     message(FATAL_ERROR "a program that only simulates links an optimizer's library:\n${text}")
   endif()
 endforeach()
+# The tuner through the installed headers and libraries alone.
+run("${WORK_DIR}/build/tune_config" "${SOURCE_DIR}/configs/paper-sampled.json" 20)
+message(STATUS "consumer tune: ${last_output}")
+if(NOT last_output MATCHES "result [0-9.]+")
+  message(FATAL_ERROR "tune_config printed no result:\n${last_output}")
+endif()
+# Only the API: no command-line plumbing among the installed headers.
+file(GLOB_RECURSE installed RELATIVE "${WORK_DIR}/prefix/include" "${WORK_DIR}/prefix/include/*.h")
+list(SORT installed)
+file(STRINGS "${SOURCE_DIR}/docs/api.md" documented REGEX "^\\| `tstune/")
+set(listed "")
+foreach(row IN LISTS documented)
+  string(REGEX REPLACE "^\\| `([^`]+)`.*" "\\1" header "${row}")
+  list(APPEND listed "${header}")
+endforeach()
+list(SORT listed)
+if(NOT installed STREQUAL listed)
+  message(FATAL_ERROR "the installed headers are not docs/api.md's list:\ninstalled: ${installed}\nlisted:    ${listed}")
+endif()

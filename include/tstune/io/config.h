@@ -2,6 +2,7 @@
 // Everything omitted takes the paper's value (docs/equations.md); unknown keys are errors.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,14 @@ struct RunLimits {
   double steps_per_evaluation = 1e9;   // RK4 steps of all scenarios together: one cost evaluation, one check
 };
 
+// The config's "check" object: the default thresholds of tstune check, each > 0; NaN: none.
+struct CheckThresholds {
+  double max_spread = std::numeric_limits<double>::quiet_NaN();            // [s]
+  double max_iae = std::numeric_limits<double>::quiet_NaN();               // [rad s]
+  double max_post_fault_error = std::numeric_limits<double>::quiet_NaN();  // [rad]
+  double max_torque = std::numeric_limits<double>::quiet_NaN();            // [N m]
+};
+
 struct Config {
   std::string name = "paper";
   std::string base_dir;                 // where relative paths in it are read from (the file's directory)
@@ -34,7 +43,8 @@ struct Config {
   MetricOptions metrics;             // tolerances; ForScenario() adds each scenario's times
   nlohmann::json scenario_set;       // the "scenario_set" object as written (null: none)
   nlohmann::json tuning;             // the "tuning" object as written, parsed by tuning_config.h
-  nlohmann::json check;              // the "check" object as written (thresholds of tstune check)
+  nlohmann::json check;              // the "check" object as written
+  CheckThresholds check_thresholds;  // and as read
   RunLimits limits;                  // "limits"
 };
 
@@ -52,6 +62,10 @@ void ApplyOverride(nlohmann::json* document, const std::string& assignment);
 // gain it names replace the document's. Throws ConfigError naming the file's field.
 void ApplyGainsFile(nlohmann::json* document, const nlohmann::json& gains_file,
                     const std::string& file_name);
+
+// The file a URDF arm object reads (base_dir joined with its "urdf"), or "" for other
+// models: what a run directory copies.
+std::string UrdfPathOf(const nlohmann::json& arm, const std::string& base_dir);
 
 // Reads a config file, applies the gains file (if any) and the overrides in order, and
 // parses the result.

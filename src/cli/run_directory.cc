@@ -1,8 +1,8 @@
-#include "tstune/io/run_directory.h"
+#include "cli/run_directory.h"
 
 #include <filesystem>
 
-#include "io/json_reader.h"
+#include "tstune/io/json_file.h"
 #include "tstune/errors.h"
 
 namespace tstune {

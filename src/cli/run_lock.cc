@@ -1,4 +1,4 @@
-#include "tstune/io/run_lock.h"
+#include "cli/run_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>

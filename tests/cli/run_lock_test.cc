@@ -1,6 +1,6 @@
 // A run directory is held by one tstune at a time: a second lock is refused with the
 // holder's pid, and the lock goes with its holder.
-#include "tstune/io/run_lock.h"
+#include "cli/run_lock.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

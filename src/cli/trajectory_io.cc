@@ -1,8 +1,7 @@
-#include "tstune/io/trajectory_io.h"
+#include "cli/trajectory_io.h"
 
 #include <cstdio>
-
-#include "sim/check.h"
+#include <stdexcept>
 
 namespace tstune {
 
@@ -20,7 +19,10 @@ std::string JointLabel(const std::string& name) {
 void WriteTrajectoryCsv(const Trajectory& tr, const std::vector<std::string>& joint_names,
                         const std::function<void(const std::string&)>& sink) {
   const int n = tr.dof();
-  TSTUNE_CHECK(static_cast<int>(joint_names.size()) == n);
+  if (static_cast<int>(joint_names.size()) != n) {  // a programmer's error: main reports it as internal
+    throw std::logic_error("WriteTrajectoryCsv: " + std::to_string(joint_names.size()) + " joint names for " +
+                           std::to_string(n) + " joints");
+  }
   std::string out = "t";
   const char* names[] = {"q", "dq", "qref", "e", "tau", "d", "dhat", "s"};
   for (const char* name : names) {
