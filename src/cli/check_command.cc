@@ -7,17 +7,17 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <sstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "cli/atomic_file.h"
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "cli/ranks.h"
-#include "cli/atomic_file.h"
 #include "tstune/io/config.h"
 #include "tstune/sim/simulator.h"
 
@@ -66,8 +66,8 @@ std::string JUnit(const std::string& suite, const std::vector<Case>& cases, doub
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<testsuites tests=\"" << cases.size() << "\" failures=\"" << failures << "\">\n"
-    << "  <testsuite name=\"" << XmlEscape(suite) << "\" tests=\"" << cases.size() << "\" failures=\""
-    << failures << "\" errors=\"0\" time=\"" << seconds << "\">\n";
+    << "  <testsuite name=\"" << XmlEscape(suite) << "\" tests=\"" << cases.size() << "\" failures=\"" << failures
+    << "\" errors=\"0\" time=\"" << seconds << "\">\n";
   for (const Case& c : cases) {
     x << "    <testcase classname=\"" << XmlEscape(c.scenario) << "\" name=\"" << XmlEscape(c.metric)
       << " &lt;= " << FormatNumber(c.limit) << "\">";
@@ -100,17 +100,20 @@ std::vector<Threshold> Thresholds(const CheckArgs& args, const Config& config) {
   const double iae = pick(args.max_iae, "max_iae", c.max_iae);
   const double fault = pick(args.max_post_fault_error, "max_post_fault_error", c.max_post_fault_error);
   const double torque = pick(args.max_torque, "max_torque", c.max_torque);
-  if (!std::isnan(spread)) thresholds.push_back({"sync_spread", spread, [](const Metrics& m) { return m.sync_spread; }});
+  if (!std::isnan(spread))
+    thresholds.push_back({"sync_spread", spread, [](const Metrics& m) { return m.sync_spread; }});
   if (!std::isnan(iae)) thresholds.push_back({"iae_total", iae, [](const Metrics& m) { return m.TotalIae(); }});
   if (!std::isnan(fault)) {
     thresholds.push_back({"post_fault_max_error", fault, [](const Metrics& m) {
                             return std::isnan(m.post_fault_max_error) ? 0.0 : m.post_fault_max_error;
                           }});
   }
-  if (!std::isnan(torque)) thresholds.push_back({"torque_peak", torque, [](const Metrics& m) { return m.torque_peak.maxCoeff(); }});
+  if (!std::isnan(torque))
+    thresholds.push_back({"torque_peak", torque, [](const Metrics& m) { return m.torque_peak.maxCoeff(); }});
   if (thresholds.empty()) {
-    throw ConfigError("check: no thresholds; give --max-spread, --max-iae, --max-post-fault-error or "
-                      "--max-torque, or a \"check\" object in the config");
+    throw ConfigError(
+        "check: no thresholds; give --max-spread, --max-iae, --max-post-fault-error or "
+        "--max-torque, or a \"check\" object in the config");
   }
   return thresholds;
 }
@@ -132,7 +135,9 @@ int RunChecks(const CheckArgs& args, const Config& config, const std::vector<Thr
       c.pass = completed && std::isfinite(c.value) && c.value <= c.limit;
       std::ostringstream why;
       why << t.name << " = " << FormatNumber(c.value) << " exceeds " << FormatNumber(c.limit);
-      if (!completed) why.str(std::string("simulation ") + SimulationStatusToString(m.status) + " at t = " + FormatNumber(m.failure_time) + " s");
+      if (!completed)
+        why.str(std::string("simulation ") + SimulationStatusToString(m.status) +
+                " at t = " + FormatNumber(m.failure_time) + " s");
       c.detail = c.pass ? "" : why.str();
       cases.push_back(c);
     }
@@ -143,8 +148,8 @@ int RunChecks(const CheckArgs& args, const Config& config, const std::vector<Thr
   std::printf("  %-24s %-22s %12s %12s  %s\n", "scenario", "metric", "value", "threshold", "result");
   int failures = 0;
   for (const Case& c : cases) {
-    std::printf("  %-24s %-22s %12s %12s  %s\n", c.scenario.c_str(), c.metric.c_str(),
-                FormatNumber(c.value).c_str(), FormatNumber(c.limit).c_str(), c.pass ? "pass" : "FAIL");
+    std::printf("  %-24s %-22s %12s %12s  %s\n", c.scenario.c_str(), c.metric.c_str(), FormatNumber(c.value).c_str(),
+                FormatNumber(c.limit).c_str(), c.pass ? "pass" : "FAIL");
     failures += !c.pass;
   }
   std::printf("\n%zu checks, %d failed\n", cases.size(), failures);
@@ -165,9 +170,8 @@ int RunCheck(const CheckArgs& args) {
     work.fingerprint = RankFingerprint({resolved}, work.cases.size());
     return work;
   };
-  return RunOnRanks(args.threads, prepare, [&](const RankContext& ranks) {
-    return RunChecks(args, config, thresholds, ranks.dispatcher);
-  });
+  return RunOnRanks(args.threads, prepare,
+                    [&](const RankContext& ranks) { return RunChecks(args, config, thresholds, ranks.dispatcher); });
 }
 
 }  // namespace

@@ -11,10 +11,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/progress.h"
-#include "tstune/io/json_file.h"
 #include "cli/build_info.h"
+#include "cli/progress.h"
 #include "cli/trajectory_io.h"
+#include "tstune/io/json_file.h"
 #include "tstune/parallel/mpi_world.h"
 #include "tstune/sim/simulator.h"
 
@@ -168,8 +168,9 @@ std::string FormatMetricsTable(const Metrics& m, const Gains& gains, const std::
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "  %-30s", "per joint");
   out << buffer;
-  for (const std::string& name : joints) out << ' ' << std::string(width - std::min<int>(width, JointLabel(name).size()), ' ')
-                                             << JointLabel(name).substr(0, width);
+  for (const std::string& name : joints)
+    out << ' ' << std::string(width - std::min<int>(width, JointLabel(name).size()), ' ')
+        << JointLabel(name).substr(0, width);
   out << "\n";
   Row(out, "IAE [rad s]", m.iae, width);
   Row(out, "ISE [rad^2 s]", m.ise, width);
@@ -181,19 +182,20 @@ std::string FormatMetricsTable(const Metrics& m, const Gains& gains, const std::
     Row(out, "max |e| after " + FormatNumber(p.time) + " s [rad]", p.max_error, width);
   }
   out << "\n";
-  Line(out, "status", std::string(SimulationStatusToString(m.status)) +
-                          (std::isnan(m.failure_time) ? "" : " at t = " + FormatNumber(m.failure_time) + " s"));
+  Line(out, "status",
+       std::string(SimulationStatusToString(m.status)) +
+           (std::isnan(m.failure_time) ? "" : " at t = " + FormatNumber(m.failure_time) + " s"));
   Line(out, "IAE total [rad s]", FormatNumber(m.TotalIae()));
   Line(out, "sync spread [s]", FormatNumber(m.sync_spread) + "  (window 0.." + FormatNumber(m.window_end) + " s)");
-  Line(out, "direction drift [rad]", FormatNumber(m.direction_drift) + "  (surface reached at " +
-                                         FormatNumber(m.sliding_time) + " s)");
+  Line(out, "direction drift [rad]",
+       FormatNumber(m.direction_drift) + "  (surface reached at " + FormatNumber(m.sliding_time) + " s)");
   Line(out, "torque effort [N^2 m^2 s]", FormatNumber(m.torque_effort));
   Line(out, "post-fault max |e| [rad]", FormatNumber(m.post_fault_max_error));
   const SwitchingCoefficients k = ComputeSwitchingCoefficients(gains);
   const SettlingBounds b = ComputeSettlingBounds(gains);
   Line(out, "k1, k2", FormatNumber(k.k1) + ", " + FormatNumber(k.k2));
-  Line(out, "fixed-time bound T1 + T2 [s]", FormatNumber(b.reaching) + " + " + FormatNumber(b.sliding) +
-                                                " = " + FormatNumber(b.total()));
+  Line(out, "fixed-time bound T1 + T2 [s]",
+       FormatNumber(b.reaching) + " + " + FormatNumber(b.sliding) + " = " + FormatNumber(b.total()));
   return out.str();
 }
 
@@ -218,23 +220,22 @@ std::string Change(double before, double after) {
   return buffer;
 }
 
-void BeforeAfterBlock(std::ostringstream& out, const std::string& title,
-                      const std::vector<double>& before, const std::vector<double>& after) {
+void BeforeAfterBlock(std::ostringstream& out, const std::string& title, const std::vector<double>& before,
+                      const std::vector<double>& after) {
   char buffer[160];
   std::snprintf(buffer, sizeof buffer, "  %-30s %12s %12s %10s\n", title.c_str(), "baseline", "tuned", "change");
   out << buffer;
   for (size_t r = 0; r < Headlines().size(); ++r) {
     std::snprintf(buffer, sizeof buffer, "  %-30s %12s %12s %10s\n", Headlines()[r].label,
-                  FormatNumber(before[r]).c_str(), FormatNumber(after[r]).c_str(),
-                  Change(before[r], after[r]).c_str());
+                  FormatNumber(before[r]).c_str(), FormatNumber(after[r]).c_str(), Change(before[r], after[r]).c_str());
     out << buffer;
   }
 }
 
 }  // namespace
 
-std::string FormatBeforeAfter(const std::vector<Scenario>& scenarios,
-                              const std::vector<Metrics>& baseline, const std::vector<Metrics>& tuned) {
+std::string FormatBeforeAfter(const std::vector<Scenario>& scenarios, const std::vector<Metrics>& baseline,
+                              const std::vector<Metrics>& tuned) {
   std::ostringstream out;
   const size_t rows = Headlines().size();
   if (scenarios.size() <= 3) {
@@ -263,8 +264,9 @@ std::string FormatBeforeAfter(const std::vector<Scenario>& scenarios,
         }
       }
     }
-    BeforeAfterBlock(out, std::string(worst ? "worst" : "mean") + " of " + std::to_string(scenarios.size()) +
-                              " scenarios", before, after);
+    BeforeAfterBlock(out,
+                     std::string(worst ? "worst" : "mean") + " of " + std::to_string(scenarios.size()) + " scenarios",
+                     before, after);
     if (!worst) out << "\n";
   }
   return out.str();

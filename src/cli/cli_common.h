@@ -8,12 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tstune/io/config.h"
 #include "tstune/control/gains.h"
+#include "tstune/io/config.h"
 #include "tstune/parallel/job_dispatcher.h"
 #include "tstune/sim/metrics.h"
-#include "tstune/sim/simulation_case.h"
 #include "tstune/sim/scenario.h"
+#include "tstune/sim/simulation_case.h"
 
 namespace CLI {
 class App;
@@ -65,8 +65,8 @@ nlohmann::json GainFactsToJson(const Gains& gains, double initial_observer_error
 std::string FormatMetricsTable(const Metrics& metrics, const Gains& gains, const std::vector<std::string>& joints);
 
 // Baseline against tuned metrics: per scenario for a few, mean and worst over many.
-std::string FormatBeforeAfter(const std::vector<Scenario>& scenarios,
-                              const std::vector<Metrics>& baseline, const std::vector<Metrics>& tuned);
+std::string FormatBeforeAfter(const std::vector<Scenario>& scenarios, const std::vector<Metrics>& baseline,
+                              const std::vector<Metrics>& tuned);
 
 // The headline numbers of one run, in the order the tables print them.
 struct Headline {

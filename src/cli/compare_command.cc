@@ -10,11 +10,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/atomic_file.h"
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "cli/ranks.h"
 #include "cli/report.h"
-#include "cli/atomic_file.h"
 #include "tstune/io/config.h"
 #include "tstune/sim/simulator.h"
 
@@ -76,7 +76,8 @@ int Compare(const CompareArgs& args, const std::vector<Config>& configs, const R
   text << buffer;
   md << "| metric (" << what << ") |";
   for (const std::string& g : args.gains) {
-    std::snprintf(buffer, sizeof buffer, " %30s", g.size() > 30 ? ("..." + g.substr(g.size() - 27)).c_str() : g.c_str());
+    std::snprintf(buffer, sizeof buffer, " %30s",
+                  g.size() > 30 ? ("..." + g.substr(g.size() - 27)).c_str() : g.c_str());
     text << buffer;
     md << " " << g << " |";
   }

@@ -3,12 +3,12 @@
 #include <memory>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <glog/logging.h>
+#include <CLI/CLI.hpp>
 
+#include "cli/build_info.h"
 #include "cli/cli_common.h"
 #include "cli/commands.h"
-#include "cli/build_info.h"
 #include "tstune/parallel/mpi_world.h"
 
 int main(int argc, char** argv) {
@@ -24,11 +24,12 @@ int main(int argc, char** argv) {
     return kExitInternal;
   }
   CLI::App app{"tstune: simulate and tune time-synchronized sliding-mode control of manipulators"};
-  app.set_version_flag("--version", std::string("tstune ") + TSTUNE_VERSION + " (build " + tstune::BuildRevision() + ")");
+  app.set_version_flag("--version",
+                       std::string("tstune ") + TSTUNE_VERSION + " (build " + tstune::BuildRevision() + ")");
   app.require_subcommand(1);
-  std::vector<std::function<int()>> commands = {
-      AddSimulateCommand(&app), AddTuneCommand(&app), AddCheckCommand(&app),
-      AddCompareCommand(&app), AddReportCommand(&app), AddModelCommand(&app)};
+  std::vector<std::function<int()>> commands = {AddSimulateCommand(&app), AddTuneCommand(&app),
+                                                AddCheckCommand(&app),    AddCompareCommand(&app),
+                                                AddReportCommand(&app),   AddModelCommand(&app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

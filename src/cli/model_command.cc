@@ -15,8 +15,8 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
-#include "tstune/io/json_file.h"
 #include "tstune/io/config.h"
+#include "tstune/io/json_file.h"
 #include "tstune/io/serialization.h"
 #include "tstune/model/arm_model.h"
 
@@ -63,8 +63,10 @@ nlohmann::json VectorJson(const Eigen::VectorXd& v) { return std::vector<double>
 
 std::string Cell(double v, int width) {
   char buffer[48];
-  if (std::isfinite(v)) std::snprintf(buffer, sizeof buffer, "%*.*g", width, 5, v + 0.0);  // + 0.0: no "-0"
-  else std::snprintf(buffer, sizeof buffer, "%*s", width, "-");
+  if (std::isfinite(v))
+    std::snprintf(buffer, sizeof buffer, "%*.*g", width, 5, v + 0.0);  // + 0.0: no "-0"
+  else
+    std::snprintf(buffer, sizeof buffer, "%*s", width, "-");
   return buffer;
 }
 
@@ -135,8 +137,10 @@ int RunModel(const ModelArgs& args) {
   }
 
   std::ostringstream out;
-  out << "tstune model: " << config.name << ", " << (model == "urdf" ? "URDF " + arm_name + " (" +
-         arm_json.value("root", "") + " -> " + arm_json.value("tip", "") + ")" : "the paper's two-link arm (closed form)")
+  out << "tstune model: " << config.name << ", "
+      << (model == "urdf"
+              ? "URDF " + arm_name + " (" + arm_json.value("root", "") + " -> " + arm_json.value("tip", "") + ")"
+              : "the paper's two-link arm (closed form)")
       << ", " << n << " joints, moving mass " << FormatNumber(total_mass) << " kg\n\n";
   out << Formatted("  %-2s %-22s %-10s %-20s %9s %9s %9s %9s  %-20s %9s\n", "#", "joint", "type", "axis", "lower",
                    "upper", "velocity", "effort", "moves body", "mass [kg]");

@@ -48,12 +48,11 @@ void ProgressLine::Update(const ProgressCount& p) {
   // The local stage's budget is an estimate: Ceres decides how many steps it tries.
   const char* about = p.stage == "local" ? "~" : "";
   if (std::isnan(p.best_cost)) {  // plain simulations (check, compare): no cost to show
-    std::snprintf(line, sizeof line, "[%s] %ld/%ld simulations  %.1f /s  %s left", p.stage.c_str(), p.done,
-                  p.total, rate, Duration(left).c_str());
+    std::snprintf(line, sizeof line, "[%s] %ld/%ld simulations  %.1f /s  %s left", p.stage.c_str(), p.done, p.total,
+                  rate, Duration(left).c_str());
   } else {
     std::snprintf(line, sizeof line, "[%s] %ld/%s%ld evaluations  best cost %.6g  %.1f eval/s  %s%s left",
-                  p.stage.c_str(), p.done, about, p.total, p.best_cost, rate, about,
-                  Duration(left).c_str());
+                  p.stage.c_str(), p.done, about, p.total, p.best_cost, rate, about, Duration(left).c_str());
   }
   if (terminal_) {
     const auto now = std::chrono::steady_clock::now();

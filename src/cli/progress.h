@@ -12,7 +12,7 @@ namespace tstune::cli {
 
 // One stage's count: tuner evaluations, or plain simulations (best_cost NaN).
 struct ProgressCount {
-  std::string stage;     // the label in brackets
+  std::string stage;  // the label in brackets
   long done = 0;
   long total = 0;
   double best_cost = 0.0;

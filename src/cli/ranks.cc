@@ -3,9 +3,9 @@
 #include <memory>
 #include <numeric>
 
+#include "cli/build_info.h"
 #include "cli/cli_common.h"
 #include "tstune/io/file_digest.h"
-#include "cli/build_info.h"
 #include "tstune/parallel/mpi_world.h"
 
 namespace tstune::cli {
@@ -29,16 +29,19 @@ int RunOnRanks(int threads, const std::function<RankWork()>& prepare,
   RankWork work;
   MpiWorld::Setup mine;
   mine.threads = resolved;
-  mine.exit_code = ExitCodeOf([&] {
-    work = prepare();
-    return kExitOk;
-  }, &mine.error);
+  mine.exit_code = ExitCodeOf(
+      [&] {
+        work = prepare();
+        return kExitOk;
+      },
+      &mine.error);
   if (mine.exit_code == kExitOk) mine.fingerprint = work.fingerprint;
   const MpiWorld::Agreement agreement = world->Agree(mine);
   if (agreement.exit_code != kExitOk) {
     // Rank 0's own error first; else the first other rank's, or the disagreement.
-    if (world->is_lead()) PrintError(mine.exit_code != kExitOk ? mine.exit_code : agreement.exit_code,
-                                     mine.exit_code != kExitOk ? mine.error : agreement.message);
+    if (world->is_lead())
+      PrintError(mine.exit_code != kExitOk ? mine.exit_code : agreement.exit_code,
+                 mine.exit_code != kExitOk ? mine.error : agreement.message);
     return agreement.exit_code;
   }
   if (!world->is_lead()) {

@@ -1,22 +1,22 @@
 #include "cli/report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
 #include <filesystem>
-#include <map>
-#include <tuple>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
-#include "cli/cli_common.h"
 #include "cli/atomic_file.h"
-#include "tstune/io/json_file.h"
-#include "tstune/io/config.h"
+#include "cli/cli_common.h"
 #include "cli/trajectory_io.h"
+#include "tstune/io/config.h"
 #include "tstune/io/history_file.h"
+#include "tstune/io/json_file.h"
 #include "tstune/sim/simulator.h"
 
 namespace tstune::cli {
@@ -53,9 +53,8 @@ std::string GnuplotQuoted(const std::string& text) {
 
 // One colour per joint, baseline dashed and tuned solid, the legend by joint name (taken
 // literally: a URDF's underscores are not subscripts).
-std::string LinePlot(const std::string& png, const std::string& title, const std::string& ylabel,
-                     bool log_scale, const std::vector<std::string>& joints, const std::string& baseline,
-                     const std::string& tuned) {
+std::string LinePlot(const std::string& png, const std::string& title, const std::string& ylabel, bool log_scale,
+                     const std::vector<std::string>& joints, const std::string& baseline, const std::string& tuned) {
   std::ostringstream gp;
   const bool many = joints.size() > 3;  // six joints: a taller plot, the legend below it
   gp << "set terminal pngcairo size " << (many ? "1100,640" : "900,520") << " font ',10'\nset output '" << png
@@ -122,8 +121,8 @@ void AddTrajectoryPlots(const std::string& dir, const Scenario& scenario, const 
   WriteData(dir, "error_normalised_tuned.dat", Columns(runs.after, runs.after.e, false, true));
   WriteData(dir, "torque_baseline.dat", Columns(runs.before, runs.before.tau, false, false));
   WriteData(dir, "torque_tuned.dat", Columns(runs.after, runs.after.tau, false, false));
-  plots->push_back({"errors_log.png", LinePlot("errors_log.png", "|e_i| (log scale), " + scenario.name,
-                                               "|e_i| [rad]", true, n, "error_baseline.dat", "error_tuned.dat")});
+  plots->push_back({"errors_log.png", LinePlot("errors_log.png", "|e_i| (log scale), " + scenario.name, "|e_i| [rad]",
+                                               true, n, "error_baseline.dat", "error_tuned.dat")});
   // The arrival itself: up to 1.5 times the latest convergence time of either gain set.
   double latest = 0.0;
   for (const Metrics* m : {&runs.mb, &runs.ma}) {
@@ -131,9 +130,9 @@ void AddTrajectoryPlots(const std::string& dir, const Scenario& scenario, const 
       if (std::isfinite(m->convergence_time[i])) latest = std::max(latest, m->convergence_time[i]);
     }
   }
-  std::string normalised = LinePlot("errors_normalised.png", "e_i / max|e_i|: joints arriving together",
-                                    "e_i / max|e_i|", false, n, "error_normalised_baseline.dat",
-                                    "error_normalised_tuned.dat");
+  std::string normalised =
+      LinePlot("errors_normalised.png", "e_i / max|e_i|: joints arriving together", "e_i / max|e_i|", false, n,
+               "error_normalised_baseline.dat", "error_normalised_tuned.dat");
   if (latest > 0.0) {
     normalised.insert(normalised.find("plot "), "set xrange [0:" + FormatNumber(1.5 * latest) + "]\n");
   }
@@ -175,7 +174,8 @@ std::map<std::string, std::vector<double>> BestCostCurves(const std::string& run
   }
   std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) {
     // Islands interleave in time: order by index, then island.
-    return std::tie(a.first.stage, a.first.index, a.first.island) < std::tie(b.first.stage, b.first.index, b.first.island);
+    return std::tie(a.first.stage, a.first.index, a.first.island) <
+           std::tie(b.first.stage, b.first.index, b.first.island);
   });
   std::map<std::string, std::vector<double>> costs;
   for (const auto& [key, cost] : records) {
@@ -212,14 +212,14 @@ void AddConvergencePlot(const std::string& dir, const std::string& run_dir, cons
   if (!first) plots->push_back({"convergence.png", gp.str()});
 }
 
-std::string ReportMarkdown(const Config& config, const Config& tuned, const nlohmann::json& summary,
-                           const Runs& runs, const std::string& dir, const Plots& plots,
-                           const std::vector<std::string>& rendered, bool gnuplot) {
+std::string ReportMarkdown(const Config& config, const Config& tuned, const nlohmann::json& summary, const Runs& runs,
+                           const std::string& dir, const Plots& plots, const std::vector<std::string>& rendered,
+                           bool gnuplot) {
   const Scenario& scenario = config.scenarios.front();
   std::ostringstream md;
   md << "# Tuning report: " << config.name << "\n\n"
-     << "tstune " << TSTUNE_VERSION << ", seed " << summary.value("seed", 0) << ", "
-     << config.scenarios.size() << " scenario(s), " << SimulationModeToString(scenario.mode) << " mode.\n\n";
+     << "tstune " << TSTUNE_VERSION << ", seed " << summary.value("seed", 0) << ", " << config.scenarios.size()
+     << " scenario(s), " << SimulationModeToString(scenario.mode) << " mode.\n\n";
   md << "| stage | evaluations | best cost | wall time [s] | termination |\n|---|---|---|---|---|\n";
   for (const std::string stage : {"screen", "screen_full", "global", "polish", "local"}) {
     if (!summary.contains(stage)) continue;  // runs made before the polish or screening stage existed
@@ -247,8 +247,8 @@ std::string ReportMarkdown(const Config& config, const Config& tuned, const nloh
     }
   }
   if (rendered.size() < plots.size()) {
-    md << "Some plots were not rendered" << (gnuplot ? "" : " (gnuplot not found)")
-       << ". Render them with `cd " << dir << " && for f in *.gp; do gnuplot \"$f\"; done` "
+    md << "Some plots were not rendered" << (gnuplot ? "" : " (gnuplot not found)") << ". Render them with `cd " << dir
+       << " && for f in *.gp; do gnuplot \"$f\"; done` "
        << "(Debian: `apt-get install gnuplot-nox`), then rename each `*.png.tmp` to `*.png`.\n";
   }
   return md.str();
@@ -272,7 +272,10 @@ std::string WriteReport(const std::string& run_dir) {
   RefuseSymlinksIn(dir);
   // Plots are of the first scenario; the tables cover all of them.
   const Scenario& scenario = config.scenarios.front();
-  Runs runs{Simulate(config.arm, config.controller, scenario), Simulate(tuned.arm, tuned.controller, scenario), {}, {},
+  Runs runs{Simulate(config.arm, config.controller, scenario),
+            Simulate(tuned.arm, tuned.controller, scenario),
+            {},
+            {},
             JointNames(*config.arm)};
   const MetricOptions metric_options = config.metrics.ForScenario(scenario);
   runs.mb = Evaluate(runs.before, metric_options);

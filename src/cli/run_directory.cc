@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "tstune/io/json_file.h"
 #include "tstune/errors.h"
+#include "tstune/io/json_file.h"
 
 namespace tstune {
 namespace {

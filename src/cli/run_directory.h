@@ -12,13 +12,12 @@ namespace tstune {
 
 struct RunDirectory {
   std::string path;
-  bool replay = false;   // a run of the same config is on record there
+  bool replay = false;     // a run of the same config is on record there
   std::string moved_from;  // the default directory this run moved away from ("" if none)
 };
 
 // out: the --out flag ("" for the default tuning_runs/<name>). Throws ConfigError when out
 // holds another config's run.
-RunDirectory ChooseRunDirectory(const std::string& name, const nlohmann::json& resolved_config,
-                                const std::string& out);
+RunDirectory ChooseRunDirectory(const std::string& name, const nlohmann::json& resolved_config, const std::string& out);
 
 }  // namespace tstune

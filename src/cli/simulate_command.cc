@@ -7,13 +7,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/atomic_file.h"
 #include "cli/cli_common.h"
 #include "cli/commands.h"
-#include "cli/atomic_file.h"
-#include "tstune/io/serialization.h"
-#include "tstune/io/config.h"
-#include "tstune/sim/simulator.h"
 #include "cli/trajectory_io.h"
+#include "tstune/io/config.h"
+#include "tstune/io/serialization.h"
+#include "tstune/sim/simulator.h"
 
 namespace tstune::cli {
 namespace {
@@ -34,8 +34,7 @@ int RunSimulate(const SimulateArgs& args) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const Metrics metrics = Evaluate(trajectory, config.metrics);
 
-  std::cout << "tstune simulate: " << config.name << " ("
-            << SimulationModeToString(config.scenario.mode) << " mode, "
+  std::cout << "tstune simulate: " << config.name << " (" << SimulationModeToString(config.scenario.mode) << " mode, "
             << ControlLawToString(config.controller.law) << " law, observer "
             << (config.controller.observer ? "on" : "off") << "), " << config.scenario.duration
             << " s at dt = " << config.scenario.dt << " s in " << FormatNumber(wall, 3) << " s\n\n";

@@ -1,36 +1,36 @@
 // tstune tune CONFIG [--budget N] [--seed S] [--threads T] [--out DIR] [--set P=V]...
 // tstune tune --resume DIR [--threads T]
+#include <atomic>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "cli/atomic_file.h"
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "cli/ranks.h"
 #include "cli/report.h"
-#include "tstune/model/urdf_chain.h"
-#include "cli/atomic_file.h"
-#include "tstune/io/file_digest.h"
-#include "tstune/io/json_file.h"
-#include "tstune/io/config.h"
 #include "cli/run_directory.h"
 #include "cli/run_lock.h"
-#include "tstune/tuning/tuning_cost.h"
+#include "tstune/io/config.h"
+#include "tstune/io/file_digest.h"
 #include "tstune/io/history_file.h"
+#include "tstune/io/json_file.h"
 #include "tstune/io/serialization.h"
 #include "tstune/io/tuner_report.h"
-#include "tstune/optim/tuner.h"
 #include "tstune/io/tuning_config.h"
+#include "tstune/model/urdf_chain.h"
+#include "tstune/optim/tuner.h"
+#include "tstune/tuning/tuning_cost.h"
 
 namespace tstune::cli {
 namespace {
@@ -54,7 +54,7 @@ nlohmann::json EvaluationToJson(const Evaluation& evaluation) {
   const CostEvaluation& e = CostDetail(evaluation);
   nlohmann::json terms = nlohmann::json::object();
   for (int k = 0; k < kNumCostTerms; ++k) terms[CostTermNames()[k]] = e.terms[k];
-  return {{"cost", e.cost}, {"terms", terms}, {"constraints", e.constraints},
+  return {{"cost", e.cost},           {"terms", terms},         {"constraints", e.constraints},
           {"feasible", e.feasible()}, {"failures", e.failures}, {"nonconverged", e.nonconverged}};
 }
 
@@ -131,7 +131,8 @@ void WarnAboutBaseline(const Config& config, const TuningCost& cost) {
   for (size_t s = 0; s < config.scenarios.size(); ++s) {
     const Metrics& b = cost.baseline()[s];
     if (b.status != SimulationStatus::kCompleted || std::isinf(b.sync_spread)) {
-      std::fprintf(stderr, "tstune: warning: the baseline gains %s on scenario %s: its terms are normalised by floors\n",
+      std::fprintf(stderr,
+                   "tstune: warning: the baseline gains %s on scenario %s: its terms are normalised by floors\n",
                    b.status != SimulationStatus::kCompleted ? "diverge" : "leave a joint unconverged",
                    config.scenarios[s].name.c_str());
     }
@@ -151,9 +152,9 @@ nlohmann::json SummaryToJson(const TuningSettings& settings, const RankContext& 
       // From where the local stage started: the polish stage's best (which holds the
       // global best it started from), or the global stage's.
       {"local_improvement",
-       summary.local.ran() ? nlohmann::json((summary.polish.ran() ? summary.polish : summary.global).best_cost -
-                                            summary.best.cost)
-                           : nlohmann::json()}};
+       summary.local.ran()
+           ? nlohmann::json((summary.polish.ran() ? summary.polish : summary.global).best_cost - summary.best.cost)
+           : nlohmann::json()}};
   // Only when it ran: a run too small for it writes the summary it wrote before it existed.
   if (summary.polish.ran()) json["polish"] = StageSummaryToJson(summary.polish);
   if (summary.screen.ran()) {
@@ -196,8 +197,8 @@ bool NothingNew(const std::string& dir, const TunerSummary& summary) {
                             summary.global.replayed == summary.global.evaluations &&
                             summary.polish.replayed == summary.polish.evaluations &&
                             summary.local.replayed == summary.local.evaluations && !summary.interrupted;
-  return all_replayed && std::filesystem::exists(dir + "/summary.json") && std::filesystem::exists(dir + "/gains.json") &&
-         std::filesystem::exists(dir + "/report.md");
+  return all_replayed && std::filesystem::exists(dir + "/summary.json") &&
+         std::filesystem::exists(dir + "/gains.json") && std::filesystem::exists(dir + "/report.md");
 }
 
 // Creates and locks the run directory for this process (the lock lasts as long as the
@@ -209,12 +210,14 @@ std::unique_ptr<RunLock> TakeRunDirectory(const ResolvedRun& run) {
   auto lock = std::make_unique<RunLock>(dir);
   // Chosen before the lock: another tstune may have finished a run there meanwhile.
   if (!run.dir.replay && std::filesystem::exists(dir + "/history.jsonl")) {
-    throw ConfigError(dir + ": another tstune wrote a run there meanwhile; run again to replay it or choose another --out");
+    throw ConfigError(dir +
+                      ": another tstune wrote a run there meanwhile; run again to replay it or choose another --out");
   }
   if (!run.dir.replay) {
     if (!run.urdf_source.empty()) {
       const std::string copy = dir + "/" + kRunUrdf;
-      if (std::filesystem::absolute(copy).lexically_normal() != std::filesystem::absolute(run.urdf_source).lexically_normal()) {
+      if (std::filesystem::absolute(copy).lexically_normal() !=
+          std::filesystem::absolute(run.urdf_source).lexically_normal()) {
         // The bytes the model was made of: the digest in the config says so.
         const std::string text = ReadUrdfText(run.urdf_source);
         if (DigestOf(text) != run.resolved["arm"].value("urdf_digest", "")) {
@@ -238,15 +241,15 @@ std::string ReplayAdvice(HistoryMismatch::Advice advice) {
       return "; replay or resume it with that build (summary.json names it)";
     case HistoryMismatch::Advice::kAfreshOrExactResiduals:
       return "; search afresh with this build, or with tuning.local.residuals = \"cost\"";
-    case HistoryMismatch::Advice::kNone:
-      break;
+    case HistoryMismatch::Advice::kNone: break;
   }
   return "";
 }
 
 // The history, checked against the resolved config: what every cost on record depends on.
 std::unique_ptr<HistoryFile> OpenHistory(const ResolvedRun& run, const std::string& history) {
-  if (run.dir.replay && !std::ifstream(history)) throw ConfigError(history + ": cannot read the history to resume from");
+  if (run.dir.replay && !std::ifstream(history))
+    throw ConfigError(history + ": cannot read the history to resume from");
   auto log = std::make_unique<HistoryFile>(history, run.dir.replay, run.resolved);
   for (const std::string& warning : log->warnings()) std::fprintf(stderr, "tstune: warning: %s\n", warning.c_str());
   if (run.dir.replay) std::printf("resuming: %zu evaluations on record\n", log->recorded());
@@ -263,8 +266,8 @@ int LeadTune(const TuneArgs& args, const ResolvedRun& run, const RankContext& ra
   const std::unique_ptr<RunLock> lock = TakeRunDirectory(run);
 
   const std::string ranks_text = ranks.ranks > 1 ? " over " + std::to_string(ranks.ranks) + " MPI ranks" : "";
-  std::printf("tstune tune: %s, %zu scenario(s), %d gains, seed %llu, %d thread(s)%s, output %s\n",
-              config.name.c_str(), config.scenarios.size(), static_cast<int>(settings.parameters.size()),
+  std::printf("tstune tune: %s, %zu scenario(s), %d gains, seed %llu, %d thread(s)%s, output %s\n", config.name.c_str(),
+              config.scenarios.size(), static_cast<int>(settings.parameters.size()),
               static_cast<unsigned long long>(settings.tuner.seed), threads, ranks_text.c_str(), dir.c_str());
   std::fflush(stdout);
   const ParameterSpace space(settings.parameters, config.controller.gains);
@@ -293,8 +296,7 @@ int LeadTune(const TuneArgs& args, const ResolvedRun& run, const RankContext& ra
   const bool keep_outputs = NothingNew(dir, summary);
   if (!keep_outputs) WriteFileAtomically(dir + "/summary.json", SummaryToJson(settings, ranks, summary).dump(2) + "\n");
   if (summary.interrupted) {
-    std::fprintf(stderr, "tstune: interrupted; nothing is lost: continue with tstune tune --resume %s\n",
-                 dir.c_str());
+    std::fprintf(stderr, "tstune: interrupted; nothing is lost: continue with tstune tune --resume %s\n", dir.c_str());
     return 130;
   }
   const Gains tuned = space.ToGains(summary.best_z);

@@ -1,6 +1,5 @@
 #include "tstune/control/controller.h"
 
-
 namespace tstune {
 
 const char* ControlLawToString(ControlLaw law) {
@@ -8,8 +7,14 @@ const char* ControlLawToString(ControlLaw law) {
 }
 
 bool StringToControlLaw(const std::string& name, ControlLaw* law) {
-  if (name == "time_synchronized") { *law = ControlLaw::kTimeSynchronized; return true; }
-  if (name == "elementwise") { *law = ControlLaw::kElementwise; return true; }
+  if (name == "time_synchronized") {
+    *law = ControlLaw::kTimeSynchronized;
+    return true;
+  }
+  if (name == "elementwise") {
+    *law = ControlLaw::kElementwise;
+    return true;
+  }
   return false;
 }
 

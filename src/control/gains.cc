@@ -6,9 +6,9 @@
 namespace tstune {
 
 const std::array<const char*, kNumGains>& GainNames() {
-  static const std::array<const char*, kNumGains> names = {
-      "zeta1", "zeta2", "varrho1", "varrho2", "p1",     "p2",     "g1",
-      "g2",    "xi",    "gamma1",  "gamma2",  "gamma3", "gamma4", "beta"};
+  static const std::array<const char*, kNumGains> names = {"zeta1",  "zeta2",  "varrho1", "varrho2", "p1",
+                                                           "p2",     "g1",     "g2",      "xi",      "gamma1",
+                                                           "gamma2", "gamma3", "gamma4",  "beta"};
   return names;
 }
 
@@ -32,9 +32,7 @@ const double* Field(const Gains& g, const std::string& name) {
 }
 }  // namespace
 
-double* GainByName(Gains* gains, const std::string& name) {
-  return const_cast<double*>(Field(*gains, name));
-}
+double* GainByName(Gains* gains, const std::string& name) { return const_cast<double*>(Field(*gains, name)); }
 
 double GainByName(const Gains& gains, const std::string& name) {
   const double* field = Field(gains, name);
@@ -77,10 +75,10 @@ bool ValidateGains(const Gains& gains, std::string* error) {
 
 SwitchingCoefficients ComputeSwitchingCoefficients(const Gains& g) {
   SwitchingCoefficients k;
-  k.k1 = (g.zeta1 * (4.0 - g.p1) * std::pow(g.xi, g.p1 - 1.0) +
-          g.varrho1 * (4.0 - g.g1) * std::pow(g.xi, g.g1 - 1.0)) / 3.0;
-  k.k2 = (g.zeta1 * (g.p1 - 1.0) * std::pow(g.xi, g.p1 - 4.0) +
-          g.varrho1 * (g.g1 - 1.0) * std::pow(g.xi, g.g1 - 4.0)) / 3.0;
+  k.k1 = (g.zeta1 * (4.0 - g.p1) * std::pow(g.xi, g.p1 - 1.0) + g.varrho1 * (4.0 - g.g1) * std::pow(g.xi, g.g1 - 1.0)) /
+         3.0;
+  k.k2 = (g.zeta1 * (g.p1 - 1.0) * std::pow(g.xi, g.p1 - 4.0) + g.varrho1 * (g.g1 - 1.0) * std::pow(g.xi, g.g1 - 4.0)) /
+         3.0;
   return k;
 }
 
@@ -96,8 +94,7 @@ SettlingBounds ComputeSettlingBounds(const Gains& g) {
 double ObserverSettlingTime(const Gains& g, double initial_error_norm) {
   const double linear = g.gamma2 * g.gamma3;
   const double v0 = initial_error_norm * initial_error_norm;
-  return std::log((linear * std::pow(v0, (1.0 - g.beta) / 2.0) + g.gamma4) / g.gamma4) /
-         (linear * (1.0 - g.beta));
+  return std::log((linear * std::pow(v0, (1.0 - g.beta) / 2.0) + g.gamma4) / g.gamma4) / (linear * (1.0 - g.beta));
 }
 
 }  // namespace tstune

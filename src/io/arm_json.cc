@@ -38,8 +38,8 @@ std::shared_ptr<const ArmModel> ParseTwoLinkArm(JsonReader r) {
     }
   }
   for (int i = 0; i < 2; ++i) {
-    Require(p.com_distance[i] <= p.link_length[i], r.Field("com_distance") + "." + std::to_string(i),
-            p.com_distance[i], "not exceed the link length " + Brief(p.link_length[i]));
+    Require(p.com_distance[i] <= p.link_length[i], r.Field("com_distance") + "." + std::to_string(i), p.com_distance[i],
+            "not exceed the link length " + Brief(p.link_length[i]));
   }
   p.gravity = r.Number("gravity", p.gravity);
   Require(p.gravity >= 0.0, r.Field("gravity"), p.gravity, "be >= 0");

@@ -6,13 +6,13 @@
 #include <sstream>
 
 #include "io/arm_json.h"
-#include "tstune/io/serialization.h"
 #include "io/gains_json.h"
 #include "io/json_reader.h"
 #include "io/json_text.h"
 #include "io/scenario_json.h"
-#include "tstune/io/tuning_config.h"
 #include "io/scenario_set.h"
+#include "tstune/io/serialization.h"
+#include "tstune/io/tuning_config.h"
 
 namespace tstune {
 namespace {
@@ -32,9 +32,9 @@ RunLimits ParseLimits(JsonReader r) {
 CheckThresholds ParseCheckThresholds(const nlohmann::json& check) {
   CheckThresholds t;
   JsonReader r(check, "check");
-  for (auto [key, value] : {std::pair{"max_spread", &t.max_spread}, std::pair{"max_iae", &t.max_iae},
-                            std::pair{"max_post_fault_error", &t.max_post_fault_error},
-                            std::pair{"max_torque", &t.max_torque}}) {
+  for (auto [key, value] :
+       {std::pair{"max_spread", &t.max_spread}, std::pair{"max_iae", &t.max_iae},
+        std::pair{"max_post_fault_error", &t.max_post_fault_error}, std::pair{"max_torque", &t.max_torque}}) {
     if (!r.Has(key)) {
       r.Get(key);
       continue;
@@ -61,8 +61,8 @@ void CheckLimits(const Config& c) {
     const double steps = std::round(s.duration / s.dt);
     const double samples = std::round(s.duration * s.sample_rate);
     if (!(steps <= c.limits.steps_per_run)) {
-      throw ConfigError(where + ".duration / " + where + ".dt = " + Brief(s.duration) + " s / " + Brief(s.dt) +
-                        " s: " + Count(steps) + " RK4 steps, more than limits.steps_per_run = " + Count(c.limits.steps_per_run) +
+      throw ConfigError(where + ".duration / " + where + ".dt = " + Brief(s.duration) + " s / " + Brief(s.dt) + " s: " +
+                        Count(steps) + " RK4 steps, more than limits.steps_per_run = " + Count(c.limits.steps_per_run) +
                         " (raise it in the config's \"limits\" to allow it)");
     }
     if (!(samples <= c.limits.samples_held)) {
@@ -105,13 +105,13 @@ Config ParseConfig(const nlohmann::json& document, const std::string& base_dir) 
 
   JsonReader metrics = r.Object("metrics");
   c.metrics.eps_rel = metrics.Number("eps_rel", c.metrics.eps_rel);
-  Require(c.metrics.eps_rel > 0.0 && c.metrics.eps_rel < 1.0, metrics.Field("eps_rel"),
-          c.metrics.eps_rel, "satisfy 0 < eps_rel < 1");
+  Require(c.metrics.eps_rel > 0.0 && c.metrics.eps_rel < 1.0, metrics.Field("eps_rel"), c.metrics.eps_rel,
+          "satisfy 0 < eps_rel < 1");
   c.metrics.eps_abs = metrics.Number("eps_abs", c.metrics.eps_abs);
   Require(c.metrics.eps_abs >= 0.0, metrics.Field("eps_abs"), c.metrics.eps_abs, "be >= 0 [rad]");
   c.metrics.sliding_tolerance = metrics.Number("sliding_tolerance", c.metrics.sliding_tolerance);
-  Require(c.metrics.sliding_tolerance > 0.0, metrics.Field("sliding_tolerance"),
-          c.metrics.sliding_tolerance, "be > 0 [rad/s]");
+  Require(c.metrics.sliding_tolerance > 0.0, metrics.Field("sliding_tolerance"), c.metrics.sliding_tolerance,
+          "be > 0 [rad/s]");
   metrics.Finish();
   c.metrics = c.metrics.ForScenario(c.scenario);
 
@@ -176,8 +176,8 @@ void ApplyOverride(nlohmann::json* document, const std::string& assignment) {
     if (node->is_array()) {
       const unsigned long index = numeric && key.size() < 10 ? std::stoul(key) : node->size();
       if (index >= node->size()) {
-        throw ConfigError("--set " + walked + ": must index the array of " + std::to_string(node->size()) +
-                          " entries" + (node->empty() ? "" : " with 0.." + std::to_string(node->size() - 1)));
+        throw ConfigError("--set " + walked + ": must index the array of " + std::to_string(node->size()) + " entries" +
+                          (node->empty() ? "" : " with 0.." + std::to_string(node->size() - 1)));
       }
       node = &(*node)[index];
     } else {
@@ -186,13 +186,11 @@ void ApplyOverride(nlohmann::json* document, const std::string& assignment) {
         // the document to index, and an object {"0": ...} would only confuse the parser.
         const std::string parent = walked.substr(0, walked.rfind('.'));
         throw ConfigError("--set " + walked + ": " + parent +
-                          " is not in the config (its default applies); set it whole, as --set '" + parent +
-                          "=[...]'");
+                          " is not in the config (its default applies); set it whole, as --set '" + parent + "=[...]'");
       }
       if (node->is_null()) *node = nlohmann::json::object();
       if (!node->is_object()) {
-        throw ConfigError("--set " + walked + ": " + walked.substr(0, walked.rfind('.')) +
-                          " is not an object");
+        throw ConfigError("--set " + walked + ": " + walked.substr(0, walked.rfind('.')) + " is not an object");
       }
       node = &(*node)[key];
     }
@@ -200,8 +198,7 @@ void ApplyOverride(nlohmann::json* document, const std::string& assignment) {
   *node = value;
 }
 
-void ApplyGainsFile(nlohmann::json* document, const nlohmann::json& gains_file,
-                    const std::string& file_name) {
+void ApplyGainsFile(nlohmann::json* document, const nlohmann::json& gains_file, const std::string& file_name) {
   if (!gains_file.is_object()) throw ConfigError(file_name + ": must be a JSON object");
   if (!document->is_object()) throw ConfigError("config: must be a JSON object");
   nlohmann::json& controller = (*document)["controller"];
@@ -225,8 +222,8 @@ void ApplyGainsFile(nlohmann::json* document, const nlohmann::json& gains_file,
   for (auto it = gains->begin(); it != gains->end(); ++it) controller["gains"][it.key()] = it.value();
 }
 
-Config LoadConfig(const std::string& path, const std::string& gains_path,
-                  const std::vector<std::string>& overrides, nlohmann::json* resolved_document) {
+Config LoadConfig(const std::string& path, const std::string& gains_path, const std::vector<std::string>& overrides,
+                  nlohmann::json* resolved_document) {
   nlohmann::json document = LoadJsonFile(path);
   if (!document.is_object()) {
     throw ConfigError(path + ": must hold a JSON object (the config), got " + std::string(document.type_name()));

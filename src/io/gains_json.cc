@@ -15,5 +15,4 @@ Gains ParseGains(JsonReader r, const Gains& defaults) {
   return g;
 }
 
-
 }  // namespace tstune

@@ -76,8 +76,8 @@ RecordFields FieldsFromJson(const nlohmann::json& object) {
                  return row.is_array() && IsNumberArray(row);
                })) {
       fields.tables[name] = value.get<std::vector<std::vector<double>>>();
-    } else if (value.is_object() && std::all_of(value.begin(), value.end(),
-                                                [](const nlohmann::json& v) { return v.is_number(); })) {
+    } else if (value.is_object() &&
+               std::all_of(value.begin(), value.end(), [](const nlohmann::json& v) { return v.is_number(); })) {
       fields.groups[name] = value.get<std::map<std::string, double>>();
     } else {
       throw RecordError("field \"" + name + "\" is not a number, a list, a table or a group of numbers");
@@ -154,7 +154,8 @@ long HistoryFile::Load(const std::string& path, const nlohmann::json& identity) 
     }
   }
   if (!identity.is_null() && !header_seen && !records_.empty()) {
-    throw HistoryMismatch(path + ": has no header naming the config it was written for (a history of an older "
+    throw HistoryMismatch(path +
+                          ": has no header naming the config it was written for (a history of an older "
                           "tstune, or not a tstune history); tune afresh into another directory");
   }
   return valid_bytes;
@@ -166,7 +167,8 @@ HistoryFile::HistoryFile(const std::string& path, bool resume, const nlohmann::j
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | (resume ? 0 : O_TRUNC), 0644);
   if (fd_ < 0) throw IoError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
   // Cut a torn tail so that appended lines start on a line of their own.
-  if (resume && ::ftruncate(fd_, valid_bytes) != 0) throw IoError(path + ": cannot truncate (" + std::strerror(errno) + ")");
+  if (resume && ::ftruncate(fd_, valid_bytes) != 0)
+    throw IoError(path + ": cannot truncate (" + std::strerror(errno) + ")");
   if (!identity.is_null() && valid_bytes == 0) {
     const std::string header = nlohmann::json{{"header", {{"identity", identity}}}}.dump() + "\n";
     if (::write(fd_, header.data(), header.size()) != static_cast<ssize_t>(header.size())) {

@@ -48,8 +48,7 @@ std::string Brief(const nlohmann::json& value) {
   return text;
 }
 
-void Require(bool ok, const std::string& field, const nlohmann::json& value,
-             const std::string& rule) {
+void Require(bool ok, const std::string& field, const nlohmann::json& value, const std::string& rule) {
   if (!ok) throw ConfigError(field + " = " + Brief(value) + ": must " + rule);
 }
 
@@ -72,16 +71,13 @@ double AsNumber(const nlohmann::json& value, const std::string& field) {
   return v;
 }
 
-Eigen::VectorXd AsVector(const nlohmann::json& value, const std::string& field, int size,
-                         const std::string& arm) {
+Eigen::VectorXd AsVector(const nlohmann::json& value, const std::string& field, int size, const std::string& arm) {
   if (!value.is_array()) {
-    throw ConfigError(field + ": must be an array of numbers, got " + TypeName(value) + " " +
-                      Brief(value));
+    throw ConfigError(field + ": must be an array of numbers, got " + TypeName(value) + " " + Brief(value));
   }
   if (size >= 0 && static_cast<int>(value.size()) != size) {
-    throw ConfigError(field + ": must have " + std::to_string(size) +
-                      " entries (one per joint" + (arm.empty() ? std::string() : " of " + arm) + "), got " +
-                      std::to_string(value.size()));
+    throw ConfigError(field + ": must have " + std::to_string(size) + " entries (one per joint" +
+                      (arm.empty() ? std::string() : " of " + arm) + "), got " + std::to_string(value.size()));
   }
   Eigen::VectorXd v(value.size());
   for (size_t i = 0; i < value.size(); ++i) {
@@ -93,14 +89,12 @@ Eigen::VectorXd AsVector(const nlohmann::json& value, const std::string& field, 
 JsonReader::JsonReader(const nlohmann::json& value, std::string path)
     : value_(value.is_null() ? nlohmann::json::object() : value), path_(std::move(path)) {
   if (!value_.is_object()) {
-    throw ConfigError((path_.empty() ? std::string("config") : path_) +
-                      ": must be an object, got " + TypeName(value_) + " " + Brief(value_));
+    throw ConfigError((path_.empty() ? std::string("config") : path_) + ": must be an object, got " + TypeName(value_) +
+                      " " + Brief(value_));
   }
 }
 
-std::string JsonReader::Field(const std::string& key) const {
-  return path_.empty() ? key : path_ + "." + key;
-}
+std::string JsonReader::Field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
 bool JsonReader::Has(const std::string& key) const { return value_.contains(key); }
 
@@ -129,7 +123,8 @@ long JsonReader::Integer(const std::string& key, long fallback) {
   }
   // The parser keeps a non-negative integer unsigned: beyond long's range it would read
   // back wrapped (18446744073709551615 as -1).
-  if (v->is_number_unsigned() && v->get<unsigned long>() > static_cast<unsigned long>(std::numeric_limits<long>::max())) {
+  if (v->is_number_unsigned() &&
+      v->get<unsigned long>() > static_cast<unsigned long>(std::numeric_limits<long>::max())) {
     throw OutOfRange(Field(key), Brief(*v), std::numeric_limits<long>::min(), std::numeric_limits<long>::max());
   }
   return v->get<long>();
@@ -168,8 +163,7 @@ std::string JsonReader::String(const std::string& key, const std::string& fallba
   return v->get<std::string>();
 }
 
-Eigen::VectorXd JsonReader::Vector(const std::string& key, const Eigen::VectorXd& fallback,
-                                   int size) {
+Eigen::VectorXd JsonReader::Vector(const std::string& key, const Eigen::VectorXd& fallback, int size) {
   const nlohmann::json* v = Get(key);
   return v ? AsVector(*v, Field(key), size, arm_) : fallback;
 }

@@ -12,8 +12,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "tstune/io/json_file.h"
 #include "tstune/errors.h"
+#include "tstune/io/json_file.h"
 
 namespace tstune {
 
@@ -66,7 +66,6 @@ class JsonReader {
 // Turns a numeric JSON value into a double at a field, or throws naming it.
 double AsNumber(const nlohmann::json& value, const std::string& field);
 // size < 0: any length; arm names the arm whose joints a wrong size is counted against.
-Eigen::VectorXd AsVector(const nlohmann::json& value, const std::string& field, int size,
-                         const std::string& arm = "");
+Eigen::VectorXd AsVector(const nlohmann::json& value, const std::string& field, int size, const std::string& arm = "");
 
 }  // namespace tstune

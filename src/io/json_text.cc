@@ -23,11 +23,16 @@ bool IsValidUtf8(const std::string& text) {
     const auto c = static_cast<unsigned char>(text[i]);
     int follow = 0;
     unsigned min = 0;
-    if (c < 0x80) follow = 0;
-    else if ((c & 0xE0) == 0xC0) follow = 1, min = 0x80;
-    else if ((c & 0xF0) == 0xE0) follow = 2, min = 0x800;
-    else if ((c & 0xF8) == 0xF0) follow = 3, min = 0x10000;
-    else return false;
+    if (c < 0x80)
+      follow = 0;
+    else if ((c & 0xE0) == 0xC0)
+      follow = 1, min = 0x80;
+    else if ((c & 0xF0) == 0xE0)
+      follow = 2, min = 0x800;
+    else if ((c & 0xF8) == 0xF0)
+      follow = 3, min = 0x10000;
+    else
+      return false;
     if (i + static_cast<size_t>(follow) >= n && follow > 0) return false;
     unsigned code = follow == 0 ? c : (c & (0x3F >> follow));
     for (int k = 1; k <= follow; ++k) {

@@ -11,8 +11,8 @@
 
 namespace tstune {
 
-constexpr int kMaxJsonDepth = 64;                       // a config nests 5 deep
-constexpr std::size_t kMaxJsonBytes = 16u << 20;        // 16 MiB; the configs are a few KiB
+constexpr int kMaxJsonDepth = 64;                 // a config nests 5 deep
+constexpr std::size_t kMaxJsonBytes = 16u << 20;  // 16 MiB; the configs are a few KiB
 
 // Parses text; `source` names it in messages ("configs/paper.json", "--set x=...").
 // Throws ConfigError.

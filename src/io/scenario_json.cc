@@ -25,8 +25,7 @@ Waveform ParseWaveform(JsonReader r, const Waveform& defaults, int dof) {
   for (JsonReader t : r.ObjectArray("terms")) {
     SinusoidTerm term;
     const long joint = t.Integer("joint", 0);
-    Require(joint >= 1 && joint <= dof, t.Field("joint"), joint,
-            "be a joint number from 1 to " + std::to_string(dof));
+    Require(joint >= 1 && joint <= dof, t.Field("joint"), joint, "be a joint number from 1 to " + std::to_string(dof));
     term.channel = static_cast<int>(joint - 1);
     const std::string shape = t.String("function", "sin");
     Require(StringToWaveShape(shape, &term.shape), t.Field("function"), shape, "be one of: sin, cos");
@@ -63,8 +62,7 @@ Friction ParseFriction(JsonReader r, const Friction& d, int dof) {
     const std::string k = "." + std::to_string(i);
     Require(f.viscous[i] >= 0.0, r.Field("viscous") + k, f.viscous[i], "be >= 0");
     Require(f.coulomb[i] >= 0.0, r.Field("coulomb") + k, f.coulomb[i], "be >= 0");
-    Require(f.smoothing_velocity[i] > 0.0, r.Field("smoothing_velocity") + k,
-            f.smoothing_velocity[i], "be > 0");
+    Require(f.smoothing_velocity[i] > 0.0, r.Field("smoothing_velocity") + k, f.smoothing_velocity[i], "be > 0");
   }
   r.Finish();
   return f;
@@ -80,16 +78,15 @@ ActuatorFaults ParseFaults(JsonReader* parent, const ActuatorFaults& defaults, i
   for (JsonReader r : parent->ObjectArray("faults")) {
     ActuatorFault f;
     const long joint = r.Integer("joint", 0);
-    Require(joint >= 1 && joint <= dof, r.Field("joint"), joint,
-            "be a joint number from 1 to " + std::to_string(dof));
+    Require(joint >= 1 && joint <= dof, r.Field("joint"), joint, "be a joint number from 1 to " + std::to_string(dof));
     Require(joints.insert(static_cast<int>(joint)).second, r.Field("joint"), joint,
             "not repeat the joint of another fault");
     f.joint = static_cast<int>(joint - 1);
     f.onset = r.RequiredNumber("onset");
     Require(f.onset >= 0.0, r.Field("onset"), f.onset, "be >= 0");
     f.effectiveness = r.Number("effectiveness", 1.0);
-    Require(f.effectiveness >= 0.0 && f.effectiveness <= 1.0, r.Field("effectiveness"),
-            f.effectiveness, "satisfy 0 <= effectiveness <= 1");
+    Require(f.effectiveness >= 0.0 && f.effectiveness <= 1.0, r.Field("effectiveness"), f.effectiveness,
+            "satisfy 0 <= effectiveness <= 1");
     f.bias = r.Number("bias", 0.0);
     const nlohmann::json* rate = r.Get("rate");
     if (rate && !(rate->is_string() && rate->get<std::string>() == "abrupt")) {
@@ -114,7 +111,6 @@ nlohmann::json FaultsToJson(const ActuatorFaults& faults) {
   }
   return a;
 }
-
 
 }  // namespace
 
@@ -149,7 +145,8 @@ ArmShape ShapeOf(const ArmModel& arm) {
   ArmShape shape;
   shape.dof = arm.dof();
   const ArmDescription d = arm.Description();
-  shape.name = "the " + std::to_string(shape.dof) + "-joint arm " + (d.model == "urdf" ? d.Source() : "'" + d.model + "'");
+  shape.name =
+      "the " + std::to_string(shape.dof) + "-joint arm " + (d.model == "urdf" ? d.Source() : "'" + d.model + "'");
   shape.effort_limit.resize(shape.dof);
   const std::vector<JointInfo> joints = arm.Joints();
   for (int i = 0; i < shape.dof; ++i) {
@@ -183,8 +180,8 @@ Scenario ParseScenario(JsonReader r, const Scenario& d, const ArmShape& arm) {
   Require(ts <= s.duration, r.Field("sample_rate"), s.sample_rate,
           "give at least one sample in scenario.duration " + Brief(s.duration) + " s");
   const double samples = std::round(s.duration / ts);
-  Require(samples >= 1.0 && std::abs(samples * ts - s.duration) <= 1e-9 * s.duration, r.Field("duration"),
-          s.duration, "be a whole number of sample periods " + Brief(ts) + " s");
+  Require(samples >= 1.0 && std::abs(samples * ts - s.duration) <= 1e-9 * s.duration, r.Field("duration"), s.duration,
+          "be a whole number of sample periods " + Brief(ts) + " s");
 
   JsonReader init = r.Object("initial_state");
   s.initial_q = init.Vector("q", d.initial_q, dof);
@@ -215,23 +212,23 @@ Scenario ParseScenario(JsonReader r, const Scenario& d, const ArmShape& arm) {
   s.noise.velocity_std = noise.Number("velocity_std", d.noise.velocity_std);
   Require(s.noise.velocity_std >= 0.0, noise.Field("velocity_std"), s.noise.velocity_std, "be >= 0 [rad/s]");
   noise.Finish();
-  Require(!s.noise.enabled() || s.mode == SimulationMode::kSampled, noise.Field("position_std"),
-          s.noise.position_std, "be 0 unless scenario.mode = sampled (noise is a measurement effect)");
+  Require(!s.noise.enabled() || s.mode == SimulationMode::kSampled, noise.Field("position_std"), s.noise.position_std,
+          "be 0 unless scenario.mode = sampled (noise is a measurement effect)");
 
   if (const nlohmann::json* limit = r.Get("torque_limit"); limit && limit->is_string()) {
     Require(*limit == "urdf", r.Field("torque_limit"), *limit, "be a number, an array, null, or \"urdf\"");
     for (int i = 0; i < dof; ++i) {
       Require(std::isfinite(arm.effort_limit[i]) && arm.effort_limit[i] > 0.0, r.Field("torque_limit"), *limit,
-              "take effort limits > 0 from the arm, and joint '" + arm.joint_names[i] + "' of " + arm.name +
-                  " has " + (std::isfinite(arm.effort_limit[i]) ? Brief(arm.effort_limit[i]) : std::string("none")));
+              "take effort limits > 0 from the arm, and joint '" + arm.joint_names[i] + "' of " + arm.name + " has " +
+                  (std::isfinite(arm.effort_limit[i]) ? Brief(arm.effort_limit[i]) : std::string("none")));
     }
     s.torque_limit = arm.effort_limit;
   } else if (limit && !limit->is_null()) {
     s.torque_limit = limit->is_number() ? Eigen::VectorXd::Constant(dof, AsNumber(*limit, r.Field("torque_limit")))
                                         : AsVector(*limit, r.Field("torque_limit"), dof, arm.name);
     for (int i = 0; i < dof; ++i) {
-      Require(s.torque_limit[i] > 0.0, r.Field("torque_limit") + "." + std::to_string(i),
-              s.torque_limit[i], "be > 0 [N m] (null: no limit)");
+      Require(s.torque_limit[i] > 0.0, r.Field("torque_limit") + "." + std::to_string(i), s.torque_limit[i],
+              "be > 0 [N m] (null: no limit)");
     }
   } else if (limit) {
     s.torque_limit.resize(0);
@@ -261,9 +258,8 @@ nlohmann::json ScenarioToJson(const Scenario& s) {
   j["plant"] = {{"payload_mass", s.plant.payload_mass}, {"inertia_scale", s.plant.inertia_scale}};
   // Written only when set: resolved configs of runs made before it existed stay the same.
   if (!s.plant.payload_offset.isZero(0.0)) j["plant"]["payload_offset"] = ToJsonArray(s.plant.payload_offset);
-  j["sensor_noise"] = {{"seed", s.noise.seed},
-                       {"position_std", s.noise.position_std},
-                       {"velocity_std", s.noise.velocity_std}};
+  j["sensor_noise"] = {
+      {"seed", s.noise.seed}, {"position_std", s.noise.position_std}, {"velocity_std", s.noise.velocity_std}};
   j["torque_limit"] = s.torque_limit.size() ? ToJsonArray(s.torque_limit) : nlohmann::json();
   j["state_bound"] = s.state_bound;
   return j;

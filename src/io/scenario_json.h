@@ -22,8 +22,8 @@ Scenario DefaultScenario(int dof);
 // What a scenario needs to know of the arm it runs on.
 struct ArmShape {
   int dof = 2;
-  std::string name;              // for messages: "the 6-joint arm urdf/ur5.urdf"
-  Eigen::VectorXd effort_limit;  // (dof) [N m], +inf where the model gives none ("torque_limit": "urdf")
+  std::string name;                      // for messages: "the 6-joint arm urdf/ur5.urdf"
+  Eigen::VectorXd effort_limit;          // (dof) [N m], +inf where the model gives none ("torque_limit": "urdf")
   std::vector<std::string> joint_names;  // (dof), for messages
   bool takes_payload_offset = false;     // a URDF arm: a payload may sit off the tip frame's origin
   // dof joints, no name, no effort limits (tests, and callers without a model).

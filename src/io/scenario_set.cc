@@ -5,8 +5,8 @@
 #include <set>
 #include <string>
 
-#include "io/scenario_json.h"
 #include "io/json_reader.h"
+#include "io/scenario_json.h"
 
 namespace tstune {
 namespace {
@@ -31,8 +31,8 @@ Range ReadRange(JsonReader* parent, const std::string& key) {
   return range;
 }
 
-Scenario ParseVariation(const nlohmann::json& patch, const Scenario& base, const ArmShape& arm,
-                        const std::string& path, const std::string& default_name) {
+Scenario ParseVariation(const nlohmann::json& patch, const Scenario& base, const ArmShape& arm, const std::string& path,
+                        const std::string& default_name) {
   nlohmann::json document = ScenarioToJson(base);
   document["name"] = default_name;
   document.merge_patch(patch);
@@ -43,8 +43,7 @@ Scenario ParseVariation(const nlohmann::json& patch, const Scenario& base, const
 
 }  // namespace
 
-std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const Scenario& base,
-                                       const ArmShape& arm) {
+std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const Scenario& base, const ArmShape& arm) {
   if (set_document.is_null()) return {base};
   const int dof = arm.dof;
   JsonReader r(set_document, "scenario_set");
@@ -120,9 +119,8 @@ std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const
         patch["faults"] = faults;
       }
       if (position_std > 0.0 || velocity_std > 0.0) {
-        patch["sensor_noise"] = {{"seed", static_cast<long>(rng() >> 1)},
-                                 {"position_std", position_std},
-                                 {"velocity_std", velocity_std}};
+        patch["sensor_noise"] = {
+            {"seed", static_cast<long>(rng() >> 1)}, {"position_std", position_std}, {"velocity_std", velocity_std}};
       }
       out.push_back(ParseVariation(patch, base, arm, "scenario_set.generate", name));
     }

@@ -24,7 +24,6 @@
 namespace tstune {
 
 // Throws ConfigError naming the field. set_document may be null (the base alone).
-std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document,
-                                       const Scenario& base, const ArmShape& arm);
+std::vector<Scenario> BuildScenarioSet(const nlohmann::json& set_document, const Scenario& base, const ArmShape& arm);
 
 }  // namespace tstune

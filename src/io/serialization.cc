@@ -21,7 +21,8 @@ nlohmann::json ArmToJson(const ArmModel& arm) {
   nlohmann::json j = {{"model", d.model}};
   for (const auto& [name, text] : d.texts) j[name] = text;
   for (const auto& [name, number] : d.numbers) j[name] = number;
-  for (const auto& [name, vector] : d.vectors) j[name] = std::vector<double>(vector.data(), vector.data() + vector.size());
+  for (const auto& [name, vector] : d.vectors)
+    j[name] = std::vector<double>(vector.data(), vector.data() + vector.size());
   return j;
 }
 

@@ -38,8 +38,7 @@ std::vector<TunedParameter> ParseParameters(JsonReader* parent) {
       const bool upper_ok = GainSatisfiesRule(d.name, p.upper, &rule);
       Require(upper_ok, pr.Field("max"), p.upper, "satisfy " + rule);
       Require(p.upper > p.lower, pr.Field("max"), p.upper, "be > min " + Brief(p.lower));
-      Require(p.scale == ParameterScale::kLinear || p.lower > 0.0, pr.Field("scale"), scale,
-              "be linear when min <= 0");
+      Require(p.scale == ParameterScale::kLinear || p.lower > 0.0, pr.Field("scale"), scale, "be linear when min <= 0");
     }
     out.push_back(p);
   }
@@ -75,8 +74,8 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
   t.cost.failure_penalty = r.Number("failure_penalty", t.cost.failure_penalty);
   Require(t.cost.failure_penalty > 0.0, r.Field("failure_penalty"), t.cost.failure_penalty, "be > 0");
   t.cost.nonconvergence_penalty = r.Number("nonconvergence_penalty", t.cost.nonconvergence_penalty);
-  Require(t.cost.nonconvergence_penalty > 0.0, r.Field("nonconvergence_penalty"),
-          t.cost.nonconvergence_penalty, "be > 0");
+  Require(t.cost.nonconvergence_penalty > 0.0, r.Field("nonconvergence_penalty"), t.cost.nonconvergence_penalty,
+          "be > 0");
 
   JsonReader c = r.Object("constraints");
   auto limit = [&](const char* key, double* out) {
@@ -96,20 +95,21 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
   Require(FindGlobalAlgorithm(t.tuner.algorithm) != nullptr, g.Field("algorithm"), t.tuner.algorithm,
           "be \"auto\" or one of " + GlobalAlgorithmNames());
   t.tuner.evaluations = g.Integer("evaluations", t.tuner.evaluations);
-  Require(t.tuner.evaluations >= 1 && t.tuner.evaluations <= kMaxEvaluations, g.Field("evaluations"), t.tuner.evaluations,
-          "satisfy 1 <= evaluations <= " + std::to_string(kMaxEvaluations));
+  Require(t.tuner.evaluations >= 1 && t.tuner.evaluations <= kMaxEvaluations, g.Field("evaluations"),
+          t.tuner.evaluations, "satisfy 1 <= evaluations <= " + std::to_string(kMaxEvaluations));
   t.tuner.time_limit = g.Number("time_limit", t.tuner.time_limit);
   Require(t.tuner.time_limit >= 0.0, g.Field("time_limit"), t.tuner.time_limit, "be >= 0 [s] (0: none)");
   t.tuner.islands = g.Int("islands", t.tuner.islands);
-  Require(t.tuner.islands >= 1 && t.tuner.islands <= 64, g.Field("islands"), t.tuner.islands, "satisfy 1 <= islands <= 64");
+  Require(t.tuner.islands >= 1 && t.tuner.islands <= 64, g.Field("islands"), t.tuner.islands,
+          "satisfy 1 <= islands <= 64");
   Require(t.tuner.evaluations >= t.tuner.islands, g.Field("evaluations"), t.tuner.evaluations,
           "be >= tuning.global.islands " + std::to_string(t.tuner.islands));
   t.tuner.surrogate_batch = g.Int("batch", t.tuner.surrogate_batch);
-  Require(t.tuner.surrogate_batch >= 1 && t.tuner.surrogate_batch <= kMaxSurrogateBatch, g.Field("batch"), t.tuner.surrogate_batch,
-          "satisfy 1 <= batch <= " + std::to_string(kMaxSurrogateBatch));
+  Require(t.tuner.surrogate_batch >= 1 && t.tuner.surrogate_batch <= kMaxSurrogateBatch, g.Field("batch"),
+          t.tuner.surrogate_batch, "satisfy 1 <= batch <= " + std::to_string(kMaxSurrogateBatch));
   t.tuner.screening_share = g.Number("screening", t.tuner.screening_share);
-  Require(t.tuner.screening_share >= 0.0 && t.tuner.screening_share <= 0.9, g.Field("screening"), t.tuner.screening_share,
-          "satisfy 0 <= screening <= 0.9 (0: no screening stage)");
+  Require(t.tuner.screening_share >= 0.0 && t.tuner.screening_share <= 0.9, g.Field("screening"),
+          t.tuner.screening_share, "satisfy 0 <= screening <= 0.9 (0: no screening stage)");
   g.Finish();
 
   JsonReader p = r.Object("polish");
@@ -129,7 +129,8 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
   t.tuner.local_iterations = l.Int("iterations", t.tuner.local_iterations);
   Require(t.tuner.local_iterations >= 1, l.Field("iterations"), t.tuner.local_iterations, "be >= 1");
   t.tuner.fd_step = l.Number("fd_step", t.tuner.fd_step);
-  Require(t.tuner.fd_step > 0.0 && t.tuner.fd_step < 0.25, l.Field("fd_step"), t.tuner.fd_step, "satisfy 0 < fd_step < 0.25");
+  Require(t.tuner.fd_step > 0.0 && t.tuner.fd_step < 0.25, l.Field("fd_step"), t.tuner.fd_step,
+          "satisfy 0 < fd_step < 0.25");
   const std::string residuals = l.String("residuals", t.tuner.local_smooth ? "smooth" : "cost");
   Require(residuals == "smooth" || residuals == "cost", l.Field("residuals"), residuals, "be \"smooth\" or \"cost\"");
   t.tuner.local_smooth = residuals == "smooth";
@@ -143,44 +144,48 @@ TuningSettings ParseTuningSettings(const nlohmann::json& document) {
 nlohmann::json TuningSettingsToJson(const TuningSettings& t) {
   nlohmann::json parameters = nlohmann::json::object();
   for (const TunedParameter& p : t.parameters) {
-    parameters[p.name] = {{"min", p.lower}, {"max", p.upper},
-                          {"scale", p.scale == ParameterScale::kLog ? "log" : "linear"}};
+    parameters[p.name] = {
+        {"min", p.lower}, {"max", p.upper}, {"scale", p.scale == ParameterScale::kLog ? "log" : "linear"}};
   }
   nlohmann::json weights = nlohmann::json::object();
   for (int k = 0; k < kNumCostTerms; ++k) weights[CostTermNames()[k]] = t.cost.weights[k];
   auto limit = [](double v) { return v > 0.0 ? nlohmann::json(v) : nlohmann::json(); };
-  nlohmann::json local = {{"enabled", t.tuner.local}, {"iterations", t.tuner.local_iterations}, {"fd_step", t.tuner.fd_step}};
+  nlohmann::json local = {
+      {"enabled", t.tuner.local}, {"iterations", t.tuner.local_iterations}, {"fd_step", t.tuner.fd_step}};
   // Written only when not the default: resolved configs of runs made before it existed stay the same.
   const TuningSettings defaults;
-  if (t.tuner.local_smooth != defaults.tuner.local_smooth) local["residuals"] = t.tuner.local_smooth ? "smooth" : "cost";
-  nlohmann::json json = {
-      {"parameters", parameters},
-      {"weights", weights},
-      {"aggregate", CostAggregateToString(t.cost.aggregate)},
-      {"spread_floor", t.cost.spread_floor},
-      {"failure_penalty", t.cost.failure_penalty},
-      {"nonconvergence_penalty", t.cost.nonconvergence_penalty},
-      {"constraints",
-       {{"settling_bound_max", limit(t.constraints.settling_bound_max)},
-        {"torque_peak_max", limit(t.constraints.torque_peak_max)},
-        {"torque_peak_max_relative", limit(t.constraints.torque_peak_max_relative)},
-        {"sync_spread_max", limit(t.constraints.sync_spread_max)}}},
-      {"global",
-       {{"algorithm", t.tuner.algorithm},
-        {"evaluations", t.tuner.evaluations},
-        {"time_limit", t.tuner.time_limit},
-        {"islands", t.tuner.islands}}},
-      {"local", local},
-      {"seed", t.tuner.seed}};
+  if (t.tuner.local_smooth != defaults.tuner.local_smooth)
+    local["residuals"] = t.tuner.local_smooth ? "smooth" : "cost";
+  nlohmann::json json = {{"parameters", parameters},
+                         {"weights", weights},
+                         {"aggregate", CostAggregateToString(t.cost.aggregate)},
+                         {"spread_floor", t.cost.spread_floor},
+                         {"failure_penalty", t.cost.failure_penalty},
+                         {"nonconvergence_penalty", t.cost.nonconvergence_penalty},
+                         {"constraints",
+                          {{"settling_bound_max", limit(t.constraints.settling_bound_max)},
+                           {"torque_peak_max", limit(t.constraints.torque_peak_max)},
+                           {"torque_peak_max_relative", limit(t.constraints.torque_peak_max_relative)},
+                           {"sync_spread_max", limit(t.constraints.sync_spread_max)}}},
+                         {"global",
+                          {{"algorithm", t.tuner.algorithm},
+                           {"evaluations", t.tuner.evaluations},
+                           {"time_limit", t.tuner.time_limit},
+                           {"islands", t.tuner.islands}}},
+                         {"local", local},
+                         {"seed", t.tuner.seed}};
   // Written only when not the default, like the polish stage below: the resolved configs
   // (history identities) of runs made before it existed stay the same.
   if (t.tuner.surrogate_batch != defaults.tuner.surrogate_batch) json["global"]["batch"] = t.tuner.surrogate_batch;
   if (t.tuner.screening_share != defaults.tuner.screening_share) json["global"]["screening"] = t.tuner.screening_share;
   // The same for the polish stage: a run made before it existed, or at a budget too small
   // for it, keeps its resolved config (the history's identity) and replays unchanged.
-  if (t.tuner.polish_share != defaults.tuner.polish_share || t.tuner.polish_after_per_gain != defaults.tuner.polish_after_per_gain ||
+  if (t.tuner.polish_share != defaults.tuner.polish_share ||
+      t.tuner.polish_after_per_gain != defaults.tuner.polish_after_per_gain ||
       t.tuner.polish_step != defaults.tuner.polish_step) {
-    json["polish"] = {{"share", t.tuner.polish_share}, {"after_per_gain", t.tuner.polish_after_per_gain}, {"step", t.tuner.polish_step}};
+    json["polish"] = {{"share", t.tuner.polish_share},
+                      {"after_per_gain", t.tuner.polish_after_per_gain},
+                      {"step", t.tuner.polish_step}};
   }
   return json;
 }

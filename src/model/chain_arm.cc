@@ -115,9 +115,8 @@ ChainArm::~ChainArm() = default;
 
 int ChainArm::dof() const { return chain_.dof(); }
 
-void ChainArm::FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
-                            const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::MatrixXd> mass,
-                            Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
+void ChainArm::FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                            Eigen::Ref<Eigen::MatrixXd> mass, Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
                             Eigen::Ref<Eigen::VectorXd> gravity) const {
   impl_->dynamics(impl_->constants, q, qd, mass, coriolis_times_qd, gravity);
 }
@@ -148,8 +147,8 @@ void ChainArm::FillCoriolisMatrix(const Eigen::Ref<const Eigen::VectorXd>& q,
     const Matrix6d inertia = ToMatrix(world.InertiaToParent(joints[i].body));
     const Matrix6d motion_cross = MotionCross(v);
     composite[i] = inertia;
-    composite_b[i] = 0.5 * (-motion_cross.transpose() * inertia - inertia * motion_cross +
-                            ForceCrossOperand(inertia * v));
+    composite_b[i] =
+        0.5 * (-motion_cross.transpose() * inertia - inertia * motion_cross + ForceCrossOperand(inertia * v));
   }
   for (int i = n - 2; i >= 0; --i) {
     composite[i] += composite[i + 1];

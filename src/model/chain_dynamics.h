@@ -20,11 +20,11 @@ namespace tstune {
 
 // What the recursions need of joint i and its body, precomputed from a SerialChain.
 struct JointConstants {
-  spatial::Transform origin;     // joint i's frame at q = 0 in frame i-1 (the root for i = 0)
-  Eigen::Vector3d axis;          // unit, in joint i's frame
-  Eigen::Matrix3d axis_outer;    // axis axis^T, for Rodrigues' formula
+  spatial::Transform origin;   // joint i's frame at q = 0 in frame i-1 (the root for i = 0)
+  Eigen::Vector3d axis;        // unit, in joint i's frame
+  Eigen::Matrix3d axis_outer;  // axis axis^T, for Rodrigues' formula
   bool prismatic = false;
-  spatial::Inertia body;         // about joint i's origin, in its frame
+  spatial::Inertia body;  // about joint i's origin, in its frame
 };
 
 struct ChainConstants {
@@ -75,8 +75,8 @@ void ChainDynamics(const ChainConstants& chain, const QVector& q, const QVector&
   constexpr int kCapacity = N > 0 ? N : kMaxChainJoints;
   const int n = N > 0 ? N : static_cast<int>(chain.joints.size());
   const JointConstants* joint = chain.joints.data();
-  std::array<spatial::Transform, kCapacity> x;   // frame i in frame i-1
-  std::array<spatial::Force, kCapacity> f;       // RNEA forces, then summed towards the root
+  std::array<spatial::Transform, kCapacity> x;  // frame i in frame i-1
+  std::array<spatial::Force, kCapacity> f;      // RNEA forces, then summed towards the root
   std::array<spatial::Inertia, kCapacity> composite;
 
   // Forward: velocities, velocity-product accelerations (q'' = 0, no gravity), forces.

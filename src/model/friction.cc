@@ -8,8 +8,7 @@ Friction Friction::Default(int dof) {
 }
 
 Friction Friction::None(int dof) {
-  return Friction{Eigen::VectorXd::Zero(dof), Eigen::VectorXd::Zero(dof),
-                  Eigen::VectorXd::Ones(dof)};
+  return Friction{Eigen::VectorXd::Zero(dof), Eigen::VectorXd::Zero(dof), Eigen::VectorXd::Ones(dof)};
 }
 
 }  // namespace tstune

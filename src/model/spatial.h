@@ -21,14 +21,10 @@ struct Force {
 };
 
 // m x, the motion cross product (crm).
-inline Motion Cross(const Motion& m, const Motion& x) {
-  return {m.w.cross(x.w), m.w.cross(x.v) + m.v.cross(x.w)};
-}
+inline Motion Cross(const Motion& m, const Motion& x) { return {m.w.cross(x.w), m.w.cross(x.v) + m.v.cross(x.w)}; }
 
 // m x* f, the force cross product (crf).
-inline Force Cross(const Motion& m, const Force& f) {
-  return {m.w.cross(f.n) + m.v.cross(f.f), m.w.cross(f.f)};
-}
+inline Force Cross(const Motion& m, const Force& f) { return {m.w.cross(f.n) + m.v.cross(f.f), m.w.cross(f.f)}; }
 
 // A rigid body's spatial inertia about a frame's origin: mass [kg], first moment
 // h = m c [kg m] (c the centre of mass), rotational inertia about the origin [kg m^2].

@@ -8,10 +8,8 @@ TwoLinkParameters TwoLinkParameters::Paper() { return TwoLinkParameters{}; }
 
 TwoLinkArm::TwoLinkArm(const TwoLinkParameters& parameters) : p_(parameters) {}
 
-void TwoLinkArm::FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
-                              const Eigen::Ref<const Eigen::VectorXd>& qd,
-                              Eigen::Ref<Eigen::MatrixXd> mass,
-                              Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
+void TwoLinkArm::FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                              Eigen::Ref<Eigen::MatrixXd> mass, Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
                               Eigen::Ref<Eigen::VectorXd> gravity) const {
   const double m1 = p_.link_mass[0], m2 = p_.link_mass[1];
   const double l1 = p_.link_length[0];
@@ -40,8 +38,7 @@ void TwoLinkArm::FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
 }
 
 void TwoLinkArm::FillCoriolisMatrix(const Eigen::Ref<const Eigen::VectorXd>& q,
-                                    const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                    Eigen::Ref<Eigen::MatrixXd> c) const {
+                                    const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::MatrixXd> c) const {
   const double h = p_.link_mass[1] * p_.link_length[0] * p_.com_distance[1] * std::sin(q[1]);
   c(0, 0) = -h * qd[1];
   c(0, 1) = -h * (qd[0] + qd[1]);

@@ -6,13 +6,13 @@
 #include <fstream>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <utility>
 #include <vector>
-#include <sstream>
 
-#include <Eigen/Eigenvalues>
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
+#include <Eigen/Eigenvalues>
 
 #include "model/urdf_errors.h"
 #include "model/urdf_precheck.h"
@@ -99,9 +99,7 @@ urdf::ModelInterfaceSharedPtr Parse(const std::string& text, const UrdfErrors& e
   return model;
 }
 
-bool Finite(const urdf::Vector3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
+bool Finite(const urdf::Vector3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // An <origin>: xyz and the rotation urdfdom made of rpy (fixed-axis roll, pitch, yaw).
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
@@ -115,8 +113,7 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
 
 bool FinitePose(const urdf::Pose& pose) {
   const urdf::Rotation& r = pose.rotation;
-  return Finite(pose.position) && std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z) &&
-         std::isfinite(r.w);
+  return Finite(pose.position) && std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z) && std::isfinite(r.w);
 }
 
 Eigen::Isometry3d JointOrigin(const urdf::Joint& joint, const UrdfErrors& errors) {
@@ -236,7 +233,8 @@ SerialChain LoadUrdfChain(const std::string& path, const std::string& root, cons
 SerialChain LoadUrdfChainFromText(const std::string& text, const std::string& path, const std::string& root,
                                   const std::string& tip) {
   const UrdfErrors errors(path);
-  if (text.size() > kMaxUrdfBytes) errors.File(std::to_string(text.size()) + " bytes; a URDF file may have at most " + std::to_string(kMaxUrdfBytes));
+  if (text.size() > kMaxUrdfBytes)
+    errors.File(std::to_string(text.size()) + " bytes; a URDF file may have at most " + std::to_string(kMaxUrdfBytes));
   PrecheckUrdf(text, errors);
   const urdf::ModelInterfaceSharedPtr model = Parse(text, errors);
   const std::vector<urdf::JointSharedPtr> path_joints = PathJoints(*model, root, tip, errors);
@@ -301,8 +299,9 @@ SerialChain LoadUrdfChainFromText(const std::string& text, const std::string& pa
     }
     accumulator.Fill(&body);
     if (body.mass <= 0.0) {
-      errors.Link(body.name, "no inertial on it or on the links merged into it: every body a chain joint "
-                             "moves needs a mass");
+      errors.Link(body.name,
+                  "no inertial on it or on the links merged into it: every body a chain joint "
+                  "moves needs a mass");
     }
     chain.bodies.push_back(std::move(body));
   }

@@ -32,7 +32,8 @@ void CheckAttributes(const TiXmlElement& element, const std::string& where, cons
                      const UrdfErrors& errors) {
   for (const TiXmlAttribute* a = element.FirstAttribute(); a != nullptr; a = a->Next()) {
     if (std::string(a->Name()) == "joint" || FiniteNumbers(a->Value())) continue;
-    const std::string rule = where + " " + a->Name() + " '" + UrdfErrors::Short(a->Value()) + "' is not a finite number";
+    const std::string rule =
+        where + " " + a->Name() + " '" + UrdfErrors::Short(a->Value()) + "' is not a finite number";
     if (joint) errors.Joint(owner, rule);
     errors.Link(owner, rule);
   }

@@ -10,8 +10,11 @@ namespace {
 
 // "evaluation 3 of island 0 of the global stage": the key in words, for a message.
 std::string Name(const EvaluationKey& key) {
-  static const char* const kStages[] = {"the start point", "the screening stage's stand-in",
-                                        "the screening stage's full", "the global stage", "the polish stage",
+  static const char* const kStages[] = {"the start point",
+                                        "the screening stage's stand-in",
+                                        "the screening stage's full",
+                                        "the global stage",
+                                        "the polish stage",
                                         "the local stage"};
   return "evaluation " + std::to_string(key.index) + " of island " + std::to_string(key.island) + " of " +
          kStages[static_cast<int>(key.stage)];
@@ -22,8 +25,7 @@ std::string Name(const EvaluationKey& key) {
 bool Evaluator::Replay(const EvaluationKey& key, const Eigen::VectorXd& z, Evaluation* out) const {
   const EvaluationRecord* record = options_.history ? options_.history->Find(key) : nullptr;
   if (!record) return false;
-  if (record->z.size() != z.size() ||
-      (record->z - z).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + z.cwiseAbs().maxCoeff())) {
+  if (record->z.size() != z.size() || (record->z - z).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + z.cwiseAbs().maxCoeff())) {
     throw HistoryMismatch("the history does not match this problem (" + Name(key) + " was at another point)",
                           HistoryMismatch::Advice::kSameProblemAndBuild);
   }
@@ -54,8 +56,7 @@ void Evaluator::Record(const EvaluationKey& key, const Eigen::VectorXd& z, const
 }
 
 std::vector<Evaluation> Evaluator::Run(Stage stage, int island, long first_index,
-                                       const std::vector<Eigen::VectorXd>& points, int threads,
-                                       StageSummary* summary) {
+                                       const std::vector<Eigen::VectorXd>& points, int threads, StageSummary* summary) {
   std::vector<Evaluation> out(points.size());
   std::vector<Eigen::VectorXd> missing;
   std::vector<size_t> missing_at;

@@ -22,8 +22,8 @@ class Evaluator {
 
   // The evaluations of points, keyed (stage, island, first_index + p); counts them (and
   // the replayed ones) in *summary. Throws HistoryMismatch for a record at another point.
-  std::vector<Evaluation> Run(Stage stage, int island, long first_index,
-                              const std::vector<Eigen::VectorXd>& points, int threads, StageSummary* summary);
+  std::vector<Evaluation> Run(Stage stage, int island, long first_index, const std::vector<Eigen::VectorXd>& points,
+                              int threads, StageSummary* summary);
 
   // Starts counting a new stage for progress reports. A resumed stage's clock goes on
   // from the largest elapsed time on record for it (all islands' records, replayed or not

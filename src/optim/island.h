@@ -24,9 +24,9 @@ namespace tstune {
 struct Island {
   Stage stage = Stage::kGlobal;  // the history key's stage
   int index = 0;
-  int threads = 1;       // evaluations at once within this island
+  int threads = 1;                             // evaluations at once within this island
   int batch = TunerOptions().surrogate_batch;  // points a surrogate island asks for at a time
-  long budget = 0;       // evaluations this island may make; never exceeded
+  long budget = 0;                             // evaluations this island may make; never exceeded
   std::uint64_t seed = 1;
   double time_limit = 0.0;  // [s] of the stage; 0: none
   Evaluator* evaluator = nullptr;

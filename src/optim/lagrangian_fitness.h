@@ -36,7 +36,8 @@ class LagrangianFitness {
     for (size_t i = 0; i < multipliers_.size(); ++i) {
       const double g = best.constraints[i];
       multipliers_[i] = std::max(0.0, multipliers_[i] + penalties_[i] * g);
-      penalties_[i] = g > 0.0 ? std::min(kMaximumPenalty, 2.0 * penalties_[i]) : std::max(kMinimumPenalty, 0.9 * penalties_[i]);
+      penalties_[i] =
+          g > 0.0 ? std::min(kMaximumPenalty, 2.0 * penalties_[i]) : std::max(kMinimumPenalty, 0.9 * penalties_[i]);
     }
   }
 

@@ -2,8 +2,8 @@
 
 namespace tstune {
 
-LocalEvaluations::LocalEvaluations(const Problem& problem, Evaluator* evaluator, StageSummary* summary,
-                                   double fd_step, int threads, long budget)
+LocalEvaluations::LocalEvaluations(const Problem& problem, Evaluator* evaluator, StageSummary* summary, double fd_step,
+                                   int threads, long budget)
     : evaluator_(evaluator),
       summary_(summary),
       threads_(threads),

@@ -26,8 +26,8 @@ class LocalEvaluations {
  public:
   // fd_step: the probe distance as a fraction of each box width; budget: the most
   // evaluations this stage may make.
-  LocalEvaluations(const Problem& problem, Evaluator* evaluator, StageSummary* summary, double fd_step,
-                   int threads, long budget);
+  LocalEvaluations(const Problem& problem, Evaluator* evaluator, StageSummary* summary, double fd_step, int threads,
+                   long budget);
 
   // The evaluations at z (clamped into the box) and, with probes, at its probes.
   ProbedEvaluations Evaluate(const Eigen::VectorXd& z, bool with_probes);

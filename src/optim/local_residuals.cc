@@ -37,8 +37,7 @@ bool LocalResiduals::Evaluate(double const* const* parameters, double* residuals
   }
 }
 
-bool LocalResiduals::EvaluateOrThrow(double const* const* parameters, double* residuals,
-                                     double** jacobians) const {
+bool LocalResiduals::EvaluateOrThrow(double const* const* parameters, double* residuals, double** jacobians) const {
   const int d = dimension_;
   const int m = num_residuals();
   const Eigen::VectorXd z = Eigen::Map<const Eigen::VectorXd>(parameters[0], d);

@@ -21,7 +21,7 @@ namespace {
 // and mu grows tenfold when the violation did not shrink to a quarter.
 constexpr double kInitialPenalty = 100.0;
 constexpr double kMaximumPenalty = 1e6;
-constexpr int kIterationsPerRound = 5;  // Ceres iterations between multiplier updates
+constexpr int kIterationsPerRound = 5;           // Ceres iterations between multiplier updates
 constexpr double kSmallestCarriedRadius = 1e-3;  // below it a round starts from Ceres's default
 
 ceres::Solver::Options SolverOptions() {
@@ -74,8 +74,8 @@ struct Lagrangian {
 // The rounds of Ceres solves (one without constraints) within the iteration budget.
 // Returns the number of rounds; *last is the last round's summary.
 int SolveInRounds(const TunerOptions& options, int constraints, Lagrangian* lagrangian, LocalResiduals* residuals,
-                  const LocalView& view, const LocalEvaluations& evaluations, ceres::Problem* problem, Eigen::VectorXd* z,
-                  ceres::Solver::Options* solver, ceres::Solver::Summary* last) {
+                  const LocalView& view, const LocalEvaluations& evaluations, ceres::Problem* problem,
+                  Eigen::VectorXd* z, ceres::Solver::Options* solver, ceres::Solver::Summary* last) {
   int iterations_left = options.local_iterations;
   const double default_radius = solver->initial_trust_region_radius;
   int rounds = 0;
@@ -119,7 +119,8 @@ void RunLocalStage(const TunerOptions& options, const Problem& problem, long bud
   evaluator->BeginStage(Stage::kLocal, budget);
   const Eigen::VectorXd lo = problem.LowerBounds(), hi = problem.UpperBounds();
   Eigen::VectorXd z = best->z().cwiseMax(lo).cwiseMin(hi);  // a start Ceres accepts as feasible
-  LocalEvaluations evaluations(problem, evaluator, &summary->local, options.fd_step, std::max(1, options.threads), budget);
+  LocalEvaluations evaluations(problem, evaluator, &summary->local, options.fd_step, std::max(1, options.threads),
+                               budget);
   LocalView view(problem, options.local_smooth);
   auto* residuals = new LocalResiduals(problem, &evaluations, &view, kInitialPenalty);
   ceres::Problem ceres_problem;  // owns residuals
@@ -143,8 +144,8 @@ void RunLocalStage(const TunerOptions& options, const Problem& problem, long bud
       // At most a 5 % shift of the hinge (lambda / mu): an estimate, not a certainty.
       lagrangian.multipliers = FirstOrderMultipliers(start, view, 0.05 * kInitialPenalty);
     }
-    rounds =
-        SolveInRounds(options, constraints, &lagrangian, residuals, view, evaluations, &ceres_problem, &z, &solver, &last);
+    rounds = SolveInRounds(options, constraints, &lagrangian, residuals, view, evaluations, &ceres_problem, &z, &solver,
+                           &last);
   } catch (const LocalBudgetSpent&) {
     // The multiplier sweep alone did not fit: nothing left to refine with.
   }
@@ -163,7 +164,8 @@ void RunLocalStage(const TunerOptions& options, const Problem& problem, long bud
   }
   summary->local.terminations = {termination};
   best->Offer(evaluations.best());
-  summary->local.best_cost = evaluations.best().empty() ? best->evaluation().cost : evaluations.best().evaluation().cost;
+  summary->local.best_cost =
+      evaluations.best().empty() ? best->evaluation().cost : evaluations.best().evaluation().cost;
   summary->local.wall_time = evaluator->StageElapsed();
 }
 

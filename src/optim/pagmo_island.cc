@@ -45,8 +45,7 @@ pagmo::algorithm MakeAlgorithm(const GlobalAlgorithm& a, unsigned seed) {
       // One generation an evolve, state kept between them (memory), never outside the box.
       return pagmo::algorithm(pagmo::cmaes(1, -1, -1, -1, -1, a.step, 1e-9, 1e-9, /*memory=*/true,
                                            /*force_bounds=*/true, seed));
-    case PagmoAlgorithm::kSade:
-      return pagmo::algorithm(pagmo::sade(1, 2, 1, 1e-9, 1e-9, /*memory=*/true, seed));
+    case PagmoAlgorithm::kSade: return pagmo::algorithm(pagmo::sade(1, 2, 1, 1e-9, 1e-9, /*memory=*/true, seed));
     case PagmoAlgorithm::kNone: break;
   }
   throw std::invalid_argument(std::string("pagmo island: ") + a.name + " is not a pagmo algorithm");
@@ -73,8 +72,8 @@ struct PagmoIsland {
         lo(p.LowerBounds()),
         hi(p.UpperBounds()),
         evaluations(std::make_shared<PagmoEvaluations>(
-            [this](const std::vector<Eigen::VectorXd>& points) { return EvaluateKeyed(points); },
-            a.lagrangian, p.num_constraints())),
+            [this](const std::vector<Eigen::VectorXd>& points) { return EvaluateKeyed(points); }, a.lagrangian,
+            p.num_constraints())),
         udp(PagmoProblem(evaluations, lo, hi)) {}
 
   // The island's evaluations, keyed global/<island>/<count>, offered to its best in order.

@@ -39,8 +39,9 @@ std::vector<double> PagmoEvaluations::Fitness(const std::vector<Eigen::VectorXd>
       for (const Eigen::VectorXd& z : points) {
         const Evaluation* e = Answer(z);
         if (!e) {
-          throw std::logic_error("pagmo island: the algorithm asked for a point its look-ahead did not (its "
-                                 "generation depends on its own fitness values; it cannot be evaluated as a batch)");
+          throw std::logic_error(
+              "pagmo island: the algorithm asked for a point its look-ahead did not (its "
+              "generation depends on its own fitness values; it cannot be evaluated as a batch)");
         }
         out.push_back(FitnessOf(*e));
       }

@@ -13,8 +13,7 @@ RecordError Missing(const std::string& name, const char* kind) {
 }  // namespace
 
 bool RecordFields::Has(const std::string& name) const {
-  return numbers.count(name) || integers.count(name) || lists.count(name) || tables.count(name) ||
-         groups.count(name);
+  return numbers.count(name) || integers.count(name) || lists.count(name) || tables.count(name) || groups.count(name);
 }
 
 double RecordFields::Number(const std::string& name) const {
@@ -25,8 +24,8 @@ double RecordFields::Number(const std::string& name) const {
 
 long RecordFields::Integer(const std::string& name) const {
   if (const auto it = integers.find(name); it != integers.end()) return it->second;
-  if (const auto it = numbers.find(name); it != numbers.end() && std::isfinite(it->second) &&
-                                          it->second == std::floor(it->second)) {
+  if (const auto it = numbers.find(name);
+      it != numbers.end() && std::isfinite(it->second) && it->second == std::floor(it->second)) {
     return static_cast<long>(it->second);
   }
   throw Missing(name, "a whole number");

@@ -88,7 +88,8 @@ ScreeningLeads RunScreeningStage(const TunerOptions& options, const ScreeningPla
     }
     const long index = static_cast<long>(leads.evaluations.size());
     leads.points.push_back(z);
-    leads.evaluations.push_back(evaluator->Run(Stage::kScreenFull, 0, index, {z}, s.threads, &summary->screen_full).front());
+    leads.evaluations.push_back(
+        evaluator->Run(Stage::kScreenFull, 0, index, {z}, s.threads, &summary->screen_full).front());
     best->Offer(z, leads.evaluations.back());
   };
   if (s.budget > 0) RunSurrogateIsland(*plan.problem, &s);

@@ -28,13 +28,13 @@
 namespace tstune {
 namespace {
 
-constexpr int kFitCenters = 240;        // the model fits at most the nearest this many to the best
+constexpr int kFitCenters = 240;         // the model fits at most the nearest this many to the best
 constexpr int kCandidatesPerGain = 100;  // candidates an iteration: 100 d, at most kMaxCandidates
 constexpr int kMaxCandidates = 2000;
-constexpr double kStepStart = 0.2;      // perturbation sigma, of the unit box
+constexpr double kStepStart = 0.2;       // perturbation sigma, of the unit box
 constexpr double kStepMin = 0.2 / 64.0;  // the finest step: the continued best run's floor
 constexpr int kSuccessesToGrow = 3;
-constexpr double kImprovement = 1e-3;   // a success: the best cost lowered by this fraction
+constexpr double kImprovement = 1e-3;             // a success: the best cost lowered by this fraction
 const double kWeights[] = {0.3, 0.5, 0.8, 0.95};  // on the surrogate value against distance
 // A restart's design crosses the best point found so far into this share of its Latin
 // hypercube points, each coordinate taken from the best with kCrossover's probability: the
@@ -199,8 +199,8 @@ struct SurrogateIsland {
   // Picks `batch` of the candidates: predicted feasible first (else the least predicted
   // violation), then the weighted score of surrogate value and closeness to evaluated or
   // already picked points, one weight of the cycle per pick.
-  std::vector<Eigen::VectorXd> Select(const std::vector<Eigen::VectorXd>& candidates, const CubicRbf& model,
-                                      int* cycle, int batch) const {
+  std::vector<Eigen::VectorXd> Select(const std::vector<Eigen::VectorXd>& candidates, const CubicRbf& model, int* cycle,
+                                      int batch) const {
     const int n = static_cast<int>(candidates.size());
     Eigen::MatrixXd at(d, n), evaluated(d, static_cast<int>(u.size()));
     for (int k = 0; k < n; ++k) at.col(k) = candidates[k];
@@ -295,7 +295,8 @@ struct SurrogateIsland {
     std::iota(rank.begin(), rank.end(), 0);
     std::stable_sort(rank.begin(), rank.end(), [&](int a, int b) { return IsBetter(kept.e[a], kept.e[b]); });
     std::vector<std::pair<Eigen::VectorXd, Evaluation>> bests = run_bests;
-    std::stable_sort(bests.begin(), bests.end(), [](const auto& a, const auto& b) { return IsBetter(a.second, b.second); });
+    std::stable_sort(bests.begin(), bests.end(),
+                     [](const auto& a, const auto& b) { return IsBetter(a.second, b.second); });
     std::vector<Eigen::VectorXd> leads;
     for (const auto& b : bests) leads.push_back(b.first);
     for (int i : rank) leads.push_back(kept.u[i]);
@@ -325,8 +326,7 @@ struct SurrogateIsland {
     if (!island->leads.empty()) step = kFinalStep, final_from = 0;  // refine the leads: no restarts
     int successes = 0, failures = 0, cycle = 0;
     // Failures counted in iterations of `batch` points (the parallel DYCORS rule).
-    const int failures_to_shrink =
-        static_cast<int>(std::ceil(std::max(d, 5) / static_cast<double>(island->batch)));
+    const int failures_to_shrink = static_cast<int>(std::ceil(std::max(d, 5) / static_cast<double>(island->batch)));
     while (island->count < budget) {
       if (island->StopRequested()) return;
       const int batch = static_cast<int>(std::min<long>(island->batch, budget - island->count));
@@ -348,8 +348,8 @@ struct SurrogateIsland {
       const int before = best;  // an index: an Evaluation carries the cost's whole detail
       Evaluate(next);
       const Evaluation& was = e[before];
-      const bool gained = IsBetter(e[best], was) &&
-                          (!was.feasible() || e[best].cost < was.cost - kImprovement * std::abs(was.cost));
+      const bool gained =
+          IsBetter(e[best], was) && (!was.feasible() || e[best].cost < was.cost - kImprovement * std::abs(was.cost));
       if (gained) {
         ++successes, failures = 0;
       } else {
@@ -357,7 +357,7 @@ struct SurrogateIsland {
       }
       if (successes >= kSuccessesToGrow) step = std::min(2.0 * step, kStepStart), successes = 0;
       if (failures >= failures_to_shrink) step /= 2.0, failures = 0;
-      if (step < kStepMin && final_from >= 0) step = kStepMin;  // the last run: no more restarts
+      if (step < kStepMin && final_from >= 0) step = kStepMin;                  // the last run: no more restarts
       if (step < converged_step && final_from < 0 && island->count < budget) {  // (on the last batch: done)
         RunEnded(false);
         KeepIfBest();

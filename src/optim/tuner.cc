@@ -28,8 +28,8 @@ BudgetSplit SplitBudget(const TunerOptions& options, int dimension) {
   }
   // The global stage first gets its minimum; the polish stage what is beyond it, up to its share.
   const long beyond_global = after_start - split.local - static_cast<long>(options.polish_after_per_gain) * dimension;
-  split.polish = std::max(0L, std::min(beyond_global, static_cast<long>(options.polish_share *
-                                                                        static_cast<double>(after_start) + 1e-9)));
+  split.polish = std::max(
+      0L, std::min(beyond_global, static_cast<long>(options.polish_share * static_cast<double>(after_start) + 1e-9)));
   split.global = after_start - split.local - split.polish;
   return split;
 }
@@ -59,9 +59,8 @@ void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* sum
     // The time limit holds for the screening and the global stage together: the global
     // stage gets what the screening stage left (kept positive: 0 would mean no limit).
     constexpr double kNoTimeLeft = 1e-9;  // [s]
-    const double time_limit = options.time_limit > 0.0
-                                  ? std::max(kNoTimeLeft, options.time_limit - summary->screen.wall_time)
-                                  : 0.0;
+    const double time_limit =
+        options.time_limit > 0.0 ? std::max(kNoTimeLeft, options.time_limit - summary->screen.wall_time) : 0.0;
     RunGlobalStage(options, problem, budget.global - screening.budget, time_limit, leads, &evaluator, summary, &best);
     summary->interrupted = options.interrupt && options.interrupt->load();
     if (summary->interrupted) summary->global.terminations = {{Termination::Reason::kInterrupted}};
@@ -79,6 +78,5 @@ void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* sum
   summary->best_z = best.z();
   summary->best = best.evaluation();
 }
-
 
 }  // namespace tstune

@@ -258,8 +258,7 @@ class MpiDispatcher::PostOffice {
   std::thread post_;
 };
 
-MpiDispatcher::MpiDispatcher(const MpiWorld& world, int threads, const std::vector<int>& worker_threads,
-                             int case_count)
+MpiDispatcher::MpiDispatcher(const MpiWorld& world, int threads, const std::vector<int>& worker_threads, int case_count)
     : office_(std::make_unique<PostOffice>(world, threads, worker_threads, case_count)) {}
 
 MpiDispatcher::~MpiDispatcher() = default;

@@ -74,8 +74,7 @@ Metrics Evaluate(const Trajectory& tr, const MetricOptions& options) {
 
   // Convergence on the window [0, window_end]; a run that failed inside it never converged.
   const long last = LastSampleInWindow(tr, options.window_end);
-  const bool failed_in_window =
-      tr.status != SimulationStatus::kCompleted && tr.failure_time <= options.window_end;
+  const bool failed_in_window = tr.status != SimulationStatus::kCompleted && tr.failure_time <= options.window_end;
   m.convergence_time = Eigen::VectorXd::Constant(n, kNaN);
   m.convergence.assign(n, ConvergenceStatus::kExcluded);
   double earliest = kInf, latest = -kInf;
@@ -91,9 +90,7 @@ Metrics Evaluate(const Trajectory& tr, const MetricOptions& options) {
     earliest = std::min(earliest, t);
     latest = std::max(latest, t);
   }
-  m.sync_spread = earliest == kInf && latest == -kInf ? 0.0
-                  : std::isinf(latest)                ? kInf
-                                                      : latest - earliest;
+  m.sync_spread = earliest == kInf && latest == -kInf ? 0.0 : std::isinf(latest) ? kInf : latest - earliest;
 
   // Direction drift after the sliding surface is reached.
   m.sliding_time = kNaN;

@@ -9,12 +9,12 @@
 
 #include <Eigen/Core>
 
+#include "sim/small_ldlt.h"
+#include "sim/waveform_sampler.h"
 #include "tstune/model/actuator_faults.h"
 #include "tstune/model/arm_model.h"
 #include "tstune/model/friction.h"
-#include "sim/small_ldlt.h"
 #include "tstune/sim/waveform.h"
-#include "sim/waveform_sampler.h"
 
 namespace tstune {
 
@@ -23,8 +23,7 @@ struct PlantWorkspaceT;
 
 class Plant {
  public:
-  Plant(std::shared_ptr<const ArmModel> arm, Friction friction, Waveform disturbance,
-        ActuatorFaults faults)
+  Plant(std::shared_ptr<const ArmModel> arm, Friction friction, Waveform disturbance, ActuatorFaults faults)
       : arm_(std::move(arm)),
         friction_(std::move(friction)),
         disturbance_(std::move(disturbance)),
@@ -37,32 +36,34 @@ class Plant {
 
   // Forward dynamics: qdd (n) [rad/s^2] under commanded torque tau (n) [N m] at time t [s].
   template <int N, class VecIn, class VecTau, class Out>
-  void Acceleration(double t, const VecIn& q, const VecIn& qd, const VecTau& tau,
-                    PlantWorkspaceT<N>* ws, Out&& qdd) const {
+  void Acceleration(double t, const VecIn& q, const VecIn& qd, const VecTau& tau, PlantWorkspaceT<N>* ws,
+                    Out&& qdd) const {
     arm_->ComputeDynamics(q, qd, &ws->terms);
     PrepareForces(t, qd, ws);
-    ws->rhs = ws->effectiveness.cwiseProduct(tau) + ws->bias - ws->terms.coriolis_times_qd -
-              ws->terms.gravity - ws->friction - ws->disturbance;
+    ws->rhs = ws->effectiveness.cwiseProduct(tau) + ws->bias - ws->terms.coriolis_times_qd - ws->terms.gravity -
+              ws->friction - ws->disturbance;
     qdd = ws->rhs;
     // A mass matrix that is not positive definite (a non-finite state): a NaN acceleration,
     // which the simulator reports as a status, instead of a solve with a stale factor.
-    if (!ws->mass_factor.Compute(ws->terms.mass)) qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
-    else ws->mass_factor.SolveInPlace(qdd);
+    if (!ws->mass_factor.Compute(ws->terms.mass))
+      qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
+    else
+      ws->mass_factor.SolveInPlace(qdd);
   }
 
   // Inverse dynamics through the faults: the commanded torque tau (n) [N m] that makes the
   // plant accelerate at qdd. Returns false when a faulty actuator has no effectiveness left.
   template <int N, class VecIn, class Vec>
-  bool TorqueForAcceleration(double t, const VecIn& q, const VecIn& qd, const Vec& qdd,
-                             PlantWorkspaceT<N>* ws, Vec& tau) const {
+  bool TorqueForAcceleration(double t, const VecIn& q, const VecIn& qd, const Vec& qdd, PlantWorkspaceT<N>* ws,
+                             Vec& tau) const {
     arm_->ComputeDynamics(q, qd, &ws->terms);
     return TorqueForAcceleration(t, ws->terms, qd, qdd, ws, tau);
   }
 
   // As above, with M, C q', G already known at (q, qd) (a plant equal to the nominal model).
   template <int N, class VecIn, class Vec>
-  bool TorqueForAcceleration(double t, const DynamicsTermsT<N>& terms, const VecIn& qd,
-                             const Vec& qdd, PlantWorkspaceT<N>* ws, Vec& tau) const {
+  bool TorqueForAcceleration(double t, const DynamicsTermsT<N>& terms, const VecIn& qd, const Vec& qdd,
+                             PlantWorkspaceT<N>* ws, Vec& tau) const {
     if (!ActuatorsEffective(t, ws)) return false;
     PrepareForces(t, qd, ws);
     ws->rhs.noalias() = terms.mass.lazyProduct(qdd);

@@ -47,13 +47,17 @@ void CheckRunnable(const Scenario& scenario, int dof, int fixed_size) {
   TSTUNE_CHECK(DtDividesTheSamplePeriod(scenario));
 }
 
-const char* SimulationModeToString(SimulationMode mode) {
-  return mode == SimulationMode::kIdeal ? "ideal" : "sampled";
-}
+const char* SimulationModeToString(SimulationMode mode) { return mode == SimulationMode::kIdeal ? "ideal" : "sampled"; }
 
 bool StringToSimulationMode(const std::string& name, SimulationMode* mode) {
-  if (name == "ideal") { *mode = SimulationMode::kIdeal; return true; }
-  if (name == "sampled") { *mode = SimulationMode::kSampled; return true; }
+  if (name == "ideal") {
+    *mode = SimulationMode::kIdeal;
+    return true;
+  }
+  if (name == "sampled") {
+    *mode = SimulationMode::kSampled;
+    return true;
+  }
   return false;
 }
 
@@ -66,8 +70,7 @@ Scenario Scenario::Paper() {
   s.name = "paper";
   s.reference = Waveform(2);
   s.reference.offset() << 0.5, 0.0;
-  s.reference.terms() = {{0, WaveShape::kSin, 0.14, 0.5, 0.0, 0.0},
-                         {1, WaveShape::kCos, 0.14, 0.5, 0.0, 0.0}};
+  s.reference.terms() = {{0, WaveShape::kSin, 0.14, 0.5, 0.0, 0.0}, {1, WaveShape::kCos, 0.14, 0.5, 0.0, 0.0}};
   s.disturbance = Waveform(2);
   s.disturbance.terms() = {{0, WaveShape::kCos, 0.8, 0.01, 0.0, 0.0},
                            {0, WaveShape::kSin, 2.5, 0.1, 0.0, 0.0},

@@ -34,8 +34,7 @@ class SimulationT {
 
   // nominal: the controller's model. The plant is nominal perturbed by scenario.plant.
   // controller.gains must be admissible and scenario valid (config.h checks both).
-  SimulationT(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
-              const Scenario& scenario);
+  SimulationT(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller, const Scenario& scenario);
 
   // Advances by up to max_steps integrator steps; returns true while the run goes on.
   bool Advance(long max_steps);
@@ -89,9 +88,8 @@ class SimulationT {
   SmallLdltT<N> nominal_factor_;
   WaveformSampler reference_signal_;
   PlantWorkspaceT<N> plant_ws_;
-  Vec q_, qd_, q_ref_, qd_ref_, qdd_ref_, e_, ed_, sw_, sw_rate_, v_,
-      s_, tau_, qdd_, xe_, x_tilde_, xa_rate_, xe_rate_, xe_hat_rate_, x_tilde_rate_, d_hat_, d_, q_meas_,
-      qd_meas_;
+  Vec q_, qd_, q_ref_, qd_ref_, qdd_ref_, e_, ed_, sw_, sw_rate_, v_, s_, tau_, qdd_, xe_, x_tilde_, xa_rate_, xe_rate_,
+      xe_hat_rate_, x_tilde_rate_, d_hat_, d_, q_meas_, qd_meas_;
 };
 
 extern template class SimulationT<2>;

@@ -8,7 +8,8 @@ std::vector<SimulationCase> MakeCases(const std::shared_ptr<const ArmModel>& arm
                                       const std::vector<Scenario>& scenarios, const MetricOptions& metrics) {
   std::vector<SimulationCase> cases;
   cases.reserve(scenarios.size());
-  for (const Scenario& scenario : scenarios) cases.push_back({arm, controller, scenario, metrics.ForScenario(scenario)});
+  for (const Scenario& scenario : scenarios)
+    cases.push_back({arm, controller, scenario, metrics.ForScenario(scenario)});
   return cases;
 }
 

@@ -14,7 +14,7 @@ namespace tstune {
 namespace simulation_detail {
 
 inline std::shared_ptr<const ArmModel> PlantModel(const std::shared_ptr<const ArmModel>& nominal,
-                                           const PlantPerturbation& perturbation) {
+                                                  const PlantPerturbation& perturbation) {
   if (perturbation.IsIdentity()) return nominal;
   return nominal->Perturbed(perturbation);
 }
@@ -22,7 +22,7 @@ inline std::shared_ptr<const ArmModel> PlantModel(const std::shared_ptr<const Ar
 // The preconditions, checked once before any member is sized from them (sim/check.h;
 // out of line in scenario.cc, so that they leave this file's inlining alone).
 inline std::shared_ptr<const ArmModel> CheckedNominal(std::shared_ptr<const ArmModel> nominal, int fixed_size,
-                                               const Scenario& scenario) {
+                                                      const Scenario& scenario) {
   TSTUNE_CHECK(nominal != nullptr);
   CheckRunnable(scenario, nominal->dof(), fixed_size);
   return nominal;
@@ -31,8 +31,8 @@ inline std::shared_ptr<const ArmModel> CheckedNominal(std::shared_ptr<const ArmM
 }  // namespace simulation_detail
 
 template <int N>
-SimulationT<N>::SimulationT(std::shared_ptr<const ArmModel> nominal,
-                            const ControllerSettings& controller, const Scenario& scenario)
+SimulationT<N>::SimulationT(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
+                            const Scenario& scenario)
     : nominal_(simulation_detail::CheckedNominal(std::move(nominal), N, scenario)),
       scenario_(scenario),
       plant_(simulation_detail::PlantModel(nominal_, scenario.plant), scenario.friction, scenario.disturbance,
@@ -53,9 +53,33 @@ SimulationT<N>::SimulationT(std::shared_ptr<const ArmModel> nominal,
   const int n = n_;
   const bool ideal = scenario_.mode == SimulationMode::kIdeal;
   for (State* v : {&x_, &x_stage_, &k1_, &k2_, &k3_, &k4_}) v->setZero(3 * n);
-  for (Vec* v : {&xa_, &xe_hat_, &xe_previous_, &torque_limit_, &q_, &qd_, &q_ref_, &qd_ref_, &qdd_ref_, &e_, &ed_, &sw_, &sw_rate_, &v_,
-                 &s_, &tau_, &qdd_, &xe_, &x_tilde_, &xa_rate_, &xe_rate_, &xe_hat_rate_, &x_tilde_rate_, &d_hat_,
-                 &d_, &q_meas_, &qd_meas_}) {
+  for (Vec* v : {&xa_,
+                 &xe_hat_,
+                 &xe_previous_,
+                 &torque_limit_,
+                 &q_,
+                 &qd_,
+                 &q_ref_,
+                 &qd_ref_,
+                 &qdd_ref_,
+                 &e_,
+                 &ed_,
+                 &sw_,
+                 &sw_rate_,
+                 &v_,
+                 &s_,
+                 &tau_,
+                 &qdd_,
+                 &xe_,
+                 &x_tilde_,
+                 &xa_rate_,
+                 &xe_rate_,
+                 &xe_hat_rate_,
+                 &x_tilde_rate_,
+                 &d_hat_,
+                 &d_,
+                 &q_meas_,
+                 &qd_meas_}) {
     v->setZero(n);
   }
   has_torque_limit_ = scenario_.torque_limit.size() == n;
@@ -126,15 +150,16 @@ bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool recor
     if (!x_tilde_zero) {  // the only solve of this mode: factor M here, not every stage
       xe_rate_ = controller_.settings().gains.gamma1 * x_tilde_;
       // Not positive definite only at a non-finite state: NaN, reported as a status.
-      if (nominal_factor_.Compute(nominal_terms_.mass)) nominal_factor_.SolveInPlace(xe_rate_);
-      else xe_rate_.setConstant(std::numeric_limits<double>::quiet_NaN());
+      if (nominal_factor_.Compute(nominal_terms_.mass))
+        nominal_factor_.SolveInPlace(xe_rate_);
+      else
+        xe_rate_.setConstant(std::numeric_limits<double>::quiet_NaN());
       qdd_ -= xe_rate_;
     }
     if (need_torque) {
-      const bool solvable =
-          plant_is_nominal_
-              ? plant_.TorqueForAcceleration(t, nominal_terms_, qd_, qdd_, &plant_ws_, tau_)
-              : plant_.TorqueForAcceleration(t, q_, qd_, qdd_, &plant_ws_, tau_);
+      const bool solvable = plant_is_nominal_
+                                ? plant_.TorqueForAcceleration(t, nominal_terms_, qd_, qdd_, &plant_ws_, tau_)
+                                : plant_.TorqueForAcceleration(t, q_, qd_, qdd_, &plant_ws_, tau_);
       if (!solvable) return false;
       if (ClampTorque(&tau_)) plant_.Acceleration(t, q_, qd_, tau_, &plant_ws_, qdd_);
     } else if (!plant_.ActuatorsEffective(t, &plant_ws_)) {
@@ -313,6 +338,5 @@ bool SimulationT<N>::Advance(long max_steps) {
   }
   return !finished_;
 }
-
 
 }  // namespace tstune

@@ -86,7 +86,8 @@ SmoothMetrics EvaluateSmooth(const Trajectory& tr, const MetricOptions& options,
 
   // Peaks.
   m.torque_peak = Eigen::VectorXd::Zero(n);
-  for (int i = 0; i < n; ++i) m.torque_peak[i] = SoftPeak(tr.tau.row(i).head(tr.size()).transpose().array(), o.peak_order);
+  for (int i = 0; i < n; ++i)
+    m.torque_peak[i] = SoftPeak(tr.tau.row(i).head(tr.size()).transpose().array(), o.peak_order);
   if (!std::isnan(exact.post_fault_max_error)) {
     long first = 0;
     while (first < tr.size() && tr.time[first] < options.fault_times.front()) ++first;

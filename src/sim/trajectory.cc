@@ -26,10 +26,8 @@ Trajectory::Trajectory(int dof, long capacity)
       s(Eigen::MatrixXd::Zero(dof, capacity)) {}
 
 void Trajectory::Append(double t, const Eigen::Ref<const Eigen::VectorXd>& q_t,
-                        const Eigen::Ref<const Eigen::VectorXd>& qd_t,
-                        const Eigen::Ref<const Eigen::VectorXd>& q_ref_t,
-                        const Eigen::Ref<const Eigen::VectorXd>& tau_t,
-                        const Eigen::Ref<const Eigen::VectorXd>& d_t,
+                        const Eigen::Ref<const Eigen::VectorXd>& qd_t, const Eigen::Ref<const Eigen::VectorXd>& q_ref_t,
+                        const Eigen::Ref<const Eigen::VectorXd>& tau_t, const Eigen::Ref<const Eigen::VectorXd>& d_t,
                         const Eigen::Ref<const Eigen::VectorXd>& d_hat_t,
                         const Eigen::Ref<const Eigen::VectorXd>& s_t) {
   // Once per recorded row: two compares, against a write past the matrices' end.

@@ -7,8 +7,14 @@ namespace tstune {
 const char* WaveShapeToString(WaveShape shape) { return shape == WaveShape::kSin ? "sin" : "cos"; }
 
 bool StringToWaveShape(const std::string& name, WaveShape* shape) {
-  if (name == "sin") { *shape = WaveShape::kSin; return true; }
-  if (name == "cos") { *shape = WaveShape::kCos; return true; }
+  if (name == "sin") {
+    *shape = WaveShape::kSin;
+    return true;
+  }
+  if (name == "cos") {
+    *shape = WaveShape::kCos;
+    return true;
+  }
   return false;
 }
 
@@ -21,16 +27,15 @@ void Waveform::Evaluate(double t, Eigen::Ref<Eigen::VectorXd> value) const {
   }
 }
 
-void Waveform::Evaluate(double t, Eigen::Ref<Eigen::VectorXd> value,
-                        Eigen::Ref<Eigen::VectorXd> first,
+void Waveform::Evaluate(double t, Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::VectorXd> first,
                         Eigen::Ref<Eigen::VectorXd> second) const {
   value = offset_;
   first.setZero();
   second.setZero();
   for (const SinusoidTerm& term : terms_) {
     const double arg = TermArgument(term, t);
-    AddTermWithDerivatives(term, t, std::sin(arg), std::cos(arg), &value[term.channel],
-                           &first[term.channel], &second[term.channel]);
+    AddTermWithDerivatives(term, t, std::sin(arg), std::cos(arg), &value[term.channel], &first[term.channel],
+                           &second[term.channel]);
   }
 }
 

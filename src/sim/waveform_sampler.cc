@@ -88,8 +88,7 @@ void WaveformSampler::Evaluate(double t, Eigen::Ref<Eigen::VectorXd> value) {
   }
 }
 
-void WaveformSampler::Evaluate(double t, Eigen::Ref<Eigen::VectorXd> value,
-                               Eigen::Ref<Eigen::VectorXd> first,
+void WaveformSampler::Evaluate(double t, Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::VectorXd> first,
                                Eigen::Ref<Eigen::VectorXd> second) {
   long k = 0;
   if (!OnGrid(t, &k)) {
@@ -106,8 +105,8 @@ void WaveformSampler::Evaluate(double t, Eigen::Ref<Eigen::VectorXd> value,
   const std::vector<SinusoidTerm>& terms = waveform_.terms();
   for (std::size_t i = 0; i < terms.size(); ++i) {
     const int channel = terms[i].channel;
-    AddTermWithDerivatives(terms[i], t, phasors_[i].sin_arg, phasors_[i].cos_arg, &value[channel],
-                           &first[channel], &second[channel]);
+    AddTermWithDerivatives(terms[i], t, phasors_[i].sin_arg, phasors_[i].cos_arg, &value[channel], &first[channel],
+                           &second[channel]);
   }
 }
 

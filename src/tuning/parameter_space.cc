@@ -10,22 +10,16 @@ ParameterSpace::ParameterSpace(std::vector<TunedParameter> parameters, const Gai
 std::vector<TunedParameter> ParameterSpace::DefaultParameters() {
   using S = ParameterScale;
   // Strict inequalities of the admissible set are kept with a margin of 0.02.
-  return {{"zeta1", 0.05, 50.0, S::kLog},   {"zeta2", 0.1, 100.0, S::kLog},
-          {"varrho1", 0.01, 20.0, S::kLog}, {"varrho2", 0.005, 20.0, S::kLog},
-          {"p1", 0.52, 0.98, S::kLinear},   {"p2", 0.05, 0.95, S::kLinear},
-          {"g1", 1.02, 3.0, S::kLinear},    {"g2", 1.02, 3.0, S::kLinear},
-          {"xi", 1e-4, 0.1, S::kLog},       {"gamma1", 1e-3, 10.0, S::kLog},
-          {"gamma2", 0.1, 100.0, S::kLog},  {"gamma3", 0.1, 100.0, S::kLog},
-          {"gamma4", 1.0, 1000.0, S::kLog}, {"beta", 0.05, 0.95, S::kLinear}};
+  return {{"zeta1", 0.05, 50.0, S::kLog},    {"zeta2", 0.1, 100.0, S::kLog},  {"varrho1", 0.01, 20.0, S::kLog},
+          {"varrho2", 0.005, 20.0, S::kLog}, {"p1", 0.52, 0.98, S::kLinear},  {"p2", 0.05, 0.95, S::kLinear},
+          {"g1", 1.02, 3.0, S::kLinear},     {"g2", 1.02, 3.0, S::kLinear},   {"xi", 1e-4, 0.1, S::kLog},
+          {"gamma1", 1e-3, 10.0, S::kLog},   {"gamma2", 0.1, 100.0, S::kLog}, {"gamma3", 0.1, 100.0, S::kLog},
+          {"gamma4", 1.0, 1000.0, S::kLog},  {"beta", 0.05, 0.95, S::kLinear}};
 }
 
 namespace {
-double ToZ(const TunedParameter& p, double gain) {
-  return p.scale == ParameterScale::kLog ? std::log10(gain) : gain;
-}
-double FromZ(const TunedParameter& p, double z) {
-  return p.scale == ParameterScale::kLog ? std::pow(10.0, z) : z;
-}
+double ToZ(const TunedParameter& p, double gain) { return p.scale == ParameterScale::kLog ? std::log10(gain) : gain; }
+double FromZ(const TunedParameter& p, double z) { return p.scale == ParameterScale::kLog ? std::pow(10.0, z) : z; }
 }  // namespace
 
 Eigen::VectorXd ParameterSpace::LowerBounds() const {

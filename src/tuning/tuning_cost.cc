@@ -10,8 +10,8 @@
 namespace tstune {
 
 const std::array<const char*, kNumCostTerms>& CostTermNames() {
-  static const std::array<const char*, kNumCostTerms> names = {
-      "iae", "sync_spread", "torque_effort", "torque_tv", "post_fault_error"};
+  static const std::array<const char*, kNumCostTerms> names = {"iae", "sync_spread", "torque_effort", "torque_tv",
+                                                               "post_fault_error"};
   return names;
 }
 
@@ -20,14 +20,19 @@ const char* CostAggregateToString(CostAggregate aggregate) {
 }
 
 bool StringToCostAggregate(const std::string& name, CostAggregate* aggregate) {
-  if (name == "mean") { *aggregate = CostAggregate::kMean; return true; }
-  if (name == "worst") { *aggregate = CostAggregate::kWorst; return true; }
+  if (name == "mean") {
+    *aggregate = CostAggregate::kMean;
+    return true;
+  }
+  if (name == "worst") {
+    *aggregate = CostAggregate::kWorst;
+    return true;
+  }
   return false;
 }
 
 int CostConstraints::count() const {
-  return (settling_bound_max > 0) + (torque_peak_max > 0) + (torque_peak_max_relative > 0) +
-         (sync_spread_max > 0);
+  return (settling_bound_max > 0) + (torque_peak_max > 0) + (torque_peak_max_relative > 0) + (sync_spread_max > 0);
 }
 
 bool CostEvaluation::feasible() const { return violation() == 0.0; }
@@ -38,10 +43,9 @@ double CostEvaluation::violation() const {
   return v;
 }
 
-TuningCost::TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings base,
-                       std::vector<Scenario> scenarios, MetricOptions metrics, CostOptions options,
-                       CostConstraints constraints, ParameterSpace space, int threads,
-                       const JobDispatcher* dispatcher)
+TuningCost::TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings base, std::vector<Scenario> scenarios,
+                       MetricOptions metrics, CostOptions options, CostConstraints constraints, ParameterSpace space,
+                       int threads, const JobDispatcher* dispatcher)
     : cases_(std::make_shared<const std::vector<SimulationCase>>(Cases(arm, base, scenarios, metrics))),
       scenarios_(std::move(scenarios)),
       options_(options),
@@ -64,8 +68,9 @@ std::vector<Scenario> TuningCost::ScreeningScenarios(const std::vector<Scenario>
   return coarse;
 }
 
-std::vector<SimulationCase> TuningCost::Cases(const std::shared_ptr<const ArmModel>& arm, const ControllerSettings& base,
-                                              const std::vector<Scenario>& scenarios, const MetricOptions& metrics) {
+std::vector<SimulationCase> TuningCost::Cases(const std::shared_ptr<const ArmModel>& arm,
+                                              const ControllerSettings& base, const std::vector<Scenario>& scenarios,
+                                              const MetricOptions& metrics) {
   std::vector<SimulationCase> cases = MakeCases(arm, base, scenarios, metrics);
   const std::vector<SimulationCase> coarse = MakeCases(arm, base, ScreeningScenarios(scenarios), metrics);
   cases.insert(cases.end(), coarse.begin(), coarse.end());
@@ -90,8 +95,7 @@ TuningCost::TuningCost(ScreeningOf of)
 std::unique_ptr<Problem> TuningCost::Screening(double* cost_ratio) const {
   // Only the problem itself has one (its scenarios are the first cases), and only when
   // Cases made screening cases.
-  if (case_of_scenario_.empty() || case_of_scenario_.front() != 0 ||
-      cases_->size() != 2 * scenarios_.size()) {
+  if (case_of_scenario_.empty() || case_of_scenario_.front() != 0 || cases_->size() != 2 * scenarios_.size()) {
     return nullptr;
   }
   long fewest = std::numeric_limits<long>::max();  // steps per sample: the dearest ratio
@@ -151,9 +155,8 @@ CostEvaluation TuningCost::Combine(const Gains& gains, const std::vector<Metrics
     }
     normalised[2] = Ratio(m.torque_effort, b.torque_effort, 1e-12);
     normalised[3] = Ratio(m.torque_tv.sum(), b.torque_tv.sum(), 1e-12);
-    normalised[4] = std::isnan(m.post_fault_max_error)
-                        ? 0.0
-                        : Ratio(m.post_fault_max_error, b.post_fault_max_error, 1e-12);
+    normalised[4] =
+        std::isnan(m.post_fault_max_error) ? 0.0 : Ratio(m.post_fault_max_error, b.post_fault_max_error, 1e-12);
     double cost = 0.0;
     for (int k = 0; k < kNumCostTerms; ++k) {
       // A term that does not count must not carry a NaN in: 0 * NaN is NaN.
@@ -231,8 +234,7 @@ void TuningCost::CombineSmooth(const Gains& gains, const std::vector<Metrics>& m
   add(constraints_.sync_spread_max, SoftPeak(spread, p));
 }
 
-std::vector<CostEvaluation> TuningCost::EvaluateCosts(const std::vector<Eigen::VectorXd>& points,
-                                                      int threads) const {
+std::vector<CostEvaluation> TuningCost::EvaluateCosts(const std::vector<Eigen::VectorXd>& points, int threads) const {
   const int count = static_cast<int>(scenarios_.size());
   std::vector<Gains> gains(points.size());
   for (size_t p = 0; p < points.size(); ++p) gains[p] = space_.ToGains(points[p]);
@@ -246,7 +248,8 @@ std::vector<CostEvaluation> TuningCost::EvaluateCosts(const std::vector<Eigen::V
   std::vector<CostEvaluation> out;
   out.reserve(points.size());
   for (size_t p = 0; p < points.size(); ++p) {
-    out.push_back(Combine(gains[p], std::vector<Metrics>(metrics.begin() + p * count, metrics.begin() + (p + 1) * count)));
+    out.push_back(
+        Combine(gains[p], std::vector<Metrics>(metrics.begin() + p * count, metrics.begin() + (p + 1) * count)));
   }
   return out;
 }
@@ -355,9 +358,7 @@ Evaluation TuningCost::Restore(const RecordFields& record) const {
 }
 
 int TuningCost::num_residuals() const {
-  return options_.aggregate == CostAggregate::kMean
-             ? static_cast<int>(scenarios_.size()) * kNumCostTerms
-             : 1;
+  return options_.aggregate == CostAggregate::kMean ? static_cast<int>(scenarios_.size()) * kNumCostTerms : 1;
 }
 
 namespace {

@@ -15,11 +15,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tstune/io/config.h"
-#include "tstune/tuning/tuning_cost.h"
 #include "io/json_reader.h"
-#include "tstune/tuning/parameter_space.h"
+#include "tstune/io/config.h"
 #include "tstune/io/tuning_config.h"
+#include "tstune/tuning/parameter_space.h"
+#include "tstune/tuning/tuning_cost.h"
 
 namespace tstune {
 namespace {
@@ -30,8 +30,8 @@ std::unique_ptr<TuningCost> MakeCost(const nlohmann::json& document) {
   const Config config = ParseConfig(document);
   const TuningSettings settings = ParseTuningSettings(config.tuning);
   const ParameterSpace space(settings.parameters, config.controller.gains);
-  return std::make_unique<TuningCost>(config.arm, config.controller, config.scenarios, config.metrics,
-                                      settings.cost, settings.constraints, space, 2);
+  return std::make_unique<TuningCost>(config.arm, config.controller, config.scenarios, config.metrics, settings.cost,
+                                      settings.constraints, space, 2);
 }
 
 const TuningCost& OneScenarioCost() {
@@ -81,8 +81,7 @@ void BM_OneScenarioBatchOf8(benchmark::State& state) {
   state.counters["evaluations_per_second"] =
       benchmark::Counter(static_cast<double>(points.size()) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["simulations_per_second"] = benchmark::Counter(
-      static_cast<double>(points.size() * cost.scenarios().size()) * state.iterations(),
-      benchmark::Counter::kIsRate);
+      static_cast<double>(points.size() * cost.scenarios().size()) * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_OneScenarioBatchOf8)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 

@@ -48,12 +48,18 @@ Options Parse(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--config") o.config = next();
-    else if (a == "--batches") o.batches = std::stoi(next());
-    else if (a == "--points") o.points = std::stoi(next());
-    else if (a == "--threads") o.threads = std::stoi(next());
-    else if (a == "--seed") o.seed = static_cast<unsigned>(std::stoul(next()));
-    else if (a == "--null") o.null_jobs = true;
+    if (a == "--config")
+      o.config = next();
+    else if (a == "--batches")
+      o.batches = std::stoi(next());
+    else if (a == "--points")
+      o.points = std::stoi(next());
+    else if (a == "--threads")
+      o.threads = std::stoi(next());
+    else if (a == "--seed")
+      o.seed = static_cast<unsigned>(std::stoul(next()));
+    else if (a == "--null")
+      o.null_jobs = true;
     else {
       std::fprintf(stderr, "dispatch_bench: unknown argument %s\n", a.c_str());
       std::exit(2);

@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "tstune/io/config.h"
 #include "sim/simulation.h"
+#include "tstune/io/config.h"
 #include "tstune/sim/simulator.h"
 
 namespace tstune {
@@ -25,11 +25,11 @@ void BM_PaperRun(benchmark::State& state, const std::string& mode) {
     benchmark::DoNotOptimize(trajectory.e.data());
   }
   const double steps = static_cast<double>(config.scenario.TotalSteps());
-  state.counters["x_real_time"] = benchmark::Counter(config.scenario.duration * state.iterations(),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] =
+      benchmark::Counter(config.scenario.duration * state.iterations(), benchmark::Counter::kIsRate);
   // Seconds per step (printed with an SI prefix: "1.4u" is 1.4 microseconds).
-  state.counters["s_per_step"] = benchmark::Counter(
-      steps * state.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_step"] =
+      benchmark::Counter(steps * state.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK_CAPTURE(BM_PaperRun, ideal, std::string("ideal"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperRun, sampled, std::string("sampled"))->Unit(benchmark::kMillisecond);
@@ -43,8 +43,8 @@ void BM_PaperRunDynamicSize(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(simulation.trajectory().e.data());
   }
-  state.counters["x_real_time"] = benchmark::Counter(config.scenario.duration * state.iterations(),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] =
+      benchmark::Counter(config.scenario.duration * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PaperRunDynamicSize)->Unit(benchmark::kMillisecond);
 
@@ -55,10 +55,11 @@ void BM_ConfigRun(benchmark::State& state, const std::string& name) {
     Trajectory trajectory = Simulate(config.arm, config.controller, config.scenario);
     benchmark::DoNotOptimize(trajectory.e.data());
   }
-  state.counters["x_real_time"] = benchmark::Counter(config.scenario.duration * state.iterations(),
-                                                     benchmark::Counter::kIsRate);
-  state.counters["s_per_step"] = benchmark::Counter(static_cast<double>(config.scenario.TotalSteps()) * state.iterations(),
-                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["x_real_time"] =
+      benchmark::Counter(config.scenario.duration * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["s_per_step"] =
+      benchmark::Counter(static_cast<double>(config.scenario.TotalSteps()) * state.iterations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK_CAPTURE(BM_ConfigRun, planar3, std::string("planar3"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ConfigRun, ur5, std::string("ur5"))->Unit(benchmark::kMillisecond);
@@ -66,15 +67,16 @@ BENCHMARK_CAPTURE(BM_ConfigRun, ur5, std::string("ur5"))->Unit(benchmark::kMilli
 // The paper's arm through configs/urdf/two_link.urdf (the serial-chain code) against the
 // closed form above (BM_PaperRun/sampled).
 void BM_PaperRunThroughUrdf(benchmark::State& state) {
-  const Config config = LoadConfig(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json", "",
-                                   {R"(arm={"model": "urdf", "urdf": "urdf/two_link.urdf", "root": "base_link", "tip": "tip", "gravity": [0, -9.81, 0]})"},
-                                   nullptr);
+  const Config config = LoadConfig(
+      TSTUNE_SOURCE_DIR "/configs/paper-sampled.json", "",
+      {R"(arm={"model": "urdf", "urdf": "urdf/two_link.urdf", "root": "base_link", "tip": "tip", "gravity": [0, -9.81, 0]})"},
+      nullptr);
   for (auto _ : state) {
     Trajectory trajectory = Simulate(config.arm, config.controller, config.scenario);
     benchmark::DoNotOptimize(trajectory.e.data());
   }
-  state.counters["x_real_time"] = benchmark::Counter(config.scenario.duration * state.iterations(),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] =
+      benchmark::Counter(config.scenario.duration * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PaperRunThroughUrdf)->Unit(benchmark::kMillisecond);
 

@@ -49,9 +49,9 @@ TEST_F(CliTest, SimulateWritesMetricsAndTrajectory) {
   EXPECT_TRUE(r.err.empty()) << r.err;
 
   const nlohmann::json metrics = nlohmann::json::parse(ReadFile(out / "metrics.json"));
-  for (const char* key : {"iae", "ise", "itae", "convergence_time", "sync_spread", "direction_drift",
-                          "torque_effort", "torque_peak", "torque_tv", "post_fault_max_error", "status",
-                          "k1", "k2", "settling_bound", "tstune_version", "tstune_build", "config"}) {
+  for (const char* key : {"iae", "ise", "itae", "convergence_time", "sync_spread", "direction_drift", "torque_effort",
+                          "torque_peak", "torque_tv", "post_fault_max_error", "status", "k1", "k2", "settling_bound",
+                          "tstune_version", "tstune_build", "config"}) {
     EXPECT_TRUE(metrics.contains(key)) << key;
   }
   EXPECT_EQ(metrics["status"], "completed");
@@ -84,8 +84,7 @@ TEST_F(CliTest, SimulateWritesMetricsAndTrajectory) {
 TEST_F(CliTest, GainsFileChangesTheLaw) {
   WriteFile(dir_ / "ew.json", R"({"controller": "elementwise", "gains": {"zeta2": 5.0}})");
   const fs::path out = dir_ / "run";
-  const Result r =
-      Run("simulate " + Quote(kPaper) + " --gains ew.json --out " + Quote(out.string()));
+  const Result r = Run("simulate " + Quote(kPaper) + " --gains ew.json --out " + Quote(out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json metrics = nlohmann::json::parse(ReadFile(out / "metrics.json"));
   EXPECT_EQ(metrics["config"]["controller"]["law"], "elementwise");
@@ -135,12 +134,12 @@ TEST_F(CliTest, NamesArePlain) {
 TEST_F(CliTest, DurationIsAWholeNumberOfSamples) {
   ExpectBadInput("simulate " + Quote(kPaper) + " --set scenario.duration=0.0015",
                  {"scenario.duration", "whole number of sample periods"});
-  ExpectBadInput("simulate " + Quote(kPaper) + " --set scenario.duration=1e7", {"scenario.duration", "more than limits.steps_per_run = 2e+08"});
+  ExpectBadInput("simulate " + Quote(kPaper) + " --set scenario.duration=1e7",
+                 {"scenario.duration", "more than limits.steps_per_run = 2e+08"});
 }
 
 TEST_F(CliTest, StepThatDoesNotDivideTheSamplePeriod) {
-  ExpectBadInput("simulate " + Quote(kPaper) + " --set scenario.dt=3e-4",
-                 {"scenario.dt", "divide the sample period"});
+  ExpectBadInput("simulate " + Quote(kPaper) + " --set scenario.dt=3e-4", {"scenario.dt", "divide the sample period"});
 }
 
 TEST_F(CliTest, UnreadableFile) {
@@ -164,8 +163,7 @@ TEST_F(CliTest, BadSetSyntax) {
 }
 
 TEST_F(CliTest, UnknownLaw) {
-  ExpectBadInput("simulate " + Quote(kPaper) + " --set controller.law=pid",
-                 {"controller.law", "time_synchronized"});
+  ExpectBadInput("simulate " + Quote(kPaper) + " --set controller.law=pid", {"controller.law", "time_synchronized"});
 }
 
 TEST_F(CliTest, NoiseInIdealMode) {

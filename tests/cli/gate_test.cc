@@ -38,8 +38,8 @@ TEST_F(GateTest, XmllintRejectsMalformedXml) {
 }
 
 TEST_F(GateTest, CheckFailsTheElementwiseLawOnSpread) {
-  const Result r = Run("check " + Quote(kPaper) +
-                       " --set controller.law=elementwise --max-spread 0.05 --junit report.xml");
+  const Result r =
+      Run("check " + Quote(kPaper) + " --set controller.law=elementwise --max-spread 0.05 --junit report.xml");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   // The table: scenario, metric, value, threshold, result.
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(paper\s+sync_spread\s+0\.5\d*\s+0\.05\s+FAIL)"))) << r.out;
@@ -53,7 +53,8 @@ TEST_F(GateTest, CheckFailsTheElementwiseLawOnSpread) {
 
 TEST_F(GateTest, CheckPassesThePaperLawAndWritesOneCasePerScenarioAndThreshold) {
   // Two scenarios (a list), three thresholds: six test cases, all passing.
-  WriteFile(dir_ / "two.json", R"({"scenario_set": {"list": [{"name": "a"}, {"name": "b", "plant": {"payload_mass": 0.1}}]},
+  WriteFile(dir_ / "two.json",
+            R"({"scenario_set": {"list": [{"name": "a"}, {"name": "b", "plant": {"payload_mass": 0.1}}]},
                                   "check": {"max_iae": 1.0}})");
   const Result r = Run("check two.json --max-spread 0.05 --max-torque 60 --junit out.xml");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -70,8 +71,8 @@ TEST_F(GateTest, CheckPassesThePaperLawAndWritesOneCasePerScenarioAndThreshold) 
 TEST_F(GateTest, CheckPassesTheCommittedTunedGainsOnTheirConfigs) {
   for (const std::string name : {"paper-sampled", "robust"}) {
     const Result r = Run("check " + Quote(TSTUNE_SOURCE_DIR "/configs/" + name + ".json") + " --gains " +
-                         Quote(TSTUNE_SOURCE_DIR "/configs/tuned/" + name + ".json") +
-                         " --max-spread 0.02 --junit " + name + ".xml");
+                         Quote(TSTUNE_SOURCE_DIR "/configs/tuned/" + name + ".json") + " --max-spread 0.02 --junit " +
+                         name + ".xml");
     EXPECT_EQ(r.exit_code, 0) << name << "\n" << r.out << r.err;
     EXPECT_THAT(r.out, HasSubstr(" 0 failed")) << name;
     EXPECT_TRUE(WellFormedXml(Path(name + ".xml"))) << name;
@@ -109,8 +110,8 @@ TEST_F(GateTest, CheckBadInputIsExitCodeTwo) {
 
 TEST_F(GateTest, CompareShowsRelativeDifferencesAgainstTheFirst) {
   WriteFile(dir_ / "slow.json", R"({"controller": "time_synchronized", "gains": {"zeta1": 0.5}})");
-  const Result r = Run("compare " + Quote(kPaper) + " " + Quote(kPaperGains) +
-                       " slow.json --markdown table.md --threads 1");
+  const Result r =
+      Run("compare " + Quote(kPaper) + " " + Quote(kPaperGains) + " slow.json --markdown table.md --threads 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Halving zeta1 slows convergence: IAE goes up, shown as a positive relative change.
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(IAE total \[rad s\]\s+0\.464\d*\s+\S+ \(\+\d+%\))"))) << r.out;
@@ -129,7 +130,8 @@ TEST_F(GateTest, ReportRendersPlotsAndTables) {
   const Result r = Run("report run");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = ReadFile(dir_ / "run" / "report.md");
-  for (const char* png : {"errors_log.png", "errors_normalised.png", "torques.png", "iae_bars.png", "convergence.png"}) {
+  for (const char* png :
+       {"errors_log.png", "errors_normalised.png", "torques.png", "iae_bars.png", "convergence.png"}) {
     EXPECT_THAT(md, HasSubstr(std::string("](report/") + png + ")")) << png;
     EXPECT_TRUE(fs::exists(dir_ / "run" / "report" / png)) << png;
     // A PNG file starts with its 8-byte signature.
@@ -153,8 +155,9 @@ TEST_F(GateTest, TuneByDefaultLeavesAnotherConfigsRunAlone) {
   fs::create_directories(dir_ / "tuning_runs" / "paper-sampled");
   WriteFile(dir_ / "tuning_runs" / "paper-sampled" / "config.json", "{\"name\": \"other\"}\n");
   WriteFile(dir_ / "tuning_runs" / "paper-sampled" / "history.jsonl", "");
-  const Result r = Run("tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") +
-                       " --budget 4 --set scenario.duration=1 --set tuning.local.enabled=false --threads 2 --no-report");
+  const Result r =
+      Run("tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") +
+          " --budget 4 --set scenario.duration=1 --set tuning.local.enabled=false --threads 2 --no-report");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("this one goes to tuning_runs/paper-sampled-2"));
   EXPECT_TRUE(fs::exists(dir_ / "tuning_runs" / "paper-sampled-2" / "gains.json"));
@@ -165,7 +168,9 @@ TEST_F(GateTest, TuneByDefaultLeavesAnotherConfigsRunAlone) {
 TEST_F(GateTest, ReportWithoutGnuplotSaysHowToRender) {
   ASSERT_EQ(Run("tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") +
                 " --budget 4 --set scenario.duration=2 --set tuning.local.enabled=false --threads 2"
-                " --out run --no-report").exit_code, 0);
+                " --out run --no-report")
+                .exit_code,
+            0);
   // An empty PATH: gnuplot cannot be found.
   const Result r = Run("report run", "PATH=/nonexistent ");
   ASSERT_EQ(r.exit_code, 0) << r.err;

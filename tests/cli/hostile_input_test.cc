@@ -134,12 +134,13 @@ TEST_F(CliTest, UnboundedWorkIsRefusedNamingTheLimit) {
                  {"1e+09 RK4 steps, more than limits.steps_per_run = 2e+08", "raise it"});
   ExpectBadInput(paper + " --set scenario.duration=5000 --set scenario.dt=1e-3",
                  {"scenario.duration = 5000.0: 5e+06 recorded samples, more than limits.samples_held"});
-  ExpectBadInput(paper + " --set scenario.sample_rate=1e-300", {"scenario.sample_rate = 1e-300: must give at least one"});
+  ExpectBadInput(paper + " --set scenario.sample_rate=1e-300",
+                 {"scenario.sample_rate = 1e-300: must give at least one"});
   const Result check = Run("check " + Quote(TSTUNE_SOURCE_DIR "/configs/robust.json") +
                            " --set limits.steps_per_evaluation=1e6 --max-iae 1");
   EXPECT_EQ(check.exit_code, 2);
-  EXPECT_THAT(check.err,
-              ::testing::HasSubstr("16 scenarios take 3.2e+06 RK4 steps together, more than limits.steps_per_evaluation"));
+  EXPECT_THAT(check.err, ::testing::HasSubstr(
+                             "16 scenarios take 3.2e+06 RK4 steps together, more than limits.steps_per_evaluation"));
   // Raised on purpose, the same run is accepted.
   EXPECT_EQ(Run(paper + " --set scenario.duration=0.5 --set scenario.dt=1e-6 --set limits.steps_per_run=1e6").exit_code,
             0);

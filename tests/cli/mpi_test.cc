@@ -26,8 +26,13 @@ using ::testing::Not;
 const std::string kRobust = TSTUNE_SOURCE_DIR "/configs/robust.json";
 
 std::vector<std::string> TuneArguments(const std::string& out) {
-  return {"tune", kRobust, "--set", "scenario_set.generate.count=6", "--set", "scenario.duration=3",
-          "--budget", "60", "--threads", "1", "--out", out, "--no-report"};
+  return {"tune",       kRobust,
+          "--set",      "scenario_set.generate.count=6",
+          "--set",      "scenario.duration=3",
+          "--budget",   "60",
+          "--threads",  "1",
+          "--out",      out,
+          "--no-report"};
 }
 
 // mpirun's own arguments: ranks may outnumber cores, and CI runs as root. Quiet: without
@@ -158,8 +163,8 @@ TEST(MpiTune, AKilledWorkerEndsTheJobNamingItAndTheRunResumesOnOneRank) {
   const long recorded = Lines(history) - 1;
   EXPECT_LT(recorded, 60) << "killed too late for this test";
 
-  const Result resumed =
-      RunProcess(Alone({"tune", "--resume", out, "--threads", "1", "--no-report"}), "", dir / "out2.txt", dir / "err2.txt");
+  const Result resumed = RunProcess(Alone({"tune", "--resume", out, "--threads", "1", "--no-report"}), "",
+                                    dir / "out2.txt", dir / "err2.txt");
   ASSERT_EQ(resumed.exit_code, 0) << Describe(resumed);
   EXPECT_THAT(resumed.out, HasSubstr("resuming: "));
   EXPECT_EQ(test::HistoryRecords(history), reference.records);
@@ -218,10 +223,11 @@ TEST(MpiTune, ABadConfigIsOneLineFromRankZeroAndExitCode2) {
 TEST(MpiCheckAndCompare, PrintWhatOneProcessPrints) {
   test::TempDir dir;
   const std::string gains = TSTUNE_SOURCE_DIR "/configs/tuned/robust.json";
-  const std::vector<std::string> check = {"check", kRobust, "--gains", gains, "--max-spread", "0.02",
-                                          "--set", "scenario.duration=3", "--threads", "1"};
-  const std::vector<std::string> compare = {"compare", kRobust, TSTUNE_SOURCE_DIR "/configs/gains/paper.json", gains,
-                                            "--set", "scenario.duration=3", "--threads", "1"};
+  const std::vector<std::string> check = {
+      "check", kRobust, "--gains", gains, "--max-spread", "0.02", "--set", "scenario.duration=3", "--threads", "1"};
+  const std::vector<std::string> compare = {"compare",   kRobust, TSTUNE_SOURCE_DIR "/configs/gains/paper.json",
+                                            gains,       "--set", "scenario.duration=3",
+                                            "--threads", "1"};
   for (const std::vector<std::string>& command : {check, compare}) {
     const Result alone = RunProcess(Alone(command), "", dir / "a.txt", dir / "a_err.txt");
     const Result ranks = RunProcess(OnRanks(2, command), "", dir / "b.txt", dir / "b_err.txt");

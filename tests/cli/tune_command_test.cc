@@ -1,7 +1,7 @@
 // The tune command end to end: runs are reproducible for a seed whatever the thread
 // count, a killed or interrupted run resumes to the very same gains, a run of the same
 // config replays, bad tuning configs are reported as one line naming the field; and
-// scenario sets are seeded. 
+// scenario sets are seeded.
 #include <signal.h>
 #include <unistd.h>
 
@@ -30,8 +30,8 @@
 namespace tstune {
 namespace {
 
-using ::testing::HasSubstr;
 using test::TempDir;
+using ::testing::HasSubstr;
 
 const std::string kSampled = TSTUNE_SOURCE_DIR "/configs/paper-sampled.json";
 
@@ -47,7 +47,6 @@ Gains GainsFromJson(const nlohmann::json& j) {
   for (const char* name : GainNames()) *GainByName(&g, name) = j.at(name).get<double>();
   return g;
 }
-
 
 // ----------------------------------------------------------------------------------------
 // The tune command end to end.
@@ -78,14 +77,14 @@ std::string Describe(const Result& r) {
 // one too: off by default).
 std::vector<std::string> TuneArguments(long budget, long seed, int threads, const std::string& out,
                                        int local_iterations = 2) {
-  return {"tune",      kSampled,
-          "--budget",  std::to_string(budget),
-          "--set",     "scenario.duration=3",
-          "--set",     "tuning.local.enabled=true",
-          "--set",     "tuning.local.iterations=" + std::to_string(local_iterations),
-          "--seed",    std::to_string(seed),
-          "--threads", std::to_string(threads),
-          "--out",     out,
+  return {"tune",       kSampled,
+          "--budget",   std::to_string(budget),
+          "--set",      "scenario.duration=3",
+          "--set",      "tuning.local.enabled=true",
+          "--set",      "tuning.local.iterations=" + std::to_string(local_iterations),
+          "--seed",     std::to_string(seed),
+          "--threads",  std::to_string(threads),
+          "--out",      out,
           "--no-report"};
 }
 
@@ -147,7 +146,7 @@ constexpr long kGlobalLines = 1 + kGlobalBudget;
 std::vector<std::string> ResumeArguments(const std::string& out) {
   std::vector<std::string> arguments = TuneArguments(kResumeBudget, kResumeSeed, 2, out, kResumeIterations);
   arguments.insert(arguments.end(), {"--set", "tuning.polish.share=0.4", "--set", "tuning.polish.after_per_gain=10",
-                                      "--set", "tuning.global.screening=0"});
+                                     "--set", "tuning.global.screening=0"});
   return arguments;
 }
 
@@ -322,8 +321,11 @@ void ExpectBadTune(const std::vector<std::string>& extra, std::initializer_list<
   TempDir dir;
   const std::string out = dir / "out";
   // Should a bad config pass anyway, the run stays short.
-  std::vector<std::string> arguments = {"tune", kSampled, "--set", "tuning.global.evaluations=4", "--set",
-                                        "scenario.duration=0.5", "--threads", "1", "--out", out,
+  std::vector<std::string> arguments = {"tune",       kSampled,
+                                        "--set",      "tuning.global.evaluations=4",
+                                        "--set",      "scenario.duration=0.5",
+                                        "--threads",  "1",
+                                        "--out",      out,
                                         "--no-report"};
   arguments.insert(arguments.end(), extra.begin(), extra.end());
   std::string shown;
@@ -379,9 +381,13 @@ TEST(TuneCommand, ReplaysARunOfTheSameConfigAndRefusesAnother) {
   TempDir dir;
   const std::string out = dir / "run";
   // Budget 4, not 2: see TinyBudgetWithConstraintsIsRespected.
-  std::vector<std::string> quick = {"tune", kSampled, "--budget", "4", "--set", "scenario.duration=0.5",
-                                    "--set", "tuning.local.enabled=false", "--threads", "1",
-                                    "--out", out, "--no-report"};
+  std::vector<std::string> quick = {"tune",       kSampled,
+                                    "--budget",   "4",
+                                    "--set",      "scenario.duration=0.5",
+                                    "--set",      "tuning.local.enabled=false",
+                                    "--threads",  "1",
+                                    "--out",      out,
+                                    "--no-report"};
   const Result first = RunTstune(quick, dir);
   ASSERT_EQ(first.exit_code, 0) << Describe(first);
   const std::string gains = ReadFile(fs::path(out) / "gains.json");

@@ -42,7 +42,8 @@ TEST_F(CliTest, ModelJsonHasTheDynamicsAtTheGivenState) {
   ASSERT_EQ(moving.exit_code, 0) << moving.err;
   const nlohmann::json m = nlohmann::json::parse(moving.out);
   EXPECT_EQ(m["q"][1], -1.57);
-  EXPECT_GT(std::abs(m["coriolis_times_qd"][0].get<double>()) + std::abs(m["coriolis_times_qd"][1].get<double>()), 1e-3);
+  EXPECT_GT(std::abs(m["coriolis_times_qd"][0].get<double>()) + std::abs(m["coriolis_times_qd"][1].get<double>()),
+            1e-3);
   // Gravity pulls the lifted upper arm: the shoulder-lift torque differs from the zero pose's.
   EXPECT_GT(std::abs(m["gravity"][1].get<double>() - z["gravity"][1].get<double>()), 1.0);
   // M is symmetric.
@@ -86,8 +87,11 @@ TEST_F(CliTest, SimulateNamesTheUrdfJointsInTheCsv) {
 }
 
 TEST_F(CliTest, ATuningRunKeepsItsUrdfAndResumesFromItsOwnDirectory) {
-  const std::vector<std::string> tune = {"tune", kPlanar3, "--budget", "6", "--out", "run", "--set",
-                                         "scenario.duration=2", "--set", "tuning.local.enabled=false"};
+  const std::vector<std::string> tune = {"tune",     kPlanar3,
+                                         "--budget", "6",
+                                         "--out",    "run",
+                                         "--set",    "scenario.duration=2",
+                                         "--set",    "tuning.local.enabled=false"};
   const Result first = Run(tune);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const fs::path run = dir_ / "run";
@@ -121,7 +125,8 @@ TEST_F(CliTest, AUrdfNamedLikeARunFileDoesNotOverwriteIt) {
   config["arm"]["urdf"] = "sub/config.json";
   config["scenario"]["duration"] = 1.0;
   WriteFile(dir_ / "p3.json", config.dump());
-  ASSERT_EQ(Run({"tune", "p3.json", "--budget", "3", "--out", "run", "--set", "tuning.local.enabled=false"}).exit_code, 0);
+  ASSERT_EQ(Run({"tune", "p3.json", "--budget", "3", "--out", "run", "--set", "tuning.local.enabled=false"}).exit_code,
+            0);
   EXPECT_EQ(nlohmann::json::parse(ReadFile(dir_ / "run" / "config.json"))["name"], "planar3");
   const Result resumed = Run({"tune", "--resume", "run"});
   EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
@@ -140,8 +145,9 @@ TEST_F(CliTest, CheckAndCompareRunOnSixJoints) {
 }
 
 TEST_F(CliTest, ABadUrdfInAConfigIsOneLineAndExitCode2) {
-  WriteFile(dir_ / "bad.urdf", "<robot name='r'><link name='a'/><joint name='j' type='floating'>"
-                               "<parent link='a'/><child link='b'/></joint><link name='b'/></robot>");
+  WriteFile(dir_ / "bad.urdf",
+            "<robot name='r'><link name='a'/><joint name='j' type='floating'>"
+            "<parent link='a'/><child link='b'/></joint><link name='b'/></robot>");
   WriteFile(dir_ / "bad.json", R"({"arm": {"model": "urdf", "urdf": "bad.urdf", "root": "a", "tip": "b"}})");
   const Result r = Run({"simulate", "bad.json", "--out", "out"});
   EXPECT_EQ(r.exit_code, 2);

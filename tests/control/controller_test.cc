@@ -94,8 +94,7 @@ TEST_P(SurfaceTest, SurfaceAndJacobianAreContinuousAtTheBallBoundary) {
       EXPECT_LT((sw_in - sw_out).norm(), 3e-9 * sw_out.norm()) << "n = " << n;
       const Eigen::MatrixXd j_in = SurfaceJacobian(controller, inside);
       const Eigen::MatrixXd j_out = SurfaceJacobian(controller, outside);
-      EXPECT_LT((j_in - j_out).norm(), 1e-6 * j_out.norm()) << "n = " << n << "\n"
-                                                            << j_in << "\n vs \n" << j_out;
+      EXPECT_LT((j_in - j_out).norm(), 1e-6 * j_out.norm()) << "n = " << n << "\n" << j_in << "\n vs \n" << j_out;
     }
   }
 }
@@ -117,8 +116,7 @@ TEST_P(SurfaceTest, RateIsTheDirectionalDerivativeInsideAndOutsideTheBall) {
       const Eigen::VectorXd ed = RandomUnit(&rng, 3) * 0.7;
       Eigen::VectorXd sw(3), sw_rate(3);
       controller.SlidingSurface(e, ed, sw, sw_rate);
-      const Eigen::VectorXd fd =
-          (Surface(controller, e + h * ed) - Surface(controller, e - h * ed)) / (2.0 * h);
+      const Eigen::VectorXd fd = (Surface(controller, e + h * ed) - Surface(controller, e - h * ed)) / (2.0 * h);
       EXPECT_LT((fd - sw_rate).norm(), 1e-5 * (1.0 + sw_rate.norm()))
           << "||e|| = " << e.norm() << ": " << sw_rate.transpose() << " vs " << fd.transpose();
     }
@@ -166,10 +164,10 @@ TEST(SettlingBounds, PaperGainsMatchLemma2) {
   const Gains g;
   const SettlingBounds b = ComputeSettlingBounds(g);
   // eq. 48 (reaching) and eq. 54 (sliding) with the paper's numbers.
-  const double t1 = std::pow(2.0, (1.0 - 0.7) / 2.0) / (4.0 * (1.0 - 0.7)) +
-                    std::pow(2.0, (1.0 - 1.2) / 2.0) / (0.05 * (1.2 - 1.0));
-  const double t2 = std::pow(2.0, (1.0 - 0.7) / 2.0) / (1.0 * (1.0 - 0.7)) +
-                    std::pow(2.0, (1.0 - 1.2) / 2.0) / (0.2 * (1.2 - 1.0));
+  const double t1 =
+      std::pow(2.0, (1.0 - 0.7) / 2.0) / (4.0 * (1.0 - 0.7)) + std::pow(2.0, (1.0 - 1.2) / 2.0) / (0.05 * (1.2 - 1.0));
+  const double t2 =
+      std::pow(2.0, (1.0 - 0.7) / 2.0) / (1.0 * (1.0 - 0.7)) + std::pow(2.0, (1.0 - 1.2) / 2.0) / (0.2 * (1.2 - 1.0));
   EXPECT_NEAR(b.reaching, t1, 1e-12 * t1);
   EXPECT_NEAR(b.sliding, t2, 1e-12 * t2);
   EXPECT_NEAR(b.total(), t1 + t2, 1e-12 * (t1 + t2));
@@ -198,10 +196,9 @@ struct BadGain {
 
 TEST(ValidateGains, RejectsEachRuleWithTheGainAndTheRule) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const BadGain cases[] = {{"p1", 1.2},  {"p1", 0.5},   {"g1", 4.0},    {"p2", 1.0}, {"g2", 1.0},
-                           {"beta", 0.0}, {"zeta1", 0.0}, {"xi", -1.0}, {"gamma4", nan},
-                           {"p1", 1.0},  {"g1", 1.0},   {"p2", 0.0},    {"beta", 1.0},
-                           {"varrho2", -0.1}, {"gamma1", 0.0}};
+  const BadGain cases[] = {{"p1", 1.2},   {"p1", 0.5},    {"g1", 4.0},   {"p2", 1.0},       {"g2", 1.0},
+                           {"beta", 0.0}, {"zeta1", 0.0}, {"xi", -1.0},  {"gamma4", nan},   {"p1", 1.0},
+                           {"g1", 1.0},   {"p2", 0.0},    {"beta", 1.0}, {"varrho2", -0.1}, {"gamma1", 0.0}};
   for (const BadGain& c : cases) {
     Gains g;
     *GainByName(&g, c.name) = c.value;

@@ -37,9 +37,9 @@ double AnalyticErrorNorm(const Gains& g, double r0, double t) {
 }
 
 struct Problem {
-  Eigen::MatrixXd mass;   // constant SPD M
-  Eigen::VectorXd d;      // constant disturbance [N m]
-  Eigen::VectorXd x0;     // x~(0) = xe_hat(0) - xe(0)
+  Eigen::MatrixXd mass;  // constant SPD M
+  Eigen::VectorXd d;     // constant disturbance [N m]
+  Eigen::VectorXd x0;    // x~(0) = xe_hat(0) - xe(0)
 };
 
 Problem MakeProblem(int n) {
@@ -60,7 +60,7 @@ Problem MakeProblem(int n) {
 
 struct Run {
   std::vector<double> time;
-  std::vector<Eigen::VectorXd> x_tilde;     // xe_hat - xe
+  std::vector<Eigen::VectorXd> x_tilde;      // xe_hat - xe
   std::vector<Eigen::VectorXd> d_hat_error;  // d_hat - d
 };
 

@@ -112,8 +112,7 @@ TEST(AngleBetween, AccurateNearZeroAndPi) {
 
 TEST(AngleBetween, TakesAMatrixColumnAndAVector) {
   Eigen::MatrixXd m(2, 3);
-  m << 1.0, 0.0, 2.0,
-       0.0, 1.0, 2.0;
+  m << 1.0, 0.0, 2.0, 0.0, 1.0, 2.0;
   const Eigen::VectorXd x = Eigen::Vector2d(1.0, 0.0);
   EXPECT_NEAR(AngleBetween(m.col(1), x), M_PI / 2, 1e-15);
   EXPECT_NEAR(AngleBetween(m.col(2), x), M_PI / 4, 1e-15);
@@ -134,8 +133,10 @@ TEST(SigPower, IsWhatTheControlLawApplies) {
     const bool ts = law == ControlLaw::kTimeSynchronized;
     auto power = [ts](const Eigen::Vector2d& x, double a) {
       Eigen::Vector2d out;
-      if (ts) SigPower(x, a, out);
-      else ElementwiseSigPower(x, a, out);
+      if (ts)
+        SigPower(x, a, out);
+      else
+        ElementwiseSigPower(x, a, out);
       return out;
     };
     const Eigen::Vector2d expected_sw = g.zeta1 * power(e, g.p1) + g.varrho1 * power(e, g.g1);

@@ -40,18 +40,48 @@ std::vector<std::string> Corpus() {
 }
 
 std::string Mutate(std::string text, std::mt19937_64* rng) {
-  static const std::vector<std::string> tokens = {
-      "{", "}", "[", "]", ",", ":", "\"", "null", "true", "-", "1e999", "-1e308", "1e-320", "0", "-1",
-      "nan", "\"dt\": 0,", "\"name\": \"a/b\"", "\\u0000", "\xff", "\xc3", "99999999999999999999", "18446744073709551615", "\"\"", "1.5",
-      "{\"scenario\": {}}", "\"faults\": [{}]", "\"joint\": 7", "\"count\": 100000", "\"list\": []"};
+  static const std::vector<std::string> tokens = {"{",
+                                                  "}",
+                                                  "[",
+                                                  "]",
+                                                  ",",
+                                                  ":",
+                                                  "\"",
+                                                  "null",
+                                                  "true",
+                                                  "-",
+                                                  "1e999",
+                                                  "-1e308",
+                                                  "1e-320",
+                                                  "0",
+                                                  "-1",
+                                                  "nan",
+                                                  "\"dt\": 0,",
+                                                  "\"name\": \"a/b\"",
+                                                  "\\u0000",
+                                                  "\xff",
+                                                  "\xc3",
+                                                  "99999999999999999999",
+                                                  "18446744073709551615",
+                                                  "\"\"",
+                                                  "1.5",
+                                                  "{\"scenario\": {}}",
+                                                  "\"faults\": [{}]",
+                                                  "\"joint\": 7",
+                                                  "\"count\": 100000",
+                                                  "\"list\": []"};
   std::uniform_int_distribution<int> kind(0, 6);
   const int rounds = 1 + static_cast<int>((*rng)() % 4);
   for (int r = 0; r < rounds; ++r) {
     const size_t at = text.empty() ? 0 : (*rng)() % (text.size() + 1);
     switch (kind(*rng)) {
-      case 0: if (at < text.size()) text[at] = static_cast<char>((*rng)() & 0xFF); break;
+      case 0:
+        if (at < text.size()) text[at] = static_cast<char>((*rng)() & 0xFF);
+        break;
       case 1: text.insert(at, tokens[(*rng)() % tokens.size()]); break;
-      case 2: if (at < text.size()) text.erase(at, 1 + (*rng)() % 16); break;
+      case 2:
+        if (at < text.size()) text.erase(at, 1 + (*rng)() % 16);
+        break;
       case 3: text.resize(at); break;
       case 4: {  // duplicate a slice: repeated keys, repeated objects
         const size_t from = text.empty() ? 0 : (*rng)() % text.size();
@@ -96,9 +126,27 @@ std::string MutateValue(const std::string& text, std::mt19937_64* rng) {
     }
   }
   static const std::vector<nlohmann::json> replacements = {
-      nullptr, true, 0, -1, 1e308, -1e308, 1e-320, 0.5, 2, 7, 100000, 18446744073709551615ULL, "", "x", "abrupt", "sampled",
-      nlohmann::json::array(), nlohmann::json::array({1.0}), nlohmann::json::array({0.0, 0.0, 0.0}),
-      nlohmann::json::object(), nlohmann::json::parse(R"({"joint": 2, "onset": 1, "effectiveness": 0})")};
+      nullptr,
+      true,
+      0,
+      -1,
+      1e308,
+      -1e308,
+      1e-320,
+      0.5,
+      2,
+      7,
+      100000,
+      18446744073709551615ULL,
+      "",
+      "x",
+      "abrupt",
+      "sampled",
+      nlohmann::json::array(),
+      nlohmann::json::array({1.0}),
+      nlohmann::json::array({0.0, 0.0, 0.0}),
+      nlohmann::json::object(),
+      nlohmann::json::parse(R"({"joint": 2, "onset": 1, "effectiveness": 0})")};
   if (parent && parent->is_object() && !key.empty() && (*rng)() % 5 == 0) {
     parent->erase(key);
   } else {

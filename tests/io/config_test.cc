@@ -51,8 +51,8 @@ TEST(ConfigToJson, RoundTripsEveryCommittedConfig) {
 TEST(ConfigToJson, WritesEveryDefaultOut) {
   const nlohmann::json j = ConfigToJson(ParseConfig(nlohmann::json::object()));
   for (const char* gain : GainNames()) EXPECT_TRUE(j["controller"]["gains"].contains(gain)) << gain;
-  for (const char* key : {"duration", "dt", "mode", "sample_rate", "initial_state", "reference",
-                          "disturbance", "friction", "faults", "plant", "sensor_noise", "state_bound"}) {
+  for (const char* key : {"duration", "dt", "mode", "sample_rate", "initial_state", "reference", "disturbance",
+                          "friction", "faults", "plant", "sensor_noise", "state_bound"}) {
     EXPECT_TRUE(j["scenario"].contains(key)) << key;
   }
   EXPECT_EQ(j["arm"]["model"], "two_link");
@@ -62,21 +62,31 @@ TEST(ConfigToJson, WritesEveryDefaultOut) {
 TEST(ParseConfig, UnknownKeysAreRejectedNamingTheField) {
   EXPECT_THAT(ErrorOf([] { ParseConfig({{"nmae", "x"}}); }), HasSubstr("nmae: unknown key"));
   EXPECT_THAT(ErrorOf([] { ParseConfig({{"scenario", {{"dtt", 1e-4}}}}); }), HasSubstr("scenario.dtt: unknown key"));
-  EXPECT_THAT(ErrorOf([] { ParseConfig({{"controller", {{"gains", {{"zeta9", 1.0}}}}}}); }),
+  EXPECT_THAT(ErrorOf([] {
+                ParseConfig({{"controller", {{"gains", {{"zeta9", 1.0}}}}}});
+              }),
               HasSubstr("controller.gains.zeta9: unknown key"));
-  EXPECT_THAT(ErrorOf([] { ParseConfig({{"arm", {{"link_mas", {1.0, 1.0}}}}}); }), HasSubstr("arm.link_mas: unknown key"));
+  EXPECT_THAT(ErrorOf([] {
+                ParseConfig({{"arm", {{"link_mas", {1.0, 1.0}}}}});
+              }),
+              HasSubstr("arm.link_mas: unknown key"));
 }
 
 TEST(ParseConfig, BadValuesNameTheFieldAndTheRule) {
   EXPECT_THAT(ErrorOf([] { ParseConfig({{"scenario", {{"dt", 0.0}}}}); }), HasSubstr("scenario.dt = 0.0: must be > 0"));
-  EXPECT_THAT(ErrorOf([] { ParseConfig({{"scenario", {{"dt", 3e-4}}}}); }),
-              HasSubstr("must divide the sample period"));
-  EXPECT_THAT(ErrorOf([] { ParseConfig({{"controller", {{"law", "fastest"}}}}); }),
+  EXPECT_THAT(ErrorOf([] { ParseConfig({{"scenario", {{"dt", 3e-4}}}}); }), HasSubstr("must divide the sample period"));
+  EXPECT_THAT(ErrorOf([] {
+                ParseConfig({{"controller", {{"law", "fastest"}}}});
+              }),
               HasSubstr("controller.law = \"fastest\": must be one of: time_synchronized, elementwise"));
   EXPECT_THAT(ErrorOf([] { ParseConfig({{"metrics", {{"eps_rel", 1.5}}}}); }), HasSubstr("metrics.eps_rel = 1.5"));
-  EXPECT_THAT(ErrorOf([] { ParseConfig({{"scenario", {{"initial_state", {{"q", {1.0}}}}}}}); }),
+  EXPECT_THAT(ErrorOf([] {
+                ParseConfig({{"scenario", {{"initial_state", {{"q", {1.0}}}}}}});
+              }),
               HasSubstr("scenario.initial_state.q: must have 2 entries"));
-  EXPECT_THAT(ErrorOf([] { ParseConfig({{"scenario", {{"sensor_noise", {{"seed", -3}}}}}}); }),
+  EXPECT_THAT(ErrorOf([] {
+                ParseConfig({{"scenario", {{"sensor_noise", {{"seed", -3}}}}}});
+              }),
               HasSubstr("scenario.sensor_noise.seed = -3: must be >= 0"));
   EXPECT_THAT(ErrorOf([] { ParseConfig(nlohmann::json::array()); }), HasSubstr("config: must be an object"));
 }
@@ -118,7 +128,8 @@ TEST(ApplyOverride, MalformedAssignmentsAreErrors) {
   for (const std::string bad : {"scenario.dt", "=5", ""}) {
     EXPECT_THAT(ErrorOf([&] { ApplyOverride(&d, bad); }), HasSubstr("must have the form dotted.path=value")) << bad;
   }
-  EXPECT_THAT(ErrorOf([&] { ApplyOverride(&d, "name.first=1"); }), HasSubstr("--set name.first: name is not an object"));
+  EXPECT_THAT(ErrorOf([&] { ApplyOverride(&d, "name.first=1"); }),
+              HasSubstr("--set name.first: name is not an object"));
   EXPECT_EQ(d, nlohmann::json({{"name", "x"}})) << "these fail before anything is written";
   EXPECT_THAT(ErrorOf([&] { ApplyOverride(&d, "scenario..dt=1"); }), HasSubstr("empty name in the path"));
 }
@@ -140,13 +151,21 @@ TEST(ApplyGainsFile, ReplacesTheLawAndTheNamedGainsOnly) {
 
 TEST(ApplyGainsFile, ErrorsNameTheFile) {
   nlohmann::json d = nlohmann::json::object();
-  EXPECT_THAT(ErrorOf([&] { ApplyGainsFile(&d, {{"controller", "elementwise"}}, "g.json"); }),
+  EXPECT_THAT(ErrorOf([&] {
+                ApplyGainsFile(&d, {{"controller", "elementwise"}}, "g.json");
+              }),
               HasSubstr("g.json: gains: is required"));
-  EXPECT_THAT(ErrorOf([&] { ApplyGainsFile(&d, {{"controller", "bang_bang"}, {"gains", nlohmann::json::object()}}, "g.json"); }),
+  EXPECT_THAT(ErrorOf([&] {
+                ApplyGainsFile(&d, {{"controller", "bang_bang"}, {"gains", nlohmann::json::object()}}, "g.json");
+              }),
               HasSubstr("g.json: controller = \"bang_bang\": must be one of"));
-  EXPECT_THAT(ErrorOf([&] { ApplyGainsFile(&d, {{"gains", {{"zeta1", -1.0}}}}, "g.json"); }),
+  EXPECT_THAT(ErrorOf([&] {
+                ApplyGainsFile(&d, {{"gains", {{"zeta1", -1.0}}}}, "g.json");
+              }),
               HasSubstr("g.json: gains.zeta1"));
-  EXPECT_THAT(ErrorOf([&] { ApplyGainsFile(&d, {{"gains", {{"zeta0", 1.0}}}}, "g.json"); }),
+  EXPECT_THAT(ErrorOf([&] {
+                ApplyGainsFile(&d, {{"gains", {{"zeta0", 1.0}}}}, "g.json");
+              }),
               HasSubstr("g.json: gains.zeta0: unknown key"));
   EXPECT_THAT(ErrorOf([&] { ApplyGainsFile(&d, nlohmann::json::array(), "g.json"); }),
               HasSubstr("g.json: must be a JSON object"));

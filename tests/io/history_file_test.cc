@@ -138,7 +138,8 @@ TEST(HistoryRecord, AFieldOrStageOfAnotherKindIsRefusedNamingIt) {
   line.erase("note");
   line["stage"] = "warmup";
   EXPECT_THROW(RecordFromJson(line), RecordError);
-  for (Stage stage : {Stage::kInitial, Stage::kScreen, Stage::kScreenFull, Stage::kGlobal, Stage::kPolish, Stage::kLocal}) {
+  for (Stage stage :
+       {Stage::kInitial, Stage::kScreen, Stage::kScreenFull, Stage::kGlobal, Stage::kPolish, Stage::kLocal}) {
     r.key.stage = stage;
     EXPECT_EQ(RecordFromJson(RecordToJson(r)).key.stage, stage) << StageName(stage);
   }
@@ -148,8 +149,8 @@ TEST(HistoryRecord, AFieldOrStageOfAnotherKindIsRefusedNamingIt) {
 TEST(Problem, DefaultDescribeAndRestoreRoundTrip) {
   const QuadraticProblem problem(kTarget, /*constrained=*/true);
   const Evaluation e = problem.At(Eigen::Vector3d(1.0, 1.5, 0.6));
-  const Evaluation back =
-      problem.Restore(FieldsFromJson(nlohmann::json::parse(FieldsToJson(problem.Describe(Eigen::Vector3d::Zero(), e)).dump())));
+  const Evaluation back = problem.Restore(
+      FieldsFromJson(nlohmann::json::parse(FieldsToJson(problem.Describe(Eigen::Vector3d::Zero(), e)).dump())));
   EXPECT_EQ(back.cost, e.cost);
   EXPECT_EQ(back.constraints, e.constraints);
   EXPECT_EQ(back.residuals, e.residuals);

@@ -51,7 +51,8 @@ TEST(JsonReader, ReadsTypedValuesWithFallbacks) {
   EXPECT_EQ(child.RequiredNumber("c"), 1.0);
   EXPECT_NO_THROW(child.Finish());
   EXPECT_NO_THROW(r.Finish());
-  EXPECT_EQ(JsonReader(nlohmann::json(), "").Field("k"), "k") << "null reads as an empty object; top level has no prefix";
+  EXPECT_EQ(JsonReader(nlohmann::json(), "").Field("k"), "k")
+      << "null reads as an empty object; top level has no prefix";
 }
 
 TEST(JsonReader, WrongTypesNameTheField) {
@@ -78,7 +79,8 @@ TEST(JsonReader, IntegersBeyondTheirTypeAreRejectedNotWrapped) {
   EXPECT_EQ(r.Integer("long", 0), std::numeric_limits<long>::max());
   EXPECT_EQ(r.Integer("low", 0), std::numeric_limits<long>::min());
   EXPECT_THAT(ErrorOf([&] { r.Int("max", 0); }), HasSubstr("top.max = 18446744073709551615: must be an integer"));
-  EXPECT_EQ(ErrorOf([&] { r.Int("int", 0); }), "top.int = 2147483648: must be an integer from -2147483648 to 2147483647");
+  EXPECT_EQ(ErrorOf([&] { r.Int("int", 0); }),
+            "top.int = 2147483648: must be an integer from -2147483648 to 2147483647");
   EXPECT_THAT(ErrorOf([&] { r.Int("neg", 0); }), HasSubstr("top.neg = -2147483649: must be an integer from"));
   EXPECT_EQ(r.Int("edge", 0), std::numeric_limits<int>::min());
   EXPECT_EQ(r.Int("absent", 7), 7);
@@ -102,7 +104,8 @@ TEST(JsonReader, VectorChecksSizeAndEntries) {
   EXPECT_THAT(ErrorOf([&] { r.Vector("three", Eigen::VectorXd(), 2); }),
               HasSubstr("s.three: must have 2 entries (one per joint), got 3"));
   EXPECT_THAT(ErrorOf([&] { r.Vector("bad", Eigen::VectorXd(), 2); }), HasSubstr("s.bad.1: must be a number"));
-  EXPECT_THAT(ErrorOf([&] { r.Vector("scalar", Eigen::VectorXd(), 1); }), HasSubstr("s.scalar: must be an array of numbers"));
+  EXPECT_THAT(ErrorOf([&] { r.Vector("scalar", Eigen::VectorXd(), 1); }),
+              HasSubstr("s.scalar: must be an array of numbers"));
   EXPECT_EQ(r.Vector("absent", Eigen::Vector2d(5.0, 6.0), 2), Eigen::Vector2d(5.0, 6.0));
 }
 
@@ -117,7 +120,8 @@ TEST(JsonReader, ObjectArrayNamesEachElement) {
 
 TEST(AsNumber, RejectsNonFinite) {
   EXPECT_EQ(AsNumber(2.0, "x"), 2.0);
-  EXPECT_THAT(ErrorOf([] { AsNumber(std::numeric_limits<double>::infinity(), "x"); }), HasSubstr("x = null: must be finite"));
+  EXPECT_THAT(ErrorOf([] { AsNumber(std::numeric_limits<double>::infinity(), "x"); }),
+              HasSubstr("x = null: must be finite"));
   EXPECT_THAT(ErrorOf([] { AsNumber(true, "flag"); }), HasSubstr("flag: must be a number, got boolean"));
 }
 
@@ -148,7 +152,8 @@ TEST_F(LoadJsonFileTest, ErrorsNameTheFile) {
   const std::string error = ErrorOf([&] { LoadJsonFile(bad); });
   EXPECT_THAT(error, StartsWith(bad + ": invalid JSON, parse error at line 2"));
   EXPECT_EQ(error.find("[json.exception"), std::string::npos) << "nlohmann's prefix is dropped: " << error;
-  EXPECT_THAT(ErrorOf([&] { LoadJsonFile(Write("empty.json", "")); }), StartsWith((dir_ / "empty.json").string() + ": invalid JSON"));
+  EXPECT_THAT(ErrorOf([&] { LoadJsonFile(Write("empty.json", "")); }),
+              StartsWith((dir_ / "empty.json").string() + ": invalid JSON"));
 }
 
 }  // namespace

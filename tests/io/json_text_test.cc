@@ -74,8 +74,7 @@ TEST(JsonText, BriefNeverSerialisesAWholeValue) {
 TEST(JsonText, OverridesGoThroughTheSameChecks) {
   nlohmann::json document = nlohmann::json::object();
   EXPECT_THAT(ErrorOf([&] { ApplyOverride(&document, "name=" + Nested(100000)); }), HasSubstr("nested deeper"));
-  EXPECT_THAT(ErrorOf([&] { ApplyOverride(&document, R"(scenario={"dt": 1, "dt": 2})"); }),
-              HasSubstr("appears twice"));
+  EXPECT_THAT(ErrorOf([&] { ApplyOverride(&document, R"(scenario={"dt": 1, "dt": 2})"); }), HasSubstr("appears twice"));
   EXPECT_THAT(ErrorOf([&] { ApplyOverride(&document, "name=\xff\xfe"); }), HasSubstr("not valid UTF-8"));
 }
 
@@ -110,7 +109,8 @@ TEST(ScenarioSetInput, NegativeGeneratedNoiseAndDuplicateNamesAreErrors) {
   EXPECT_THAT(ErrorOf([&] { BuildScenarioSet(noise, base, ArmShape::OfJoints(2)); }),
               HasSubstr("scenario_set.generate.sensor_noise.position_std = -1.0: must be >= 0"));
   const auto twins = nlohmann::json::parse(R"({"list": [{"name": "a"}, {"name": "a"}]})");
-  EXPECT_THAT(ErrorOf([&] { BuildScenarioSet(twins, base, ArmShape::OfJoints(2)); }), HasSubstr("two scenarios are named \"a\""));
+  EXPECT_THAT(ErrorOf([&] { BuildScenarioSet(twins, base, ArmShape::OfJoints(2)); }),
+              HasSubstr("two scenarios are named \"a\""));
 }
 
 }  // namespace

@@ -47,8 +47,8 @@ TEST(ScenarioSet, NullIsTheBaseAlone) {
 }
 
 TEST(ScenarioSet, ListPatchesTheBaseAndNamesItsEntries) {
-  const std::vector<Scenario> set = Build({{"list", {{{"name", "heavy"}, {"plant", {{"payload_mass", 0.4}}}},
-                                                     {{"duration", 5.0}}}}});
+  const std::vector<Scenario> set =
+      Build({{"list", {{{"name", "heavy"}, {"plant", {{"payload_mass", 0.4}}}}, {{"duration", 5.0}}}}});
   ASSERT_EQ(set.size(), 2u);
   EXPECT_EQ(set[0].name, "heavy");
   EXPECT_EQ(set[0].plant.payload_mass, 0.4);
@@ -59,7 +59,8 @@ TEST(ScenarioSet, ListPatchesTheBaseAndNamesItsEntries) {
 }
 
 TEST(ScenarioSet, ListErrorsNameTheEntry) {
-  EXPECT_THAT(ErrorOf({{"list", {{{"duration", 5.0}}, {{"dt", -1.0}}}}}), HasSubstr("scenario_set.list.1.dt = -1.0: must be > 0"));
+  EXPECT_THAT(ErrorOf({{"list", {{{"duration", 5.0}}, {{"dt", -1.0}}}}}),
+              HasSubstr("scenario_set.list.1.dt = -1.0: must be > 0"));
   EXPECT_THAT(ErrorOf({{"list", {{{"dtt", 1.0}}}}}), HasSubstr("scenario_set.list.0.dtt: unknown key"));
   EXPECT_THAT(ErrorOf({{"list", nlohmann::json::array()}}), HasSubstr("scenario_set.list: must be a non-empty array"));
   EXPECT_THAT(ErrorOf({{"list", {3}}}), HasSubstr("scenario_set.list.0: must be an object"));
@@ -69,7 +70,8 @@ TEST(ScenarioSet, ExactlyOneOfListAndGenerate) {
   EXPECT_THAT(ErrorOf(nlohmann::json::object()), HasSubstr("must have exactly one of \"list\" or \"generate\""));
   EXPECT_THAT(ErrorOf({{"list", {nlohmann::json::object()}}, {"generate", nlohmann::json::object()}}),
               HasSubstr("exactly one of"));
-  EXPECT_THAT(ErrorOf({{"list", {nlohmann::json::object()}}, {"lists", 1}}), HasSubstr("scenario_set.lists: unknown key"));
+  EXPECT_THAT(ErrorOf({{"list", {nlohmann::json::object()}}, {"lists", 1}}),
+              HasSubstr("scenario_set.lists: unknown key"));
 }
 
 TEST(ScenarioSet, GenerateDrawsInsideItsRanges) {
@@ -112,13 +114,16 @@ TEST(ScenarioSet, GenerateDrawsInsideItsRanges) {
     some_differ |= s.initial_q != set[0].initial_q;
   }
   EXPECT_TRUE(some_differ);
-  EXPECT_THAT(ErrorOf(Generate({{"sensor_noise", {{"position_std", 1e-5}}}})),
-              HasSubstr("scenario_set.generate.sensor_noise.position_std = 1e-05: must be 0 unless scenario.mode = sampled"));
+  EXPECT_THAT(
+      ErrorOf(Generate({{"sensor_noise", {{"position_std", 1e-5}}}})),
+      HasSubstr("scenario_set.generate.sensor_noise.position_std = 1e-05: must be 0 unless scenario.mode = sampled"));
   EXPECT_NE(set[0].noise.seed, set[1].noise.seed) << "each scenario its own noise stream";
 }
 
 TEST(ScenarioSet, GenerateIsReproducibleForASeed) {
-  const nlohmann::json g = {{"count", 5}, {"payload_mass", {{"min", 0.0}, {"max", 0.5}}}, {"initial_q", {{"min", {0.5, -1.0}}, {"max", {1.5, 1.0}}}}};
+  const nlohmann::json g = {{"count", 5},
+                            {"payload_mass", {{"min", 0.0}, {"max", 0.5}}},
+                            {"initial_q", {{"min", {0.5, -1.0}}, {"max", {1.5, 1.0}}}}};
   nlohmann::json seven = g, eight = g;
   seven["seed"] = 7;
   eight["seed"] = 8;
@@ -142,20 +147,24 @@ TEST(ScenarioSet, GenerateDefaultsAndIncludeBase) {
 }
 
 TEST(ScenarioSet, GenerateCountLimitsAndBadRanges) {
-  EXPECT_THAT(ErrorOf(Generate({{"count", 0}})), HasSubstr("scenario_set.generate.count = 0: must satisfy 1 <= count <= 10000"));
+  EXPECT_THAT(ErrorOf(Generate({{"count", 0}})),
+              HasSubstr("scenario_set.generate.count = 0: must satisfy 1 <= count <= 10000"));
   EXPECT_THAT(ErrorOf(Generate({{"count", 10001}})), HasSubstr("scenario_set.generate.count = 10001"));
   EXPECT_THAT(ErrorOf(Generate({{"count", 2.5}})), HasSubstr("scenario_set.generate.count: must be an integer"));
   EXPECT_THAT(ErrorOf(Generate({{"seed", -1}})), HasSubstr("scenario_set.generate.seed = -1: must be >= 0"));
   EXPECT_EQ(Build(Generate({{"count", 1}})).size(), 1u);
   EXPECT_THAT(ErrorOf(Generate({{"payload_mass", {{"min", 0.5}, {"max", 0.1}}}})),
               HasSubstr("scenario_set.generate.payload_mass.max = 0.1: must be >= min 0.5"));
-  EXPECT_THAT(ErrorOf(Generate({{"payload_mass", {{"min", 0.5}}}})), HasSubstr("scenario_set.generate.payload_mass.max: is required"));
+  EXPECT_THAT(ErrorOf(Generate({{"payload_mass", {{"min", 0.5}}}})),
+              HasSubstr("scenario_set.generate.payload_mass.max: is required"));
   EXPECT_THAT(ErrorOf(Generate({{"initial_q", {{"min", {1.0, 0.0}}, {"max", {0.5, 0.0}}}}})),
               HasSubstr("scenario_set.generate.initial_q.max.0 = 0.5: must be >= min 1.0"));
-  EXPECT_THAT(ErrorOf(Generate({{"initial_q", {{"min", {1.0}}}}})), HasSubstr("scenario_set.generate.initial_q.min: must have 2 entries"));
+  EXPECT_THAT(ErrorOf(Generate({{"initial_q", {{"min", {1.0}}}}})),
+              HasSubstr("scenario_set.generate.initial_q.min: must have 2 entries"));
   EXPECT_THAT(ErrorOf(Generate({{"cnt", 3}})), HasSubstr("scenario_set.generate.cnt: unknown key"));
   // A drawn value the scenario rules reject is reported as the generator's.
-  EXPECT_THAT(ErrorOf(Generate({{"payload_mass", {{"min", -1.0}, {"max", -0.5}}}})), HasSubstr("scenario_set.generate"));
+  EXPECT_THAT(ErrorOf(Generate({{"payload_mass", {{"min", -1.0}, {"max", -0.5}}}})),
+              HasSubstr("scenario_set.generate"));
 }
 
 }  // namespace

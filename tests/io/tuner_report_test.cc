@@ -20,7 +20,8 @@ TEST(TerminationText, WordsEachReasonAsSummaryJsonHasIt) {
   Termination surrogate = Of(Reason::kBudgetReached);
   surrogate.runs = 23;
   surrogate.continued_from = 4620;
-  EXPECT_EQ(TerminationText(surrogate), "evaluation budget reached (23 runs; the best one continued from evaluation 4620)");
+  EXPECT_EQ(TerminationText(surrogate),
+            "evaluation budget reached (23 runs; the best one continued from evaluation 4620)");
   surrogate.continued_from = -1;
   EXPECT_EQ(TerminationText(surrogate), "evaluation budget reached (23 runs)");
   Termination local = Of(Reason::kBudgetReached);
@@ -30,7 +31,8 @@ TEST(TerminationText, WordsEachReasonAsSummaryJsonHasIt) {
   solver.detail = "CONVERGENCE: Function tolerance reached.";
   EXPECT_EQ(TerminationText(solver), "CONVERGENCE: Function tolerance reached.");
   solver.rounds = 2;
-  EXPECT_EQ(TerminationText(solver), "augmented Lagrangian, 2 round(s); last: CONVERGENCE: Function tolerance reached.");
+  EXPECT_EQ(TerminationText(solver),
+            "augmented Lagrangian, 2 round(s); last: CONVERGENCE: Function tolerance reached.");
   Termination polish = Of(Reason::kConvergedParameters);
   polish.searches = 2;
   EXPECT_EQ(TerminationText(polish), "converged (parameter tolerance) (2 searches)");
@@ -49,8 +51,9 @@ TEST(StageTerminationText, JoinsTheIslandsOrSaysNotRun) {
   surrogate.runs = 4;
   surrogate.continued_from = 1078;
   stage.terminations = {surrogate, Of(Reason::kBudgetReached)};
-  EXPECT_EQ(StageTerminationText(stage),
-            "evaluation budget reached (4 runs; the best one continued from evaluation 1078); evaluation budget reached");
+  EXPECT_EQ(
+      StageTerminationText(stage),
+      "evaluation budget reached (4 runs; the best one continued from evaluation 1078); evaluation budget reached");
 }
 
 }  // namespace

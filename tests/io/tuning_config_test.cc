@@ -84,9 +84,8 @@ TEST(ParseTuningSettings, ReadsWhatItIsGiven) {
 }
 
 TEST(TuningSettingsToJson, RoundTrips) {
-  const TuningSettings t = ParseTuningSettings({{"weights", {{"iae", 2.0}}},
-                                                {"constraints", {{"torque_peak_max", 25.0}}},
-                                                {"local", {{"fd_step", 0.01}}}});
+  const TuningSettings t = ParseTuningSettings(
+      {{"weights", {{"iae", 2.0}}}, {"constraints", {{"torque_peak_max", 25.0}}}, {"local", {{"fd_step", 0.01}}}});
   ExpectSameSettings(ParseTuningSettings(TuningSettingsToJson(t)), t);
   ExpectSameSettings(ParseTuningSettings(TuningSettingsToJson(TuningSettings())), TuningSettings());
 }
@@ -112,11 +111,14 @@ TEST(TuningSettingsToJson, WritesTheScreeningShareOnlyWhenItIsNotTheDefault) {
 TEST(ParseTuningSettings, BadValuesNameTuningDotField) {
   EXPECT_THAT(ErrorOf({{"seed", -1}}), HasSubstr("tuning.seed = -1: must be >= 0"));
   EXPECT_THAT(ErrorOf({{"seed", 1.5}}), HasSubstr("tuning.seed: must be an integer"));
-  EXPECT_THAT(ErrorOf({{"aggregate", "median"}}), HasSubstr("tuning.aggregate = \"median\": must be one of: mean, worst"));
+  EXPECT_THAT(ErrorOf({{"aggregate", "median"}}),
+              HasSubstr("tuning.aggregate = \"median\": must be one of: mean, worst"));
   EXPECT_THAT(ErrorOf({{"weights", {{"iae", -1.0}}}}), HasSubstr("tuning.weights.iae = -1.0: must be >= 0"));
-  EXPECT_THAT(ErrorOf({{"global", {{"evaluations", 0}}}}), HasSubstr("tuning.global.evaluations = 0: must satisfy 1 <= evaluations <= 1000000"));
+  EXPECT_THAT(ErrorOf({{"global", {{"evaluations", 0}}}}),
+              HasSubstr("tuning.global.evaluations = 0: must satisfy 1 <= evaluations <= 1000000"));
   EXPECT_THAT(ErrorOf({{"global", {{"islands", 65}}}}), HasSubstr("tuning.global.islands = 65"));
-  EXPECT_THAT(ErrorOf({{"global", {{"batch", 0}}}}), HasSubstr("tuning.global.batch = 0: must satisfy 1 <= batch <= 64"));
+  EXPECT_THAT(ErrorOf({{"global", {{"batch", 0}}}}),
+              HasSubstr("tuning.global.batch = 0: must satisfy 1 <= batch <= 64"));
   EXPECT_THAT(ErrorOf({{"global", {{"batch", 65}}}}), HasSubstr("tuning.global.batch = 65"));
   EXPECT_THAT(ErrorOf({{"global", {{"screening", 0.95}}}}),
               HasSubstr("tuning.global.screening = 0.95: must satisfy 0 <= screening <= 0.9 (0: no screening stage)"));

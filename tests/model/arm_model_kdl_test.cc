@@ -23,15 +23,13 @@ KDL::Chain MakeChain(const TwoLinkParameters& p, double payload_mass) {
   KDL::Chain chain;
   for (int i = 0; i < 2; ++i) {
     const double l = p.link_length[i];
-    const KDL::RigidBodyInertia inertia(
-        p.link_mass[i], KDL::Vector(p.com_distance[i] - l, 0.0, 0.0),
-        KDL::RotationalInertia(0.0, 0.0, p.link_inertia[i], 0.0, 0.0, 0.0));
-    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame(KDL::Vector(l, 0.0, 0.0)),
-                                  inertia));
+    const KDL::RigidBodyInertia inertia(p.link_mass[i], KDL::Vector(p.com_distance[i] - l, 0.0, 0.0),
+                                        KDL::RotationalInertia(0.0, 0.0, p.link_inertia[i], 0.0, 0.0, 0.0));
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame(KDL::Vector(l, 0.0, 0.0)), inertia));
   }
   if (payload_mass > 0.0) {
-    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(),
-                                  KDL::RigidBodyInertia(payload_mass)));
+    chain.addSegment(
+        KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(), KDL::RigidBodyInertia(payload_mass)));
   }
   return chain;
 }
@@ -41,8 +39,7 @@ struct KdlTerms {
   Eigen::Vector2d coriolis_times_qd, gravity;
 };
 
-KdlTerms KdlDynamics(const KDL::Chain& chain, double gravity, const Eigen::Vector2d& q,
-                     const Eigen::Vector2d& qd) {
+KdlTerms KdlDynamics(const KDL::Chain& chain, double gravity, const Eigen::Vector2d& q, const Eigen::Vector2d& qd) {
   // Angles from the horizontal, gravity along -y.
   KDL::ChainDynParam dynamics(chain, KDL::Vector(0.0, -gravity, 0.0));
   KDL::JntArray kq(2), kqd(2), coriolis(2), g(2);
@@ -68,8 +65,7 @@ Eigen::Vector2d RandomVector(std::mt19937* rng, double bound) {
   return Eigen::Vector2d(a, b);
 }
 
-void ExpectMatchesKdl(const ArmModel& model, const KDL::Chain& chain, double gravity,
-                      unsigned seed) {
+void ExpectMatchesKdl(const ArmModel& model, const KDL::Chain& chain, double gravity, unsigned seed) {
   std::mt19937 rng(seed);
   DynamicsTerms terms(2);
   for (int trial = 0; trial < 50; ++trial) {

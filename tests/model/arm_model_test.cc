@@ -68,8 +68,7 @@ TEST(TwoLinkArm, GravityIsTheGradientOfThePotentialEnergy) {
       const double h = 1e-6;
       for (int k = 0; k < 2; ++k) {
         const Eigen::Vector2d step = h * Eigen::Vector2d::Unit(k);
-        const double derivative =
-            (model->PotentialEnergy(q + step) - model->PotentialEnergy(q - step)) / (2.0 * h);
+        const double derivative = (model->PotentialEnergy(q + step) - model->PotentialEnergy(q - step)) / (2.0 * h);
         EXPECT_NEAR(derivative, terms.gravity[k], 1e-7) << "q = " << q.transpose() << ", k = " << k;
       }
     }
@@ -83,8 +82,7 @@ TEST(TwoLinkArm, KineticEnergyIsHalfQdMQd) {
   DynamicsTerms terms(2);
   const Eigen::Vector2d q(0.4, 0.0), qd(1.5, 0.0);
   const double about_joint1 = p.link_inertia[0] + p.link_mass[0] * p.com_distance[0] * p.com_distance[0] +
-                              p.link_inertia[1] +
-                              p.link_mass[1] * std::pow(p.link_length[0] + p.com_distance[1], 2);
+                              p.link_inertia[1] + p.link_mass[1] * std::pow(p.link_length[0] + p.com_distance[1], 2);
   EXPECT_NEAR(arm.KineticEnergy(q, qd, &terms), 0.5 * about_joint1 * 1.5 * 1.5, 1e-14);
 }
 

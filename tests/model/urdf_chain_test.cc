@@ -93,18 +93,18 @@ class UrdfFile {
   std::string path_;
 };
 
-std::string Inertial(const std::string& mass, const std::string& xyz = "0 0 0", const std::string& rpy = "0 0 0",
-                     const std::string& inertia = "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"") {
+std::string Inertial(
+    const std::string& mass, const std::string& xyz = "0 0 0", const std::string& rpy = "0 0 0",
+    const std::string& inertia = "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"") {
   return "<inertial><origin xyz=\"" + xyz + "\" rpy=\"" + rpy + "\"/><mass value=\"" + mass + "\"/><inertia " +
          inertia + "/></inertial>";
 }
 
-std::string Joint(const std::string& name, const std::string& type, const std::string& parent,
-                  const std::string& child, const std::string& xyz = "0 0 0", const std::string& rpy = "0 0 0",
-                  const std::string& axis = "0 0 1", const std::string& extra = "") {
-  return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" +
-         child + "\"/><origin xyz=\"" + xyz + "\" rpy=\"" + rpy + "\"/><axis xyz=\"" + axis + "\"/>" + extra +
-         "</joint>";
+std::string Joint(const std::string& name, const std::string& type, const std::string& parent, const std::string& child,
+                  const std::string& xyz = "0 0 0", const std::string& rpy = "0 0 0", const std::string& axis = "0 0 1",
+                  const std::string& extra = "") {
+  return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+         "\"/><origin xyz=\"" + xyz + "\" rpy=\"" + rpy + "\"/><axis xyz=\"" + axis + "\"/>" + extra + "</joint>";
 }
 
 const std::string kLimit = "<limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"2\"/>";
@@ -112,8 +112,10 @@ const std::string kLimit = "<limit lower=\"-1\" upper=\"1\" effort=\"10\" veloci
 std::string Robot(const std::string& body) { return "<robot name=\"test\">" + body + "</robot>"; }
 
 // base -> j1 (revolute) -> a -> j2 (revolute) -> b: the arm each bad case alters one part of.
-std::string TwoJointArm(const std::string& a_inertial = Inertial("1.0"), const std::string& b_inertial = Inertial("0.5"),
-                        const std::string& j2 = Joint("j2", "revolute", "a", "b", "0.3 0 0", "0 0 0", "0 0 1", kLimit)) {
+std::string TwoJointArm(const std::string& a_inertial = Inertial("1.0"),
+                        const std::string& b_inertial = Inertial("0.5"),
+                        const std::string& j2 = Joint("j2", "revolute", "a", "b", "0.3 0 0", "0 0 0", "0 0 1",
+                                                      kLimit)) {
   return Robot("<link name=\"base\"/>" + Joint("j1", "revolute", "base", "a", "0 0 0.1", "0 0 0", "0 0 1", kLimit) +
                "<link name=\"a\">" + a_inertial + "</link>" + j2 + "<link name=\"b\">" + b_inertial + "</link>");
 }
@@ -121,14 +123,15 @@ std::string TwoJointArm(const std::string& a_inertial = Inertial("1.0"), const s
 TEST(UrdfChain, FixedJointsFoldIntoOriginsAndBodiesWithTheParallelAxisTheorem) {
   // base -> j1 -> a -(fixed, 0.2 along x, yaw pi/2)-> a_ext (1 kg) -> j2 -> b -(fixed)-> tip
   // and a finger on b through a prismatic joint off the chain, frozen at q = 0.
-  const std::string text = Robot(
-      "<link name=\"base\"/>" + Joint("j1", "revolute", "base", "a", "0 0 0.1", "0 0 0", "0 0 1", kLimit) +
-      "<link name=\"a\">" + Inertial("2.0", "0.1 0 0") + "</link>" +
-      Joint("a_fix", "fixed", "a", "a_ext", "0.2 0 0", "0 0 1.5707963267948966") + "<link name=\"a_ext\">" +
-      Inertial("1.0", "0 0 0") + "</link>" + Joint("j2", "revolute", "a_ext", "b", "0.1 0 0", "0 0 0", "1 0 0", kLimit) +
-      "<link name=\"b\">" + Inertial("0.5") + "</link>" + Joint("tip_fix", "fixed", "b", "tip", "0 0 0.05") +
-      "<link name=\"tip\"/>" + Joint("finger_joint", "prismatic", "b", "finger", "0 0.1 0", "0 0 0", "0 1 0", kLimit) +
-      "<link name=\"finger\">" + Inertial("0.5") + "</link>");
+  const std::string text =
+      Robot("<link name=\"base\"/>" + Joint("j1", "revolute", "base", "a", "0 0 0.1", "0 0 0", "0 0 1", kLimit) +
+            "<link name=\"a\">" + Inertial("2.0", "0.1 0 0") + "</link>" +
+            Joint("a_fix", "fixed", "a", "a_ext", "0.2 0 0", "0 0 1.5707963267948966") + "<link name=\"a_ext\">" +
+            Inertial("1.0", "0 0 0") + "</link>" +
+            Joint("j2", "revolute", "a_ext", "b", "0.1 0 0", "0 0 0", "1 0 0", kLimit) + "<link name=\"b\">" +
+            Inertial("0.5") + "</link>" + Joint("tip_fix", "fixed", "b", "tip", "0 0 0.05") + "<link name=\"tip\"/>" +
+            Joint("finger_joint", "prismatic", "b", "finger", "0 0.1 0", "0 0 0", "0 1 0", kLimit) +
+            "<link name=\"finger\">" + Inertial("0.5") + "</link>");
   const UrdfFile file(text);
   const SerialChain chain = LoadUrdfChain(file.path(), "base", "tip");
   ASSERT_EQ(chain.dof(), 2);
@@ -153,8 +156,8 @@ TEST(UrdfChain, FixedJointsFoldIntoOriginsAndBodiesWithTheParallelAxisTheorem) {
 TEST(UrdfChain, RpyIsFixedAxisRollPitchYaw) {
   // R = Rz(yaw) Ry(pitch) Rx(roll), for a joint origin and an inertial's frame.
   const std::string text = TwoJointArm(
-      Inertial("1.0", "0 0 0", "0 0 0"), Inertial("0.5", "0 0 0", "0.3 -0.2 0.1",
-                                                   "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.025\""),
+      Inertial("1.0", "0 0 0", "0 0 0"),
+      Inertial("0.5", "0 0 0", "0.3 -0.2 0.1", "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.025\""),
       Joint("j2", "revolute", "a", "b", "0.3 0 0", "0.1 0.2 0.3", "0 0 1", kLimit));
   const UrdfFile file(text);
   const SerialChain chain = LoadUrdfChain(file.path(), "base", "b");
@@ -223,7 +226,8 @@ TEST(UrdfChainErrors, RootAndTip) {
 TEST(UrdfChainErrors, JointTypesOnTheChain) {
   EXPECT_THAT(ErrorFor(TwoJointArm(Inertial("1"), Inertial("1"), Joint("j2", "floating", "a", "b"))),
               HasSubstr("PATH: joint 'j2': floating joints cannot be on the chain"));
-  EXPECT_THAT(ErrorFor(TwoJointArm(Inertial("1"), Inertial("1"), Joint("j2", "planar", "a", "b", "0 0 0", "0 0 0", "0 0 1", kLimit))),
+  EXPECT_THAT(ErrorFor(TwoJointArm(Inertial("1"), Inertial("1"),
+                                   Joint("j2", "planar", "a", "b", "0 0 0", "0 0 0", "0 0 1", kLimit))),
               HasSubstr("PATH: joint 'j2': planar joints cannot be on the chain"));
   EXPECT_EQ(ErrorFor(TwoJointArm(Inertial("1"), Inertial("1"),
                                  Joint("j2", "revolute", "a", "b", "0 0 0", "0 0 0", "0 0 1",
@@ -237,11 +241,13 @@ TEST(UrdfChainErrors, Inertials) {
             "needs a mass");
   EXPECT_EQ(ErrorFor(TwoJointArm(Inertial("0"))), "PATH: link 'a': mass must be > 0 (is 0)");
   EXPECT_THAT(ErrorFor(TwoJointArm(Inertial("-1"))), AllOf(HasSubstr("PATH: "), HasSubstr("'a'"), HasSubstr("mass")));
-  EXPECT_EQ(ErrorFor(TwoJointArm(Inertial("1"), Inertial("1", "0 0 0", "0 0 0",
-                                                         "ixx=\"0.01\" ixy=\"0.02\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\""))),
+  EXPECT_EQ(ErrorFor(TwoJointArm(Inertial("1"),
+                                 Inertial("1", "0 0 0", "0 0 0",
+                                          "ixx=\"0.01\" ixy=\"0.02\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\""))),
             "PATH: link 'b': inertia is not positive definite (eigenvalues -0.01, 0.01, 0.03)");
-  EXPECT_EQ(ErrorFor(TwoJointArm(Inertial("1"), Inertial("1", "0 0 0", "0 0 0",
-                                                         "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.03\""))),
+  EXPECT_EQ(ErrorFor(TwoJointArm(Inertial("1"),
+                                 Inertial("1", "0 0 0", "0 0 0",
+                                          "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.03\""))),
             "PATH: link 'b': inertia breaks the triangle inequality (principal moments 0.01, 0.01, 0.03)");
 }
 
@@ -250,9 +256,11 @@ TEST(UrdfChainErrors, NonFiniteNumbersAndZeroAxis) {
     SCOPED_TRACE(bad);
     EXPECT_THAT(ErrorFor(TwoJointArm(Inertial(bad))), AllOf(HasSubstr("'a'"), HasSubstr("mass")));
     EXPECT_THAT(ErrorFor(TwoJointArm(Inertial("1", "0 " + bad + " 0"))), AllOf(HasSubstr("'a'"), HasSubstr("origin")));
-    EXPECT_THAT(ErrorFor(TwoJointArm(Inertial("1"), Inertial("1", "0 0 0", "0 0 0",
-                                                             "ixx=\"" + bad + "\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\""))),
-                AllOf(HasSubstr("'b'"), HasSubstr("inertia")));
+    EXPECT_THAT(
+        ErrorFor(TwoJointArm(Inertial("1"),
+                             Inertial("1", "0 0 0", "0 0 0",
+                                      "ixx=\"" + bad + "\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\""))),
+        AllOf(HasSubstr("'b'"), HasSubstr("inertia")));
     EXPECT_THAT(ErrorFor(TwoJointArm(Inertial("1"), Inertial("1"),
                                      Joint("j2", "revolute", "a", "b", "0.3 " + bad + " 0", "0 0 0", "0 0 1", kLimit))),
                 AllOf(HasSubstr("'j2'"), HasSubstr("origin")));
@@ -286,16 +294,15 @@ TEST(UrdfChainErrors, TooManyJoints) {
   EXPECT_EQ(ErrorFor(Robot(body), "l1", "l" + std::to_string(kMaxChainJoints + 1)), "");  // 16 is allowed
 }
 
-
 // Hostile files: cycles, deep nesting, names that would break CSV columns or the one-line
 // message, files that are not regular or are empty.
 TEST(UrdfChainErrors, ACycleAmongTheLinksIsRefusedNotWalkedForever) {
   // A fixed joint from b back to a gives a two parents, and the walk a loop.
   const std::string looped = TwoJointArm();
-  const std::string cycle = looped.substr(0, looped.size() - std::string("</robot>").size()) +
-                            Joint("back", "fixed", "b", "a") + "</robot>";
+  const std::string cycle =
+      looped.substr(0, looped.size() - std::string("</robot>").size()) + Joint("back", "fixed", "b", "a") + "</robot>";
   EXPECT_THAT(ErrorFor(cycle), HasSubstr("link 'a': is the child of two joints ('j1' and 'back'): the URDF's "
-                                          "links form a cycle, not a tree"));
+                                         "links form a cycle, not a tree"));
   // A loop off the chain, each link with one parent: refused before urdfdom builds it
   // (urdfdom's links would hold each other and never be freed).
   const std::string off_chain = looped.substr(0, looped.size() - std::string("</robot>").size()) +

@@ -148,9 +148,7 @@ class TwoBowlProblem final : public Problem {
   }
   bool InDeepBowl(const Eigen::VectorXd& z) const { return DeepBowl(z) <= ShallowBowl(z, shallow_bottom_); }
   // The stand-in's cost at z.
-  double StandInCost(const Eigen::VectorXd& z) const {
-    return std::min(DeepBowl(z), ShallowBowl(z, stand_in_bottom_));
-  }
+  double StandInCost(const Eigen::VectorXd& z) const { return std::min(DeepBowl(z), ShallowBowl(z, stand_in_bottom_)); }
   std::vector<Eigen::VectorXd> evaluated() const { return shape_->evaluated(); }
   std::vector<int> batch_sizes() const { return shape_->batch_sizes(); }
   // The points the stand-in was asked for.

@@ -259,8 +259,8 @@ TEST(Tuner, TotalBudgetIsNeverPassed) {
             TunerSummary summary;
             Tune(options, problem, &summary);
             const std::string what = std::string(algorithm) + ", budget " + std::to_string(budget) +
-                                     (constrained ? ", constrained" : "") + (local ? ", local" : "") +
-                                     ", polish " + std::to_string(polish);
+                                     (constrained ? ", constrained" : "") + (local ? ", local" : "") + ", polish " +
+                                     std::to_string(polish);
             const long total = static_cast<long>(problem.evaluated().size());
             EXPECT_EQ(total, 1 + summary.global.evaluations + summary.polish.evaluations + summary.local.evaluations)
                 << what;
@@ -512,8 +512,8 @@ TEST(Tuner, SurrogateIslandRestartsFromAFreshDesignCrossedWithTheBest) {
     for (int i = 0; i < problem.dimension(); ++i) {
       std::set<int> cells;
       for (int k = design / 2; k < design; ++k) {
-        const double unit = (points[at + k][i] - problem.LowerBounds()[i]) /
-                            (problem.UpperBounds()[i] - problem.LowerBounds()[i]);
+        const double unit =
+            (points[at + k][i] - problem.LowerBounds()[i]) / (problem.UpperBounds()[i] - problem.LowerBounds()[i]);
         cells.insert(std::min(design - 1, static_cast<int>(unit * design)));
       }
       EXPECT_EQ(static_cast<int>(cells.size()), design - design / 2) << "restart at " << at << ", coordinate " << i;
@@ -656,7 +656,7 @@ TEST(Tuner, ScreeningStageSearchesTheStandInThenIslandZeroRefinesItsLeads) {
   TunerSummary summary;
   Tune(options, problem, &summary);
   const long global = options.evaluations - 1;  // after the start point
-  const long screening_budget = global / 2;      // floor(0.5 * 199) = 99 evaluations' worth
+  const long screening_budget = global / 2;     // floor(0.5 * 199) = 99 evaluations' worth
   const long per_full = static_cast<long>(1.0 / TwoBowlProblem::kStandInCostRatio);
   const std::vector<Eigen::VectorXd> screened = problem.stand_in_evaluated();
   // One full evaluation per screening run that ended somewhere new (the continued best

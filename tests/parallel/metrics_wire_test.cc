@@ -64,7 +64,8 @@ TEST(MetricsWire, RunsThatCompleteAndRunsThatDivergeComeBackBitForBit) {
   std::vector<Metrics> runs;
   for (const SimulationCase& c : RobustCases({})) runs.push_back(RunCase(c, c.controller.gains));
   // A state bound the arm leaves at once: a failed run, with its NaNs and infinities.
-  for (const SimulationCase& c : RobustCases({"scenario.state_bound=0.01"})) runs.push_back(RunCase(c, c.controller.gains));
+  for (const SimulationCase& c : RobustCases({"scenario.state_bound=0.01"}))
+    runs.push_back(RunCase(c, c.controller.gains));
   ASSERT_EQ(runs.front().status, SimulationStatus::kCompleted);
   ASSERT_EQ(runs.front().post_fault.size(), 2u) << "both faults inside the run";
   ASSERT_NE(runs.back().status, SimulationStatus::kCompleted);

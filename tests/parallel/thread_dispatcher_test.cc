@@ -20,10 +20,11 @@ TEST(ThreadDispatcher, GivesEachJobItsOwnMetricsInOrderOnAnyThreadCount) {
   Gains other = config.controller.gains;
   other.zeta2 = 6.0;
   // Cases out of order and repeated, with two gain sets.
-  const std::vector<SimulationJob> jobs = {{2, other}, {0, config.controller.gains}, {1, other},
-                                           {0, other}, {2, config.controller.gains}};
+  const std::vector<SimulationJob> jobs = {
+      {2, other}, {0, config.controller.gains}, {1, other}, {0, other}, {2, config.controller.gains}};
   std::vector<std::string> expected;
-  for (const SimulationJob& job : jobs) expected.push_back(MetricsToJson(RunCase(cases[job.case_index], job.gains)).dump());
+  for (const SimulationJob& job : jobs)
+    expected.push_back(MetricsToJson(RunCase(cases[job.case_index], job.gains)).dump());
   EXPECT_NE(expected[0], expected[4]) << "the gains must matter for this test";
   for (int threads : {1, 2, 3}) {
     long last = 0;

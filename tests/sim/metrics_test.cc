@@ -44,7 +44,9 @@ TEST(Metrics, ConvergenceTimeIsWhereTheRelativeBandIsEntered) {
   // band); joint 3 decays twice as fast and arrives at ln(100) / 2.
   const Trajectory tr = MakeTrajectory(
       3, 10.0, 1e-3,
-      [](double t) { return Eigen::Vector3d(0.5 * std::exp(-t), -0.02 * std::exp(-t), 0.3 * std::exp(-2.0 * t)).eval(); },
+      [](double t) {
+        return Eigen::Vector3d(0.5 * std::exp(-t), -0.02 * std::exp(-t), 0.3 * std::exp(-2.0 * t)).eval();
+      },
       Zero(3), Zero(3));
   const Metrics m = Evaluate(tr, Window(10.0));
   ASSERT_EQ(m.convergence.size(), 3u);
@@ -57,8 +59,8 @@ TEST(Metrics, ConvergenceTimeIsWhereTheRelativeBandIsEntered) {
 
   // Only the two synchronous joints: spread ~ 0 although their sizes differ 25-fold.
   const Trajectory pair = MakeTrajectory(
-      2, 10.0, 1e-3, [](double t) { return Eigen::Vector2d(0.5 * std::exp(-t), -0.02 * std::exp(-t)).eval(); },
-      Zero(2), Zero(2));
+      2, 10.0, 1e-3, [](double t) { return Eigen::Vector2d(0.5 * std::exp(-t), -0.02 * std::exp(-t)).eval(); }, Zero(2),
+      Zero(2));
   EXPECT_LT(Evaluate(pair, Window(10.0)).sync_spread, 1e-9);
 }
 
@@ -83,8 +85,8 @@ TEST(Metrics, TinyJointIsExcludedAndStragglerIsNotConverged) {
   // Without the straggler (a window where it has converged: exp(-0.1 t) <= 1 % needs
   // t >= 46 s) the excluded joint does not count either: spread 0 with one joint left.
   const Trajectory two = MakeTrajectory(
-      2, 10.0, 1e-3, [](double t) { return Eigen::Vector2d(0.5 * std::exp(-t), 1e-10 * std::exp(-t)).eval(); },
-      Zero(2), Zero(2));
+      2, 10.0, 1e-3, [](double t) { return Eigen::Vector2d(0.5 * std::exp(-t), 1e-10 * std::exp(-t)).eval(); }, Zero(2),
+      Zero(2));
   m = Evaluate(two, options);
   EXPECT_EQ(m.convergence[1], ConvergenceStatus::kExcluded);
   EXPECT_EQ(m.sync_spread, 0.0);
@@ -178,8 +180,8 @@ TEST(Metrics, DirectionDriftIsZeroForAFixedDirectionAndTheAngleForARotatingOne) 
   EXPECT_NEAR(m.direction_drift, omega * (5.0 - 1.0), 2e-3 * omega);
 
   // Never on the surface: NaN sliding time, no drift.
-  const Trajectory never = MakeTrajectory(2, 10.0, 1e-3, rotating, Zero(2),
-                                          [](double) { return Eigen::Vector2d(1.0, 0.0).eval(); });
+  const Trajectory never =
+      MakeTrajectory(2, 10.0, 1e-3, rotating, Zero(2), [](double) { return Eigen::Vector2d(1.0, 0.0).eval(); });
   m = Evaluate(never, Window(10.0));
   EXPECT_TRUE(std::isnan(m.sliding_time));
   EXPECT_EQ(m.direction_drift, 0.0);

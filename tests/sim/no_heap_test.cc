@@ -110,8 +110,7 @@ TEST(Simulation, AdvanceDoesNotAllocateIdeal) {
 
 TEST(Simulation, AdvanceDoesNotAllocateSampledWithNoiseAndTorqueLimit) {
   const Config config = PaperConfig({"scenario.mode=sampled", "scenario.sensor_noise.position_std=1e-5",
-                                     "scenario.sensor_noise.velocity_std=1e-4",
-                                     "scenario.torque_limit=30"});
+                                     "scenario.sensor_noise.velocity_std=1e-4", "scenario.torque_limit=30"});
   ASSERT_TRUE(config.scenario.noise.enabled());
   ASSERT_EQ(config.scenario.torque_limit.size(), 2);
   ExpectNoHeapInAdvance<2>(config, "fixed-size, sampled");

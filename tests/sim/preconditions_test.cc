@@ -2,8 +2,8 @@
 // inconsistent sizes or a non-positive step or duration, and a Trajectory appended past its
 // capacity. TSTUNE_CHECK (src/sim/check.h) aborts on them, Release builds included, with
 // file:line and the condition on stderr.
-#include "tstune/sim/simulator.h"
 #include "sim/simulation.h"
+#include "tstune/sim/simulator.h"
 
 #include <gtest/gtest.h>
 
@@ -56,9 +56,7 @@ class Preconditions : public ::testing::Test {
   ControllerSettings controller_;
 };
 
-TEST_F(Preconditions, TheValidScenarioRuns) {
-  EXPECT_EQ(Run(Valid()).status, SimulationStatus::kCompleted);
-}
+TEST_F(Preconditions, TheValidScenarioRuns) { EXPECT_EQ(Run(Valid()).status, SimulationStatus::kCompleted); }
 
 TEST_F(Preconditions, InitialStatesOfAnotherSize) {
   Scenario s = Valid();
@@ -124,7 +122,8 @@ TEST_F(Preconditions, AppendPastTheCapacityOrOfAnotherSize) {
   Trajectory tr(2, 1);
   tr.Append(0.0, x, x, x, x, x, x, x);
   EXPECT_EQ(tr.size(), 1);
-  EXPECT_DEATH(tr.Append(0.1, x, x, x, x, x, x, x), "trajectory.cc:[0-9]+: TSTUNE_CHECK failed: size_ < time.size\\(\\)");
+  EXPECT_DEATH(tr.Append(0.1, x, x, x, x, x, x, x),
+               "trajectory.cc:[0-9]+: TSTUNE_CHECK failed: size_ < time.size\\(\\)");
   Trajectory fresh(2, 4);
   const Eigen::VectorXd three = Eigen::VectorXd::Zero(3);
   EXPECT_DEATH(fresh.Append(0.0, x, x, three, x, x, x, x), "q_ref_t.size\\(\\) == q.rows\\(\\)");

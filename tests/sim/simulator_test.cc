@@ -14,13 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "tstune/io/config.h"
-#include "tstune/control/controller.h"
-#include "tstune/sim/metrics.h"
 #include "sim/plant.h"
+#include "tstune/control/controller.h"
 #include "tstune/control/sig_power.h"
+#include "tstune/io/config.h"
 #include "tstune/model/two_link_arm.h"
-
+#include "tstune/sim/metrics.h"
 
 namespace tstune {
 namespace {
@@ -118,8 +117,7 @@ TEST(PaperScenario, SampledLoopCompletesButLosesOrdersOfMagnitudeAfterTheFault) 
   EXPECT_EQ(tr.size(), 20001);
   const double ideal = PaperMetrics().post_fault_max_error;
   ASSERT_TRUE(std::isfinite(ideal) && ideal > 0.0);
-  EXPECT_GT(m.post_fault_max_error, 1e3 * ideal)
-      << "sampled " << m.post_fault_max_error << " vs ideal " << ideal;
+  EXPECT_GT(m.post_fault_max_error, 1e3 * ideal) << "sampled " << m.post_fault_max_error << " vs ideal " << ideal;
 }
 
 TEST(PaperScenario, ObserverErrorInTheLoopVanishesAtItsSettlingTime) {
@@ -168,8 +166,7 @@ void ExpectTorqueIsTheControlLaw(const Config& config) {
     controller.Compute(e, ed, qdd_ref, sw, sw_rate, v, s);
     ASSERT_LT((s - tr.s.col(k)).norm(), 1e-12 * (1.0 + s.norm())) << "t = " << tr.time[k];
     config.arm->ComputeDynamics(q, qd, &terms);
-    const Eigen::VectorXd expected =
-        terms.mass * v + terms.coriolis_times_qd + terms.gravity - tr.d_hat.col(k);
+    const Eigen::VectorXd expected = terms.mass * v + terms.coriolis_times_qd + terms.gravity - tr.d_hat.col(k);
     worst = std::max(worst, (expected - tr.tau.col(k)).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst, 1e-9);
@@ -180,8 +177,7 @@ TEST(PaperScenario, IdealTorqueIsTheControlLawEvenWithObserverError) {
 }
 
 TEST(PaperScenario, SampledTorqueIsTheControlLaw) {
-  ExpectTorqueIsTheControlLaw(
-      LoadConfig(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json", "", {}, nullptr));
+  ExpectTorqueIsTheControlLaw(LoadConfig(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json", "", {}, nullptr));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -189,8 +185,7 @@ TEST(PaperScenario, SampledTorqueIsTheControlLaw) {
 
 // The largest |E(t) - E(0)| over the run (the error oscillates, so E(T) alone can pass
 // near zero by chance); *energy_scale is the largest kinetic energy reached.
-double EnergyDrift(const TwoLinkParameters& parameters, double dt, double duration,
-                   double* energy_scale) {
+double EnergyDrift(const TwoLinkParameters& parameters, double dt, double duration, double* energy_scale) {
   auto arm = std::make_shared<TwoLinkArm>(parameters);
   const Plant plant(arm, Friction::None(2), Waveform(2), ActuatorFaults());
   PlantWorkspace ws(plant);
@@ -206,12 +201,8 @@ double EnergyDrift(const TwoLinkParameters& parameters, double dt, double durati
     out << qd, qdd;
     return out;
   };
-  auto kinetic = [&](const Eigen::VectorXd& state) {
-    return arm->KineticEnergy(state.head(2), state.tail(2), &terms);
-  };
-  auto energy = [&](const Eigen::VectorXd& state) {
-    return kinetic(state) + arm->PotentialEnergy(state.head(2));
-  };
+  auto kinetic = [&](const Eigen::VectorXd& state) { return arm->KineticEnergy(state.head(2), state.tail(2), &terms); };
+  auto energy = [&](const Eigen::VectorXd& state) { return kinetic(state) + arm->PotentialEnergy(state.head(2)); };
   const double e0 = energy(x);
   *energy_scale = kinetic(x);
   double drift = 0.0;
@@ -241,9 +232,7 @@ void ExpectFourthOrderEnergyDrift(const TwoLinkParameters& parameters) {
   EXPECT_LT(d1 / scale, 1e-8);
 }
 
-TEST(Plant, Rk4ConservesEnergyToFourthOrderWithGravity) {
-  ExpectFourthOrderEnergyDrift(TwoLinkParameters::Paper());
-}
+TEST(Plant, Rk4ConservesEnergyToFourthOrderWithGravity) { ExpectFourthOrderEnergyDrift(TwoLinkParameters::Paper()); }
 
 TEST(Plant, Rk4ConservesEnergyToFourthOrderWithoutGravity) {
   TwoLinkParameters p = TwoLinkParameters::Paper();
@@ -274,8 +263,8 @@ TEST(Plant, FrictionAndFaultsEnterTheForwardDynamics) {
     plant.Acceleration(t, q, qd, tau, &ws, qdd);
     Eigen::VectorXd applied = tau;
     if (t >= 1.0) applied[1] = 0.4 * tau[1] + 0.1;
-    const Eigen::VectorXd residual = terms.mass * qdd + terms.coriolis_times_qd + terms.gravity +
-                                     friction + disturbance.offset() - applied;
+    const Eigen::VectorXd residual =
+        terms.mass * qdd + terms.coriolis_times_qd + terms.gravity + friction + disturbance.offset() - applied;
     EXPECT_LT(residual.norm(), 1e-12) << "t = " << t;
     // The inverse dynamics inverts it.
     Eigen::VectorXd tau_back(2);
@@ -352,8 +341,7 @@ TEST(Plant, FaultLevelsAreReusedOnlyWhereTheyAreConstant) {
 // Numerical trouble is a status, never an exception.
 
 void ExpectDiverged(const Trajectory& tr, const std::string& label) {
-  EXPECT_TRUE(tr.status == SimulationStatus::kStateBoundExceeded ||
-              tr.status == SimulationStatus::kNonFinite)
+  EXPECT_TRUE(tr.status == SimulationStatus::kStateBoundExceeded || tr.status == SimulationStatus::kNonFinite)
       << label << ": " << SimulationStatusToString(tr.status);
   EXPECT_TRUE(std::isfinite(tr.failure_time)) << label;
   EXPECT_GT(tr.failure_time, 0.0) << label;
@@ -375,8 +363,8 @@ TEST(Simulation, UnstableGainsEndWithADivergenceStatus) {
 
 TEST(Simulation, TinyStateBoundIsReportedWhenCrossed) {
   // Without the observer nothing cancels a 40 N m disturbance: q' leaves |.| <= 1.05 fast.
-  const Config config = PaperConfig({"scenario.state_bound=1.05", "controller.observer=false",
-                                     "scenario.disturbance.offset=[40, 0]"});
+  const Config config =
+      PaperConfig({"scenario.state_bound=1.05", "controller.observer=false", "scenario.disturbance.offset=[40, 0]"});
   ASSERT_EQ(config.scenario.initial_q, Eigen::Vector2d(1.0, 0.0));
   Trajectory tr;
   ASSERT_NO_THROW(tr = Simulate(config.arm, config.controller, config.scenario));
@@ -389,8 +377,7 @@ TEST(Simulation, TinyStateBoundIsReportedWhenCrossed) {
 }
 
 TEST(Simulation, LostActuatorEndsTheIdealRunAtTheOnset) {
-  const Config config = PaperConfig(
-      {"scenario.faults=[{\"joint\": 2, \"onset\": 3.0, \"effectiveness\": 0.0}]"});
+  const Config config = PaperConfig({"scenario.faults=[{\"joint\": 2, \"onset\": 3.0, \"effectiveness\": 0.0}]"});
   Trajectory tr;
   ASSERT_NO_THROW(tr = Simulate(config.arm, config.controller, config.scenario));
   EXPECT_EQ(tr.status, SimulationStatus::kActuatorLost);

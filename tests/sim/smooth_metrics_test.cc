@@ -126,7 +126,8 @@ TEST(SmoothMetrics, SoftSpreadHasTheDerivativeOfItsDefinitionWhereTheJointsArriv
     const Metrics m = Evaluate(Decays(lambda1, 4.0), o);
     const double t1 = m.smooth.convergence_time[0], t2 = m.smooth.convergence_time[1];
     // Definition: SoftMax(T) + SoftMax(-T); d/dT1 = w+ - w-, the soft max's and the soft min's weights of T1.
-    // For two values t ln(e^(T1/t) + e^(T2/t)) + t ln(e^(-T1/t) + e^(-T2/t)) = |d| + 2 t ln(1 + e^(-|d|/t)), d = T1 - T2.
+    // For two values t ln(e^(T1/t) + e^(T2/t)) + t ln(e^(-T1/t) + e^(-T2/t)) = |d| + 2 t ln(1 + e^(-|d|/t)), d = T1 -
+    // T2.
     const double d = std::abs(t1 - t2);
     EXPECT_NEAR(m.smooth.sync_spread, d + 2.0 * t * std::log1p(std::exp(-d / t)), 1e-12);
     const double w_max = 1.0 / (1.0 + std::exp((t2 - t1) / t)), w_min = 1.0 / (1.0 + std::exp((t1 - t2) / t));
@@ -136,8 +137,8 @@ TEST(SmoothMetrics, SoftSpreadHasTheDerivativeOfItsDefinitionWhereTheJointsArriv
     EXPECT_NEAR(fd, expected, kRelativeTolerance * std::abs(expected) + 1e-6) << r;
     if (r == 1e-3) {
       // Well apart (T1 - T2 about 1.2e-3 s, 12 temperatures): the exact spread's slope.
-      const double exact = CentralDifference([&](double l) { return Evaluate(Decays(l, 4.0), o).sync_spread; },
-                                             lambda1, 1e-4 * lambda1);
+      const double exact =
+          CentralDifference([&](double l) { return Evaluate(Decays(l, 4.0), o).sync_spread; }, lambda1, 1e-4 * lambda1);
       EXPECT_NEAR(fd, exact, 0.1 * std::abs(exact));
     }
   }
@@ -149,7 +150,9 @@ double Bump(double t, double centre) { return std::exp(-0.5 * std::pow((t - cent
 Trajectory TwoTorquePeaks(double theta) {
   return MakeTrajectory(
       1, 6.0, 1e-3, [](double t) { return Eigen::VectorXd::Constant(1, 0.1 * std::exp(-t)).eval(); },
-      [=](double t) { return Eigen::VectorXd::Constant(1, 10.0 * (1.0 + theta) * Bump(t, 1.0) + 10.0 * Bump(t, 3.0)).eval(); },
+      [=](double t) {
+        return Eigen::VectorXd::Constant(1, 10.0 * (1.0 + theta) * Bump(t, 1.0) + 10.0 * Bump(t, 3.0)).eval();
+      },
       Zero(1));
 }
 
@@ -166,15 +169,16 @@ TEST(SmoothMetrics, SoftTorquePeakHasTheDerivativeOfItsDefinitionAcrossTwoEqualP
     double sum = 0.0, slope = 0.0;
     for (long k = 0; k < tr.size(); ++k) sum += std::pow(std::abs(tr.tau(0, k)), p);
     const double defined = std::pow(sum, 1.0 / p);
-    for (long k = 0; k < tr.size(); ++k) slope += std::pow(tr.tau(0, k) / defined, p - 1.0) * 10.0 * Bump(tr.time[k], 1.0);
+    for (long k = 0; k < tr.size(); ++k)
+      slope += std::pow(tr.tau(0, k) / defined, p - 1.0) * 10.0 * Bump(tr.time[k], 1.0);
     EXPECT_NEAR(soft, defined, 1e-12 * defined) << theta;
-    const double fd = CentralDifference([&](double th) { return Evaluate(TwoTorquePeaks(th), o).smooth.torque_peak[0]; },
-                                        theta, 1e-5);
+    const double fd = CentralDifference(
+        [&](double th) { return Evaluate(TwoTorquePeaks(th), o).smooth.torque_peak[0]; }, theta, 1e-5);
     EXPECT_NEAR(fd, slope, kRelativeTolerance * std::abs(slope)) << theta;
   }
   // Between the exact peak's one-sided slopes, 0 and 10: the two peaks share it.
-  const double at_tie = CentralDifference(
-      [&](double th) { return Evaluate(TwoTorquePeaks(th), o).smooth.torque_peak[0]; }, 0.0, 1e-5);
+  const double at_tie =
+      CentralDifference([&](double th) { return Evaluate(TwoTorquePeaks(th), o).smooth.torque_peak[0]; }, 0.0, 1e-5);
   EXPECT_GT(at_tie, 3.0);
   EXPECT_LT(at_tie, 7.0);
 }
@@ -206,8 +210,8 @@ TEST(SmoothMetrics, SoftPostFaultErrorIsThePNormOfTheErrorsFromTheFirstFault) {
   }
   EXPECT_NEAR(m.smooth.post_fault_max_error, defined, 1e-12 * defined);
   EXPECT_GE(m.smooth.post_fault_max_error, m.post_fault_max_error);
-  const double fd = CentralDifference([&](double th) { return Evaluate(make(th), o).smooth.post_fault_max_error; },
-                                      theta, 1e-5);
+  const double fd =
+      CentralDifference([&](double th) { return Evaluate(make(th), o).smooth.post_fault_max_error; }, theta, 1e-5);
   EXPECT_NEAR(fd, slope, kRelativeTolerance * std::abs(slope));
   // No fault: nothing to measure, as for the exact metric.
   EXPECT_TRUE(std::isnan(Evaluate(tr, Window(8.0)).smooth.post_fault_max_error));
@@ -216,8 +220,8 @@ TEST(SmoothMetrics, SoftPostFaultErrorIsThePNormOfTheErrorsFromTheFirstFault) {
 TEST(SmoothMetrics, JointsTheExactMetricLeavesOutOrNeverConvergedStaySo) {
   // Joint 1 converges, joint 2 is below eps_abs (left out), joint 3 never converges.
   const Trajectory tr = MakeTrajectory(
-      3, 10.0, 1e-3,
-      [](double t) { return Eigen::Vector3d(0.5 * std::exp(-t), 1e-12, 0.3 * std::cos(t)).eval(); }, Zero(3), Zero(3));
+      3, 10.0, 1e-3, [](double t) { return Eigen::Vector3d(0.5 * std::exp(-t), 1e-12, 0.3 * std::cos(t)).eval(); },
+      Zero(3), Zero(3));
   const Metrics m = Evaluate(tr, Window(10.0));
   EXPECT_TRUE(std::isfinite(m.smooth.convergence_time[0]));
   EXPECT_TRUE(std::isnan(m.smooth.convergence_time[1]));

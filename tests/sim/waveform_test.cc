@@ -6,9 +6,9 @@
 
 #include <Eigen/Core>
 
+#include "sim/waveform_sampler.h"
 #include "tstune/sim/scenario.h"
 #include "tstune/sim/waveform.h"
-#include "sim/waveform_sampler.h"
 
 namespace tstune {
 namespace {

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <urdf_parser/urdf_parser.h>
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/rigidbodyinertia.hpp>
-#include <urdf_parser/urdf_parser.h>
 
 namespace tstune::test {
 
@@ -35,7 +35,7 @@ inline KDL::RigidBodyInertia KdlInertia(const urdf::Link& link) {
 
 // The link's inertia plus, recursively, every child through a fixed joint not in `chain_links`.
 inline KDL::RigidBodyInertia KdlLinkWithFixedChildren(const urdf::ModelInterface& model, const urdf::Link& link,
-                                                     const std::vector<std::string>& chain_links) {
+                                                      const std::vector<std::string>& chain_links) {
   KDL::RigidBodyInertia total = KdlInertia(link);
   for (const urdf::JointSharedPtr& joint : link.child_joints) {
     if (joint->type != urdf::Joint::FIXED) continue;

@@ -12,8 +12,8 @@
 
 #include "io/json_reader.h"
 #include "tstune/io/config.h"
-#include "tstune/tuning/tuning_cost.h"
 #include "tstune/sim/simulator.h"
+#include "tstune/tuning/tuning_cost.h"
 
 namespace tstune {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <string>
@@ -20,9 +20,9 @@
 #include "tstune/control/gains.h"
 #include "tstune/errors.h"
 #include "tstune/io/config.h"
-#include "tstune/io/tuning_config.h"
 #include "tstune/io/history_file.h"
 #include "tstune/io/serialization.h"
+#include "tstune/io/tuning_config.h"
 #include "tstune/optim/tuner.h"
 #include "tstune/tuning/parameter_space.h"
 
@@ -45,9 +45,7 @@ TuningCost MakeCost(const Config& config, const TuningSettings& settings) {
                     settings.constraints, space, 2);
 }
 
-Config SampledConfig(const std::vector<std::string>& overrides) {
-  return LoadConfig(kSampled, "", overrides, nullptr);
-}
+Config SampledConfig(const std::vector<std::string>& overrides) { return LoadConfig(kSampled, "", overrides, nullptr); }
 
 TEST(TunerOnTheRealCost, EveryEvaluatedGainSetIsAdmissible) {
   const Config config = SampledConfig({"scenario.duration=3"});
@@ -105,7 +103,6 @@ TEST(TunerOnTheRealCost, EveryEvaluatedGainSetIsAdmissible) {
   EXPECT_EQ(stages["global"], summary.global.evaluations);
   EXPECT_EQ(stages["local"], summary.local.evaluations);
   // The result is never worse than the baseline it started from.
-
 }
 
 // The local stage on the smooth stand-ins, on the real cost: its records carry them, so a
@@ -191,8 +188,7 @@ TEST(TuningCost, AnEarlierFailureCostsMore) {
   ApplyOverride(&document, "scenario.duration=3");
   ApplyOverride(&document, "scenario.state_bound=0.6");
   document["scenario_set"] = {
-      {"list",
-       {{{"name", "early"}}, {{"name", "late"}, {"initial_state", {{"q", {0.55, 0.0}}}}}}}};
+      {"list", {{{"name", "early"}}, {{"name", "late"}, {"initial_state", {{"q", {0.55, 0.0}}}}}}}};
   const Config config = ParseConfig(document);
   ASSERT_EQ(config.scenarios.size(), 2u);
   const TuningSettings settings = ParseTuningSettings(config.tuning);
@@ -253,7 +249,7 @@ TEST(TuningCost, ScreeningIsTheCostAtOneStepPerSample) {
   const std::unique_ptr<Problem> screening = cost.Screening(&ratio);
   ASSERT_NE(screening, nullptr);
   EXPECT_DOUBLE_EQ(ratio, TuningCost::ScreeningCostRatio(10));  // dt 1e-4, 1 ms samples
-  EXPECT_DOUBLE_EQ(TuningCost::ScreeningCostRatio(10), 0.2);     // as measured
+  EXPECT_DOUBLE_EQ(TuningCost::ScreeningCostRatio(10), 0.2);    // as measured
   EXPECT_NEAR(TuningCost::ScreeningCostRatio(8), 0.243, 1e-3);
   EXPECT_DOUBLE_EQ(TuningCost::ScreeningCostRatio(1), 1.0);
   EXPECT_EQ(screening->LowerBounds(), cost.LowerBounds());
@@ -301,13 +297,12 @@ TEST(TuningCost, HistoryRecordsRoundTrip) {
   const TuningCost cost = MakeCost(config, settings);
   const Eigen::VectorXd z = cost.StartPoint();
   const Evaluation e = cost.EvaluateBatch({z}, 2).front();
-  const nlohmann::json line =
-      RecordToJson({{Stage::kGlobal, 1, 3}, z, cost.Describe(z, e), 0.5});
+  const nlohmann::json line = RecordToJson({{Stage::kGlobal, 1, 3}, z, cost.Describe(z, e), 0.5});
   std::vector<std::string> keys;
   for (const auto& item : line.items()) keys.push_back(item.key());
-  EXPECT_EQ(keys, (std::vector<std::string>{"constraints", "cost", "elapsed", "failures", "gains", "index",
-                                            "island", "nonconverged", "scenario_costs", "scenario_terms",
-                                            "smooth_constraints", "smooth_scenario_terms", "stage", "terms", "z"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"constraints", "cost", "elapsed", "failures", "gains", "index", "island",
+                                            "nonconverged", "scenario_costs", "scenario_terms", "smooth_constraints",
+                                            "smooth_scenario_terms", "stage", "terms", "z"}));
   EXPECT_EQ(line.at("gains"), GainsToJson(cost.space().ToGains(z)));
   const EvaluationRecord record = RecordFromJson(nlohmann::json::parse(line.dump()));
   const Evaluation back = cost.Restore(record.fields);

@@ -44,8 +44,7 @@ class SlidingModeController {
   // The commanded acceleration v (n) [rad/s^2] and the sliding variable s (n) [rad/s], given
   // e, ed and the reference acceleration qdd_ref (n) [rad/s^2]. sw, sw_rate are outputs too.
   template <class Vec>
-  void Compute(const Vec& e, const Vec& ed, const Vec& qdd_ref, Vec& sw, Vec& sw_rate, Vec& v,
-               Vec& s) const;
+  void Compute(const Vec& e, const Vec& ed, const Vec& qdd_ref, Vec& sw, Vec& sw_rate, Vec& v, Vec& s) const;
 
  private:
   ControllerSettings settings_;
@@ -56,8 +55,7 @@ class SlidingModeController {
 // Implementation (templates: the simulator instantiates them for fixed-size vectors).
 
 template <class Vec>
-void SlidingModeController::SlidingSurface(const Vec& e, const Vec& ed, Vec& sw,
-                                           Vec& sw_rate) const {
+void SlidingModeController::SlidingSurface(const Vec& e, const Vec& ed, Vec& sw, Vec& sw_rate) const {
   const Gains& g = settings_.gains;
   if (settings_.law == ControlLaw::kTimeSynchronized) {
     // From ||e||^2: log ||e|| = log(||e||^2) / 2 needs no square root.
@@ -97,8 +95,8 @@ void SlidingModeController::SlidingSurface(const Vec& e, const Vec& ed, Vec& sw,
 }
 
 template <class Vec>
-void SlidingModeController::Compute(const Vec& e, const Vec& ed, const Vec& qdd_ref, Vec& sw,
-                                    Vec& sw_rate, Vec& v, Vec& s) const {
+void SlidingModeController::Compute(const Vec& e, const Vec& ed, const Vec& qdd_ref, Vec& sw, Vec& sw_rate, Vec& v,
+                                    Vec& s) const {
   const Gains& g = settings_.gains;
   SlidingSurface(e, ed, sw, sw_rate);
   s = ed + sw;

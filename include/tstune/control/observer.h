@@ -1,4 +1,5 @@
-// The time-synchronized disturbance observer (docs/equations.md#lumped-disturbance-and-observer, paper eqs. 16-22), torque level.
+// The time-synchronized disturbance observer (docs/equations.md#lumped-disturbance-and-observer, paper eqs. 16-22),
+// torque level.
 //   xa'     = M^-1 (tau - C q' - G + gamma1 xe),      xe = q' - xa
 //   xe_hat' = xe' - gamma2 gamma3 x~ - gamma4 sig^beta(x~),   x~ = xe_hat - xe
 //   d_hat   = M xe' + gamma1 xe_hat
@@ -12,8 +13,8 @@
 
 #include <Eigen/Core>
 
-#include "tstune/model/arm_model.h"
 #include "tstune/control/gains.h"
+#include "tstune/model/arm_model.h"
 
 namespace tstune {
 
@@ -24,8 +25,8 @@ class DisturbanceObserver {
   // xa_rate (n) [rad/s^2] from the nominal terms, their mass factor, the torque tau (n)
   // [N m] and xe (n) [rad/s].
   template <class Terms, class Factor, class Vec>
-  void AuxiliaryRate(const Terms& nominal, const Factor& mass_factor, const Vec& tau,
-                     const Vec& xe, Vec& xa_rate) const {
+  void AuxiliaryRate(const Terms& nominal, const Factor& mass_factor, const Vec& tau, const Vec& xe,
+                     Vec& xa_rate) const {
     xa_rate = tau - nominal.coriolis_times_qd - nominal.gravity + gains_.gamma1 * xe;
     mass_factor.SolveInPlace(xa_rate);
   }

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tstune/model/arm_model.h"
 #include "tstune/control/controller.h"
 #include "tstune/errors.h"
+#include "tstune/model/arm_model.h"
 #include "tstune/sim/metrics.h"
 #include "tstune/sim/scenario.h"
 
@@ -20,9 +20,9 @@ namespace tstune {
 // Upper bounds on the work and memory a config may ask for, refused up front with the
 // limit's name (raise it in the config's "limits" object when you mean it).
 struct RunLimits {
-  double steps_per_run = 2e8;          // RK4 steps of one scenario (about 100 s on one core)
-  double samples_held = 2e6;           // recorded samples of one run (about 300 MB for two joints)
-  double steps_per_evaluation = 1e9;   // RK4 steps of all scenarios together: one cost evaluation, one check
+  double steps_per_run = 2e8;         // RK4 steps of one scenario (about 100 s on one core)
+  double samples_held = 2e6;          // recorded samples of one run (about 300 MB for two joints)
+  double steps_per_evaluation = 1e9;  // RK4 steps of all scenarios together: one cost evaluation, one check
 };
 
 // The config's "check" object: the default thresholds of tstune check, each > 0; NaN: none.
@@ -60,8 +60,7 @@ void ApplyOverride(nlohmann::json* document, const std::string& assignment);
 
 // Applies a gains file {"controller": "<law>", "gains": {...}, ...}: the law and every
 // gain it names replace the document's. Throws ConfigError naming the file's field.
-void ApplyGainsFile(nlohmann::json* document, const nlohmann::json& gains_file,
-                    const std::string& file_name);
+void ApplyGainsFile(nlohmann::json* document, const nlohmann::json& gains_file, const std::string& file_name);
 
 // The file a URDF arm object reads (base_dir joined with its "urdf"), or "" for other
 // models: what a run directory copies.
@@ -69,7 +68,7 @@ std::string UrdfPathOf(const nlohmann::json& arm, const std::string& base_dir);
 
 // Reads a config file, applies the gains file (if any) and the overrides in order, and
 // parses the result.
-Config LoadConfig(const std::string& path, const std::string& gains_path,
-                  const std::vector<std::string>& overrides, nlohmann::json* resolved_document);
+Config LoadConfig(const std::string& path, const std::string& gains_path, const std::vector<std::string>& overrides,
+                  nlohmann::json* resolved_document);
 
 }  // namespace tstune

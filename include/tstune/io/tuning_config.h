@@ -23,8 +23,8 @@
 #include <nlohmann/json.hpp>
 
 #include "tstune/optim/tuner.h"
-#include "tstune/tuning/tuning_cost.h"
 #include "tstune/tuning/parameter_space.h"
+#include "tstune/tuning/tuning_cost.h"
 
 namespace tstune {
 

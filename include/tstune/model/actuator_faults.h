@@ -30,8 +30,7 @@ class ActuatorFaults {
   // between them, and no incipient fault begun at either (lets callers skip re-evaluation).
   bool SameLevels(double a, double b) const;
   // The diagonal of Omega(t) (n) and Delta(t) (n) [N m] at time t [s].
-  void Evaluate(double t, Eigen::Ref<Eigen::VectorXd> effectiveness,
-                Eigen::Ref<Eigen::VectorXd> bias) const;
+  void Evaluate(double t, Eigen::Ref<Eigen::VectorXd> effectiveness, Eigen::Ref<Eigen::VectorXd> bias) const;
 
  private:
   std::vector<ActuatorFault> faults_;

@@ -23,31 +23,31 @@ struct DynamicsTermsT {
       : mass(Eigen::Matrix<double, N, N>::Zero(dof, dof)),
         coriolis_times_qd(Eigen::Matrix<double, N, 1>::Zero(dof)),
         gravity(Eigen::Matrix<double, N, 1>::Zero(dof)) {}
-  Eigen::Matrix<double, N, N> mass;            // M(q) [kg m^2]
+  Eigen::Matrix<double, N, N> mass;               // M(q) [kg m^2]
   Eigen::Matrix<double, N, 1> coriolis_times_qd;  // C(q, q') q' [N m]
-  Eigen::Matrix<double, N, 1> gravity;         // G(q) [N m]
+  Eigen::Matrix<double, N, 1> gravity;            // G(q) [N m]
 };
 using DynamicsTerms = DynamicsTermsT<Eigen::Dynamic>;
 
 // How a scenario's plant differs from the controller's nominal model.
 struct PlantPerturbation {
-  double payload_mass = 0.0;   // point mass at the tip of the last link [kg], >= 0
+  double payload_mass = 0.0;                                 // point mass at the tip of the last link [kg], >= 0
   Eigen::Vector3d payload_offset = Eigen::Vector3d::Zero();  // its position in the tip frame [m]
-  double inertia_scale = 1.0;  // factor on every link's mass and rotational inertia, > 0
+  double inertia_scale = 1.0;                                // factor on every link's mass and rotational inertia, > 0
   bool IsIdentity() const { return payload_mass == 0.0 && inertia_scale == 1.0; }
 };
 
 // What a model says about one joint and the body it moves (tstune model, tables, plots).
 struct JointInfo {
-  std::string name;                                 // "shoulder_pan_joint"; two-link: "1"
-  std::string type = "revolute";                    // revolute, continuous or prismatic
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // in the joint frame
+  std::string name;                                         // "shoulder_pan_joint"; two-link: "1"
+  std::string type = "revolute";                            // revolute, continuous or prismatic
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();          // in the joint frame
   double lower = -std::numeric_limits<double>::infinity();  // [rad] or [m]
   double upper = std::numeric_limits<double>::infinity();
   double velocity_limit = std::numeric_limits<double>::infinity();  // [rad/s] or [m/s]
   double effort_limit = std::numeric_limits<double>::infinity();    // [N m] or [N]
-  std::string body;                                 // the link it moves
-  double body_mass = 0.0;                           // [kg], merged links included
+  std::string body;                                                 // the link it moves
+  double body_mass = 0.0;                                           // [kg], merged links included
 };
 
 // What a model is made of, in the config's terms and no file format: its model name and
@@ -72,10 +72,8 @@ class ArmModel {
   virtual int dof() const = 0;
   // M (n x n), C q' (n) and G (n) at joint angles q (n) [rad] and rates qd (n) [rad/s].
   // Models implement this; callers use ComputeDynamics.
-  virtual void FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
-                            const Eigen::Ref<const Eigen::VectorXd>& qd,
-                            Eigen::Ref<Eigen::MatrixXd> mass,
-                            Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
+  virtual void FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                            Eigen::Ref<Eigen::MatrixXd> mass, Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
                             Eigen::Ref<Eigen::VectorXd> gravity) const = 0;
   // The matrix C(q, q') (n x n) [kg m^2 / s] in Christoffel form (M' - 2C skew-symmetric),
   // C q' equal to FillDynamics's. Not needed to simulate: tests and analysis ask for it.
@@ -84,8 +82,8 @@ class ArmModel {
                                   Eigen::Ref<Eigen::MatrixXd> coriolis) const = 0;
   // Fills every member of *out.
   template <int N>
-  void ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
-                       const Eigen::Ref<const Eigen::VectorXd>& qd, DynamicsTermsT<N>* out) const {
+  void ComputeDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                       DynamicsTermsT<N>* out) const {
     FillDynamics(q, qd, out->mass, out->coriolis_times_qd, out->gravity);
   }
   // Gravitational potential energy at q [J], zero reference of the model's choosing.
@@ -99,8 +97,8 @@ class ArmModel {
   virtual std::vector<JointInfo> Joints() const = 0;
 
   // 1/2 q'^T M(q) q' [J]; uses terms as workspace.
-  double KineticEnergy(const Eigen::Ref<const Eigen::VectorXd>& q,
-                       const Eigen::Ref<const Eigen::VectorXd>& qd, DynamicsTerms* terms) const;
+  double KineticEnergy(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                       DynamicsTerms* terms) const;
 };
 
 }  // namespace tstune

@@ -18,12 +18,10 @@ class ChainArm final : public ArmModel {
   ~ChainArm() override;
 
   int dof() const override;
-  void FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
-                    const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::MatrixXd> mass,
-                    Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
+  void FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                    Eigen::Ref<Eigen::MatrixXd> mass, Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
                     Eigen::Ref<Eigen::VectorXd> gravity) const override;
-  void FillCoriolisMatrix(const Eigen::Ref<const Eigen::VectorXd>& q,
-                          const Eigen::Ref<const Eigen::VectorXd>& qd,
+  void FillCoriolisMatrix(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
                           Eigen::Ref<Eigen::MatrixXd> coriolis) const override;
   double PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const override;
   // Payload: a point mass at payload_offset in the tip frame, added to the last body.

@@ -9,9 +9,9 @@
 namespace tstune {
 
 struct Friction {
-  Eigen::VectorXd viscous;              // Fv (n) [N m s/rad], >= 0
-  Eigen::VectorXd coulomb;              // Fc (n) [N m], >= 0
-  Eigen::VectorXd smoothing_velocity;   // v_s (n) [rad/s], > 0
+  Eigen::VectorXd viscous;             // Fv (n) [N m s/rad], >= 0
+  Eigen::VectorXd coulomb;             // Fc (n) [N m], >= 0
+  Eigen::VectorXd smoothing_velocity;  // v_s (n) [rad/s], > 0
 
   // The project default for n joints: Fv = 0.5, Fc = 0.2, v_s = 0.01.
   static Friction Default(int dof);

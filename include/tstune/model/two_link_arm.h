@@ -9,14 +9,14 @@
 namespace tstune {
 
 struct TwoLinkParameters {
-  std::array<double, 2> link_mass{2.0, 0.85};      // m_i [kg]
-  std::array<double, 2> link_length{0.35, 0.31};   // l_i [m]
+  std::array<double, 2> link_mass{2.0, 0.85};     // m_i [kg]
+  std::array<double, 2> link_length{0.35, 0.31};  // l_i [m]
   // lc_i, joint to centre of mass [m] (project default l_i / 2)
   std::array<double, 2> com_distance{DefaultComDistance(link_length[0]), DefaultComDistance(link_length[1])};
   // I_i about the centre of mass [kg m^2] (project default m_i l_i^2 / 4)
   std::array<double, 2> link_inertia{DefaultInertia(link_mass[0], link_length[0]),
                                      DefaultInertia(link_mass[1], link_length[1])};
-  double gravity = 9.81;                            // [m/s^2]
+  double gravity = 9.81;  // [m/s^2]
 
   // The paper's arm with the project defaults lc_i = l_i / 2, I_i = m_i l_i^2 / 4.
   static TwoLinkParameters Paper();
@@ -30,12 +30,10 @@ class TwoLinkArm final : public ArmModel {
   explicit TwoLinkArm(const TwoLinkParameters& parameters);
 
   int dof() const override { return 2; }
-  void FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q,
-                    const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::MatrixXd> mass,
-                    Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
+  void FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                    Eigen::Ref<Eigen::MatrixXd> mass, Eigen::Ref<Eigen::VectorXd> coriolis_times_qd,
                     Eigen::Ref<Eigen::VectorXd> gravity) const override;
-  void FillCoriolisMatrix(const Eigen::Ref<const Eigen::VectorXd>& q,
-                          const Eigen::Ref<const Eigen::VectorXd>& qd,
+  void FillCoriolisMatrix(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
                           Eigen::Ref<Eigen::MatrixXd> coriolis) const override;
   double PotentialEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const override;
   std::unique_ptr<ArmModel> Perturbed(const PlantPerturbation& perturbation) const override;

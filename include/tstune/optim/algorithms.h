@@ -15,17 +15,17 @@ enum class AlgorithmLibrary { kNlopt, kPagmo, kSurrogate };  // kSurrogate: our 
 enum class PagmoAlgorithm { kNone, kCmaes, kSade };
 
 struct GlobalAlgorithm {
-  const char* name;          // as in the config: "GN_CRS2_LM", "PAGMO_CMAES"
+  const char* name;  // as in the config: "GN_CRS2_LM", "PAGMO_CMAES"
   AlgorithmLibrary library;
-  int nlopt = 0;             // NLopt: an nlopt_algorithm (int here: NLopt's header stays in the layer)
+  int nlopt = 0;                   // NLopt: an nlopt_algorithm (int here: NLopt's header stays in the layer)
   bool takes_constraints = false;  // NLopt: handles g_i <= 0 itself
   PagmoAlgorithm pagmo = PagmoAlgorithm::kNone;
   // pagmo: points per generation (one batch of evaluations); 0: CMA-ES's own default,
   // 4 + floor(3 ln n) for n coordinates.
   int population = 0;
-  bool restarts = false;     // pagmo CMA-ES: IPOP restarts (population doubled) when it converges or stagnates
-  double step = 0.5;         // pagmo CMA-ES: initial step size sigma0, as a fraction of each box width
-  bool lagrangian = false;   // pagmo: rank by an augmented Lagrangian instead of Deb's rules
+  bool restarts = false;    // pagmo CMA-ES: IPOP restarts (population doubled) when it converges or stagnates
+  double step = 0.5;        // pagmo CMA-ES: initial step size sigma0, as a fraction of each box width
+  bool lagrangian = false;  // pagmo: rank by an augmented Lagrangian instead of Deb's rules
 };
 
 // Every supported algorithm, in the order error messages list them.

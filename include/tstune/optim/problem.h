@@ -17,7 +17,7 @@ namespace tstune {
 
 // One evaluation of a problem at a point.
 struct Evaluation {
-  double cost = 0.0;               // finite
+  double cost = 0.0;                // finite
   std::vector<double> constraints;  // g_i <= 0 is satisfied; num_constraints() of them
   std::vector<double> residuals;    // 0.5 |r|^2 = cost; num_residuals() of them
   // Smooth stand-ins for residuals and constraints, as many of each, for the local stage's
@@ -52,8 +52,7 @@ class Problem {
   virtual bool has_smooth_residuals() const { return false; }
 
   // The evaluation of each point; `threads` may work at once. Never returns a NaN cost.
-  virtual std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
-                                                int threads) const = 0;
+  virtual std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points, int threads) const = 0;
 
   // A cheaper stand-in over the same box whose cost ranks points much as this one's does
   // (the tuning cost at a coarser integration step), searched by the tuner's

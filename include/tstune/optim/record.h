@@ -30,8 +30,8 @@ struct RecordFields {
   // True when any kind holds the name.
   bool Has(const std::string& name) const;
   // Each throws RecordError naming the field when it is absent or of another kind.
-  double Number(const std::string& name) const;   // a number, or a whole number
-  long Integer(const std::string& name) const;    // a whole number, or an integral number
+  double Number(const std::string& name) const;  // a number, or a whole number
+  long Integer(const std::string& name) const;   // a whole number, or an integral number
   const Row& List(const std::string& name) const;
   std::vector<Row> Table(const std::string& name) const;  // an empty list reads as an empty table
   const Group& GroupOf(const std::string& name) const;

@@ -38,9 +38,9 @@ class MpiWorld {
     int threads = 1;          // simulations this rank runs at once
   };
   struct Agreement {
-    int exit_code = 0;               // the same on every rank: 0 to go on
-    std::string message;             // rank 0: the error to print when exit_code != 0
-    std::vector<int> threads;        // rank 0: each rank's threads
+    int exit_code = 0;         // the same on every rank: 0 to go on
+    std::string message;       // rank 0: the error to print when exit_code != 0
+    std::vector<int> threads;  // rank 0: each rank's threads
   };
   // Collective: every rank's setup gathered on rank 0, checked (an error on any rank, or
   // a fingerprint that differs from rank 0's, stops all), and the verdict shared.

@@ -31,8 +31,8 @@ struct SensorNoise {
 
 struct Scenario {
   std::string name = "paper";
-  Waveform reference;          // q_d(t) (n) [rad]
-  Waveform disturbance;        // tau_d(t) (n) [N m]
+  Waveform reference;    // q_d(t) (n) [rad]
+  Waveform disturbance;  // tau_d(t) (n) [N m]
   Friction friction;
   ActuatorFaults faults;
   PlantPerturbation plant;
@@ -40,9 +40,9 @@ struct Scenario {
   Eigen::VectorXd initial_qd;              // q'(0) (n) [rad/s]
   Eigen::VectorXd initial_observer_error;  // x~(0) = xe_hat(0) - xe(0) (n) [rad/s]
   SimulationMode mode = SimulationMode::kIdeal;
-  double duration = 20.0;      // [s]
-  double dt = 1e-4;            // RK4 step [s]
-  double sample_rate = 1000.0; // controller rate in sampled mode, and the record rate [Hz]
+  double duration = 20.0;       // [s]
+  double dt = 1e-4;             // RK4 step [s]
+  double sample_rate = 1000.0;  // controller rate in sampled mode, and the record rate [Hz]
   SensorNoise noise;
   Eigen::VectorXd torque_limit;  // |tau_i| <= limit_i (n) [N m]; empty: no limit
   double state_bound = 1e3;      // the run has diverged when any |q_i| or |q'_i| exceeds it

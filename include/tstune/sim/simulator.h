@@ -9,8 +9,8 @@
 
 #include <Eigen/Core>
 
-#include "tstune/model/arm_model.h"
 #include "tstune/control/controller.h"
+#include "tstune/model/arm_model.h"
 #include "tstune/sim/scenario.h"
 #include "tstune/sim/trajectory.h"
 

@@ -25,12 +25,9 @@ struct Trajectory {
   long size() const { return size_; }
   // Appends one column of dof() rows each. Appending past the capacity given at
   // construction, or vectors of another size, is a programmer error: it aborts.
-  void Append(double t, const Eigen::Ref<const Eigen::VectorXd>& q_t,
-              const Eigen::Ref<const Eigen::VectorXd>& qd_t,
-              const Eigen::Ref<const Eigen::VectorXd>& q_ref_t,
-              const Eigen::Ref<const Eigen::VectorXd>& tau_t,
-              const Eigen::Ref<const Eigen::VectorXd>& d_t,
-              const Eigen::Ref<const Eigen::VectorXd>& d_hat_t,
+  void Append(double t, const Eigen::Ref<const Eigen::VectorXd>& q_t, const Eigen::Ref<const Eigen::VectorXd>& qd_t,
+              const Eigen::Ref<const Eigen::VectorXd>& q_ref_t, const Eigen::Ref<const Eigen::VectorXd>& tau_t,
+              const Eigen::Ref<const Eigen::VectorXd>& d_t, const Eigen::Ref<const Eigen::VectorXd>& d_hat_t,
               const Eigen::Ref<const Eigen::VectorXd>& s_t);
 
   Eigen::VectorXd time;   // [s]
@@ -45,7 +42,7 @@ struct Trajectory {
 
   SimulationStatus status = SimulationStatus::kCompleted;
   double failure_time = std::numeric_limits<double>::quiet_NaN();  // [s], NaN when completed
-  double end_time = 0.0;  // the scenario's duration [s]
+  double end_time = 0.0;                                           // the scenario's duration [s]
 
  private:
   long size_ = 0;

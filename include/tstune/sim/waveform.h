@@ -16,12 +16,12 @@ const char* WaveShapeToString(WaveShape shape);
 bool StringToWaveShape(const std::string& name, WaveShape* shape);
 
 struct SinusoidTerm {
-  int channel = 0;           // 0-based channel (joint) index
+  int channel = 0;  // 0-based channel (joint) index
   WaveShape shape = WaveShape::kSin;
-  double amplitude = 0.0;    // [unit of the signal]
-  double omega = 0.0;        // [rad/s]
-  double chirp = 0.0;        // [rad/s^2]
-  double phase = 0.0;        // [rad]
+  double amplitude = 0.0;  // [unit of the signal]
+  double omega = 0.0;      // [rad/s]
+  double chirp = 0.0;      // [rad/s^2]
+  double phase = 0.0;      // [rad]
 };
 
 // The argument omega t + chirp t^2 + phase [rad] of a term at time t [s].
@@ -36,8 +36,8 @@ inline void AddTermValue(const SinusoidTerm& term, double sin_arg, double cos_ar
 
 // Adds a term's value and first and second time derivatives at t [s], given the sine and
 // cosine of its argument at t.
-inline void AddTermWithDerivatives(const SinusoidTerm& term, double t, double sin_arg,
-                                   double cos_arg, double* value, double* first, double* second) {
+inline void AddTermWithDerivatives(const SinusoidTerm& term, double t, double sin_arg, double cos_arg, double* value,
+                                   double* first, double* second) {
   const double rate = term.omega + 2.0 * term.chirp * t;  // d arg / dt
   // f = sin: f' = cos, f'' = -sin.  f = cos: f' = -sin, f'' = -cos.
   const double f = term.shape == WaveShape::kSin ? sin_arg : cos_arg;

@@ -15,7 +15,7 @@ namespace tstune {
 enum class ParameterScale { kLinear, kLog };
 
 struct TunedParameter {
-  std::string name;  // a gain name (GainNames())
+  std::string name;                 // a gain name (GainNames())
   double lower = 0.0, upper = 0.0;  // bounds on the gain itself, inside its admissible set
   ParameterScale scale = ParameterScale::kLinear;
 };

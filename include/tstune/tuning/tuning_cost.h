@@ -13,7 +13,6 @@
 
 #include <Eigen/Core>
 
-
 #include "tstune/control/controller.h"
 #include "tstune/model/arm_model.h"
 #include "tstune/optim/problem.h"
@@ -35,8 +34,8 @@ bool StringToCostAggregate(const std::string& name, CostAggregate* aggregate);
 struct CostOptions {
   std::array<double, kNumCostTerms> weights{1.0, 1.0, 0.1, 0.1, 0.0};
   CostAggregate aggregate = CostAggregate::kMean;
-  double spread_floor = 0.01;            // [s] the spread normaliser is at least this
-  double failure_penalty = 1000.0;       // cost of a scenario that diverges at t = T
+  double spread_floor = 0.01;             // [s] the spread normaliser is at least this
+  double failure_penalty = 1000.0;        // cost of a scenario that diverges at t = T
   double nonconvergence_penalty = 100.0;  // normalised spread of a joint that never converges
 };
 
@@ -51,21 +50,21 @@ struct CostConstraints {
 
 // One evaluation of the cost at a point z.
 struct CostEvaluation {
-  double cost = 0.0;                                // aggregated, finite
-  std::array<double, kNumCostTerms> terms{};        // normalised terms, mean over scenarios
+  double cost = 0.0;                                              // aggregated, finite
+  std::array<double, kNumCostTerms> terms{};                      // normalised terms, mean over scenarios
   std::vector<std::array<double, kNumCostTerms>> scenario_terms;  // weighted, per scenario
-  std::vector<double> scenario_costs;               // J_s (failures: the penalty)
-  std::vector<double> constraints;                  // g_i <= 0 is satisfied, one per set constraint
+  std::vector<double> scenario_costs;                             // J_s (failures: the penalty)
+  std::vector<double> constraints;                                // g_i <= 0 is satisfied, one per set constraint
   // The local stage's smooth stand-ins (docs/tuner.md#smooth-residuals): the weighted
   // terms per scenario with the spread and the post-fault error from SmoothMetrics, and
   // the constraints with soft peaks (p-norms over samples, joints and scenarios) for the
   // maxima. Empty in records of builds before them.
   std::vector<std::array<double, kNumCostTerms>> smooth_scenario_terms;
   std::vector<double> smooth_constraints;
-  int failures = 0;                                 // scenarios that diverged
-  int nonconverged = 0;                             // scenarios with a joint that never converged
+  int failures = 0;      // scenarios that diverged
+  int nonconverged = 0;  // scenarios with a joint that never converged
   bool feasible() const;
-  double violation() const;                         // sum of max(0, g_i)
+  double violation() const;  // sum of max(0, g_i)
 };
 
 // The cost evaluation an Evaluation of TuningCost carries in its detail.
@@ -76,9 +75,8 @@ class TuningCost final : public Problem {
   // Runs the baseline gains (base.gains) on every scenario to get the normalisers. Every
   // batch of simulations goes to `dispatcher` when given (it must outlive the cost; an
   // MPI run's), else to `threads` threads here (the threads of each call).
-  TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings base,
-             std::vector<Scenario> scenarios, MetricOptions metrics, CostOptions options,
-             CostConstraints constraints, ParameterSpace space, int threads,
+  TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings base, std::vector<Scenario> scenarios,
+             MetricOptions metrics, CostOptions options, CostConstraints constraints, ParameterSpace space, int threads,
              const JobDispatcher* dispatcher = nullptr);
 
   // The Problem: the box of the space, starting at the baseline gains (clamped into it).
@@ -90,8 +88,7 @@ class TuningCost final : public Problem {
   int num_residuals() const override;
   bool has_smooth_residuals() const override { return true; }
   // EvaluateCosts, each with its residuals, the CostEvaluation in its detail.
-  std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points,
-                                        int threads) const override;
+  std::vector<Evaluation> EvaluateBatch(const std::vector<Eigen::VectorXd>& points, int threads) const override;
   // A history record's fields: gains, cost, terms, constraints, failures, nonconverged,
   // scenario_costs, scenario_terms; and back.
   RecordFields Describe(const Eigen::VectorXd& z, const Evaluation& evaluation) const override;

@@ -12,8 +12,8 @@ int main() {
   const auto arm = std::make_shared<tstune::TwoLinkArm>(tstune::TwoLinkParameters::Paper());
   const tstune::ControllerSettings controller;  // the paper's gains
   const tstune::Scenario scenario = tstune::Scenario::Paper();
-  const tstune::Metrics m = tstune::Evaluate(tstune::Simulate(arm, controller, scenario),
-                                             tstune::MetricOptions().ForScenario(scenario));
+  const tstune::Metrics m =
+      tstune::Evaluate(tstune::Simulate(arm, controller, scenario), tstune::MetricOptions().ForScenario(scenario));
   std::printf("iae_total %.6g sync_spread %.6g\n", m.TotalIae(), m.sync_spread);
   return m.status == tstune::SimulationStatus::kCompleted && m.sync_spread < 0.05 ? 0 : 1;
 }
