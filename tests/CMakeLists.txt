@@ -22,6 +22,6 @@ function(tstune_test name)
 endfunction()
 
 # Tests live beside the layer they test, one file per unit; cli/ runs the binary end to end.
-foreach(folder model control sim parallel optim tuning io cli install layering docs)
+foreach(folder model control sim parallel optim tuning io cli install layering mutation docs)
   add_subdirectory(${folder})
 endforeach()

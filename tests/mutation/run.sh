@@ -4,8 +4,11 @@
 # built into build-mutation/build and run through ctest. A mutation is "killed" when at
 # least one test fails. Exits non-zero if any mutation survives (or does not apply).
 #
-#   tests/mutation/run.sh            all mutations
-#   tests/mutation/run.sh rk4 law    only those named
+#   tests/mutation/run.sh                   all mutations
+#   tests/mutation/run.sh rk4 law           only those named
+#   tests/mutation/run.sh --check-patterns  only that each mutation still applies to its
+#                                           file (no build; ctest runs it, so that a
+#                                           change of the code cannot leave one stale)
 #   JOBS=2 (default) sets the build and ctest parallelism.
 set -euo pipefail
 
@@ -27,7 +30,7 @@ mutations=(
   "anchor|src/optim/local_view.h|s/offsets_\[c\] = start.constraints\[c\] - start.smooth_constraints\[c\];/offsets_[c] = 0.0;/|local stage: the smooth constraints not shifted onto the exact ones at its start"
   "polish-step|src/optim/polish_stage.cc|s/s.initial_step = options.polish_step;/s.initial_step = 0.0;/|polish stage: tuning.polish.step ignored (NLopt's default first step)"
   "polish-count|src/optim/polish_stage.cc|s/s.own_count_only = true;/s.own_count_only = false;/|polish stage: NLopt's count (repeats included) ends a search before its budget"
-  "surrogate-restart|src/optim/surrogate_island.cc|s/      if (step < kStepMin \&\& island->count < budget) {/      if (false \&\& step < kStepMin) {/|surrogate island: a converged run never gives way to a fresh design"
+  "surrogate-restart|src/optim/surrogate_island.cc|s/      if (step < converged_step \&\& final_from < 0 \&\& island->count < budget) {/      if (false) {/|surrogate island: a converged run never gives way to a fresh design"
   "surrogate-crossover|src/optim/surrogate_island.cc|s/constexpr double kCrossover = 0.5;/constexpr double kCrossover = 0.0;/|surrogate island: a restart's design is a plain Latin hypercube, not crossed with the best point"
   "surrogate-cross-early|src/optim/surrogate_island.cc|s/constexpr int kRunsBeforeCrossing = 2;/constexpr int kRunsBeforeCrossing = 1;/|surrogate island: the second run's design already crossed with the first run's best"
   "surrogate-final|src/optim/surrogate_island.cc|s/        if (run >= 1 \&\& static_cast<double>(budget - island->count) < mean_run) {/        if (false) {/|surrogate island: a fresh run starts however little budget is left, the best run is never continued"
@@ -38,6 +41,19 @@ mutations=(
   "surrogate-halvings|src/optim/surrogate_island.cc|s/const double converged_step = std::ldexp(kStepStart, -island->halvings_to_converge);/const double converged_step = kStepMin;/|surrogate: every run converges at 0.2/64, the stand-in's at 0.2/16 ignored"
   "rk4|src/sim/simulation_impl.h|s/x_ += (h \/ 6.0) \* (k1_ + 2.0 \* k2_ + 2.0 \* k3_ + k4_);/x_ += (h \/ 6.0) * (k1_ + 3.0 * k2_ + k3_ + k4_);/|RK4 weights (1,3,1,1)/6 instead of (1,2,2,1)/6"
 )
+
+if [[ ${1:-} == --check-patterns ]]; then
+  stale=0
+  for m in "${mutations[@]}"; do
+    IFS='|' read -r name file expression description <<<"$m"
+    if sed -e "$expression" "$root/$file" | cmp -s - "$root/$file"; then
+      echo "[$name] does not apply to $file: $expression"
+      stale=$((stale + 1))
+    fi
+  done
+  [[ $stale -eq 0 ]] && echo "every mutation applies (${#mutations[@]})"
+  exit $((stale > 0))
+fi
 
 selected=("$@")
 wanted() {

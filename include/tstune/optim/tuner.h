@@ -34,8 +34,8 @@ struct TunerOptions {
   // together never make more evaluations. The local stage takes at most a tenth of it
   // (SplitBudget).
   long evaluations = 1200;
-  double time_limit = 0.0;         // [s] of the screening and global stages together; 0: none (a limit breaks reproducibility)
-  int islands = 2;                 // independent seeded searches, run in parallel
+  double time_limit = 0.0;  // [s] of the screening and global stages together; 0: none (a limit breaks reproducibility)
+  int islands = 2;          // independent seeded searches, run in parallel
   // Points a surrogate island (RBF_DYCORS, auto's island 0) asks for at a time, evaluated
   // as one batch: more keep more cores or MPI ranks busy. The result depends on it (it is
   // part of the search), never on the threads.
@@ -86,6 +86,9 @@ struct Termination {
     kSolver,               // the local solver's own report, in detail
     kFailure,              // the library failed, in detail
   };
+  Termination() = default;
+  Termination(Reason why) : reason(why) {}  // NOLINT: a reason alone is a termination
+
   Reason reason = Reason::kBudgetReached;
   int runs = 1;              // surrogate island: the runs it made
   long continued_from = -1;  // surrogate island: the evaluation its best run continued from (-1: none)
