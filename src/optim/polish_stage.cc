@@ -1,7 +1,7 @@
 // Polish stage: a derivative-free trust-region search (NLopt BOBYQA, in AUGLAG for the
 // constraints) from the global best. The global stage's population searches locate a
 // basin; BOBYQA's quadratic models descend it at a rate CMA-ES's sampling does not
-// (docs/tuner.md, "the polish stage"). A search that ends before the budget (converged,
+// (docs/history/tuner-log.md, "the polish stage"). A search that ends before the budget (converged,
 // or NLopt's round-off limit) and improved on its start is started again from its best,
 // with a fresh trust region and multipliers, until the budget is spent.
 #include <algorithm>

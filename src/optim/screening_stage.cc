@@ -1,9 +1,8 @@
 // Screening stage: a surrogate search of the problem's cheaper stand-in
 // (Problem::Screening; the tuning cost integrated at one RK4 step per controller sample).
 // Most of a search's evaluations only tell basins apart, and the stand-in ranks points
-// as the problem does (robust.json: rank correlation 1.000 over 425 feasible points, costs
-// within 0.3 %, docs/tuner.md "screening") at a quarter of the cost: four times the
-// evaluations find more basins. The stand-in's costs are not the problem's, so the best
+// as the problem does (docs/tuner.md, "The screening stage") at a fraction of the cost
+// (TuningCost::ScreeningCostRatio): several times the evaluations find more basins. The stand-in's costs are not the problem's, so the best
 // point of each of its runs is evaluated on the problem itself as the run ends (history
 // stage "screen_full"): those are results, and the global stage's surrogate island starts
 // from them and the stand-in's other leads.
@@ -25,7 +24,7 @@ constexpr std::uint64_t kScreeningSeedOffset = 0x9e3779b97f4a7c15ULL;
 // 0.2/64: more and shorter runs see more basins, and island 0 refines their bests on the
 // config's cost (measured with the stand-in counted at 0.25: robust seeds 1-3 spread
 // 1.19 % against 7.08 %, paper-sampled seeds 1-20 median 0.227219 against 0.227183;
-// docs/tuner.md, "shorter stand-in runs").
+// docs/history/tuner-log.md, "shorter stand-in runs").
 constexpr int kStandInRunHalvings = 4;
 
 // A full evaluation is paid for with the stand-in evaluations it costs.

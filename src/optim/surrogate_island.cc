@@ -8,7 +8,7 @@
 // evaluations of a dear simulation: the models use every evaluation, where a population
 // method uses each once. A run that has converged gives way to a fresh design (from the
 // third run on crossed with the best point so far); when too little budget is left for a
-// fresh run, the best run continues instead (docs/tuner.md, "basins").
+// fresh run, the best run continues instead (docs/history/tuner-log.md, "the basin lottery").
 //
 // Everything happens in the unit cube u = (z - lo) / (hi - lo). Seeded; a batch of
 // Island::batch points per iteration whatever the thread count, so the result does not

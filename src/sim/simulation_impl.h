@@ -123,7 +123,7 @@ void SimulationT<N>::EvaluateLaw(double t, const Vec& q, const Vec& qd) {
 
 // About 60 lines: the whole ideal-mode stage of the hot loop (law, exact loop closure,
 // clamping, recording) in one function, so the compiler keeps the fixed-size vectors in
-// registers; factoring two of its lines into helpers cost 2 % (commit fdada3a).
+// registers; factoring two of its lines into helpers cost 2 % (docs/performance.md).
 template <int N>
 bool SimulationT<N>::IdealRate(double t, const State& x, State* rate, bool record) {
   const int n = n_;

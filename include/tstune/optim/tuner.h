@@ -55,8 +55,7 @@ struct TunerOptions {
   int polish_after_per_gain = 40;
   double polish_step = 0.1;  // BOBYQA's first radius, a fraction of each box width; 0: NLopt's (a quarter)
   // Local stage: Ceres from the best point. Off by default: after the surrogate search
-  // of auto its tenth of the budget bought 0.003-0.27 % (docs/tuner.md), the same
-  // evaluations in the global stage more.
+  // of auto the same evaluations bought more in the global stage (docs/tuner.md).
   bool local = false;
   int local_iterations = 15;  // Ceres trust-region iterations
   double fd_step = 0.005;     // central-difference step, as a fraction of each box width

@@ -16,7 +16,8 @@
 
 namespace tstune {
 
-// Runs a whole scenario and returns its trajectory (fixed-size code for two joints).
+// Runs a whole scenario and returns its trajectory (fixed-size code for 2, 3, 6 and 7
+// joints, Eigen::Dynamic for the others).
 Trajectory Simulate(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
                     const Scenario& scenario);
 

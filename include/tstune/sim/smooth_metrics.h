@@ -4,7 +4,7 @@
 // two joints arrive together, which is where the tuner drives them), peaks from a max
 // over samples (a kink where the largest sample moves to another peak). Computed from the
 // same recorded run as the other metrics, for the local stage's residuals only: the cost
-// the tuner ranks points by keeps the exact metrics (docs/tuner.md#smooth-residuals).
+// the tuner ranks points by keeps the exact metrics (docs/history/tuner-log.md#smooth-residuals-for-the-local-stage).
 #pragma once
 
 #include <limits>

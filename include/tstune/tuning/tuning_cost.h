@@ -55,7 +55,7 @@ struct CostEvaluation {
   std::vector<std::array<double, kNumCostTerms>> scenario_terms;  // weighted, per scenario
   std::vector<double> scenario_costs;                             // J_s (failures: the penalty)
   std::vector<double> constraints;                                // g_i <= 0 is satisfied, one per set constraint
-  // The local stage's smooth stand-ins (docs/tuner.md#smooth-residuals): the weighted
+  // The local stage's smooth stand-ins (docs/history/tuner-log.md#smooth-residuals-for-the-local-stage): the weighted
   // terms per scenario with the spread and the post-fault error from SmoothMetrics, and
   // the constraints with soft peaks (p-norms over samples, joints and scenarios) for the
   // maxima. Empty in records of builds before them.
@@ -97,16 +97,15 @@ class TuningCost final : public Problem {
   // normalised by this cost's baseline, when every scenario is sampled with at least
   // kScreeningMinStepsPerSample steps per sample (ScreeningScenarios); nullptr otherwise.
   // Its evaluations count ScreeningCostRatio(the scenarios' fewest steps per sample) of
-  // one (docs/tuner.md, "screening").
+  // one (docs/tuner.md, "The screening stage").
   std::unique_ptr<Problem> Screening(double* cost_ratio) const override;
   static constexpr int kScreeningMinStepsPerSample = 8;
   // What a simulation at one RK4 step per controller sample costs, in simulations of the
   // same scenario at `steps_per_sample` steps: a part per sample (controller, observer,
   // nominal dynamics, record) and one per step, a step kScreeningStepCost of the sample's
-  // part. Measured on robust.json (two-link arm, 10 steps per sample): 612 points took
-  // 70.0 s at one step per sample against 349.7 s, 0.20, which sets 0.8; at 2 steps
-  // (105.9 s) the model gives 0.69 for the measured 0.66. 0.200 at 10 steps, 0.243 at 8.
-  // An arm whose steps cost more (a URDF chain) has a lower true ratio.
+  // part: 1.8 / (1 + 0.8 k) for k steps per sample, fitted to measured wall times
+  // (docs/tuner.md, "The screening stage"). An arm whose steps cost more (a URDF chain)
+  // has a lower true ratio.
   static double ScreeningCostRatio(long steps_per_sample);
   static constexpr double kScreeningStepCost = 0.8;
   // The screening scenarios: each scenario at dt = its sample period; empty when not every
