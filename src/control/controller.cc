@@ -1,22 +1,17 @@
 #include "tstune/control/controller.h"
 
+#include "tstune/enum_names.h"
+
 namespace tstune {
 
-const char* ControlLawToString(ControlLaw law) {
-  return law == ControlLaw::kTimeSynchronized ? "time_synchronized" : "elementwise";
-}
+namespace {
+constexpr EnumName<ControlLaw> kLawNames[] = {{ControlLaw::kTimeSynchronized, "time_synchronized"},
+                                              {ControlLaw::kElementwise, "elementwise"}};
+}  // namespace
 
-bool StringToControlLaw(const std::string& name, ControlLaw* law) {
-  if (name == "time_synchronized") {
-    *law = ControlLaw::kTimeSynchronized;
-    return true;
-  }
-  if (name == "elementwise") {
-    *law = ControlLaw::kElementwise;
-    return true;
-  }
-  return false;
-}
+const char* ControlLawToString(ControlLaw law) { return NameOf(kLawNames, law); }
+
+bool StringToControlLaw(const std::string& name, ControlLaw* law) { return ValueInto(kLawNames, name, law); }
 
 SlidingModeController::SlidingModeController(const ControllerSettings& settings)
     : settings_(settings), k_(ComputeSwitchingCoefficients(settings.gains)) {}

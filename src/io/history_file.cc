@@ -10,7 +10,7 @@
 #include <fstream>
 #include <optional>
 
-#include "io/enum_names.h"
+#include "tstune/enum_names.h"
 #include "tstune/errors.h"
 
 namespace tstune {

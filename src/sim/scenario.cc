@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sim/check.h"
+#include "tstune/enum_names.h"
 
 namespace tstune {
 namespace {
@@ -47,19 +48,14 @@ void CheckRunnable(const Scenario& scenario, int dof, int fixed_size) {
   TSTUNE_CHECK(DtDividesTheSamplePeriod(scenario));
 }
 
-const char* SimulationModeToString(SimulationMode mode) { return mode == SimulationMode::kIdeal ? "ideal" : "sampled"; }
+namespace {
+constexpr EnumName<SimulationMode> kModeNames[] = {{SimulationMode::kIdeal, "ideal"},
+                                                   {SimulationMode::kSampled, "sampled"}};
+}  // namespace
 
-bool StringToSimulationMode(const std::string& name, SimulationMode* mode) {
-  if (name == "ideal") {
-    *mode = SimulationMode::kIdeal;
-    return true;
-  }
-  if (name == "sampled") {
-    *mode = SimulationMode::kSampled;
-    return true;
-  }
-  return false;
-}
+const char* SimulationModeToString(SimulationMode mode) { return NameOf(kModeNames, mode); }
+
+bool StringToSimulationMode(const std::string& name, SimulationMode* mode) { return ValueInto(kModeNames, name, mode); }
 
 long Scenario::StepsPerSample() const { return std::lround(sample_period() / dt); }
 

@@ -2,21 +2,17 @@
 
 #include <cmath>
 
+#include "tstune/enum_names.h"
+
 namespace tstune {
 
-const char* WaveShapeToString(WaveShape shape) { return shape == WaveShape::kSin ? "sin" : "cos"; }
+namespace {
+constexpr EnumName<WaveShape> kShapeNames[] = {{WaveShape::kSin, "sin"}, {WaveShape::kCos, "cos"}};
+}  // namespace
 
-bool StringToWaveShape(const std::string& name, WaveShape* shape) {
-  if (name == "sin") {
-    *shape = WaveShape::kSin;
-    return true;
-  }
-  if (name == "cos") {
-    *shape = WaveShape::kCos;
-    return true;
-  }
-  return false;
-}
+const char* WaveShapeToString(WaveShape shape) { return NameOf(kShapeNames, shape); }
+
+bool StringToWaveShape(const std::string& name, WaveShape* shape) { return ValueInto(kShapeNames, name, shape); }
 
 void Waveform::Evaluate(double t, Eigen::Ref<Eigen::VectorXd> value) const {
   value = offset_;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 
+#include "tstune/enum_names.h"
 #include "tstune/errors.h"
 
 namespace tstune {
@@ -15,20 +16,15 @@ const std::array<const char*, kNumCostTerms>& CostTermNames() {
   return names;
 }
 
-const char* CostAggregateToString(CostAggregate aggregate) {
-  return aggregate == CostAggregate::kMean ? "mean" : "worst";
-}
+namespace {
+constexpr EnumName<CostAggregate> kAggregateNames[] = {{CostAggregate::kMean, "mean"},
+                                                       {CostAggregate::kWorst, "worst"}};
+}  // namespace
+
+const char* CostAggregateToString(CostAggregate aggregate) { return NameOf(kAggregateNames, aggregate); }
 
 bool StringToCostAggregate(const std::string& name, CostAggregate* aggregate) {
-  if (name == "mean") {
-    *aggregate = CostAggregate::kMean;
-    return true;
-  }
-  if (name == "worst") {
-    *aggregate = CostAggregate::kWorst;
-    return true;
-  }
-  return false;
+  return ValueInto(kAggregateNames, name, aggregate);
 }
 
 int CostConstraints::count() const {

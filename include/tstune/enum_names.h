@@ -1,5 +1,6 @@
 // One table of an enum's values and their names in files and messages, read both ways, in
-// place of a hand-written switch and a chain of string comparisons for each enum.
+// place of a hand-written switch and a chain of string comparisons for each enum (header
+// only, below every layer, like errors.h).
 #pragma once
 
 #include <cstddef>
@@ -30,6 +31,14 @@ std::optional<Enum> ValueOf(const EnumName<Enum> (&table)[N], const std::string&
     if (name == entry.name) return entry.value;
   }
   return std::nullopt;
+}
+
+// Sets *value to the value called name and returns true, or returns false.
+template <typename Enum, std::size_t N>
+bool ValueInto(const EnumName<Enum> (&table)[N], const std::string& name, Enum* value) {
+  const std::optional<Enum> found = ValueOf(table, name);
+  if (found) *value = *found;
+  return found.has_value();
 }
 
 // "a", "b" or "c": the names a value may take, for a message.
