@@ -15,11 +15,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-MetricOptions Window(double end) {
-  MetricOptions o;
-  o.window_end = end;
-  return o;
-}
 
 TEST(Metrics, IntegralsOfExponentialErrorsMatchTheirClosedForms) {
   const double a[] = {0.5, -0.2};

@@ -30,11 +30,6 @@ double CentralDifference(const std::function<double(double)>& f, double x, doubl
   return (f(x + h) - f(x - h)) / (2.0 * h);
 }
 
-MetricOptions Window(double end) {
-  MetricOptions o;
-  o.window_end = end;
-  return o;
-}
 
 // Two joints, e_i(t) = a_i exp(-lambda_i t) on [0, 10] s at 1 kHz, no faults.
 Trajectory Decays(double lambda1, double lambda2) {

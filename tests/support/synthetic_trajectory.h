@@ -1,4 +1,5 @@
-// Hand-built trajectories for the metric tests: errors and torques given as functions of time.
+// Hand-built trajectories for the metric tests: errors and torques given as functions of
+// time, and the metric options of a window with no faults.
 #pragma once
 
 #include <cmath>
@@ -6,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "tstune/sim/metrics.h"
 #include "tstune/sim/trajectory.h"
 
 namespace tstune {
@@ -25,6 +27,13 @@ inline Trajectory MakeTrajectory(int n, double duration, double h, const Signal&
   }
   tr.end_time = duration;
   return tr;
+}
+
+// Metric options whose convergence window ends at `end` [s], no faults.
+inline MetricOptions Window(double end) {
+  MetricOptions o;
+  o.window_end = end;
+  return o;
 }
 
 inline Signal Zero(int n) {
