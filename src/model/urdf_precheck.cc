@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -44,21 +45,73 @@ const char* NameOf(const TiXmlElement& element) {
   return name != nullptr ? name : "";
 }
 
-// The deepest nesting of elements in text, counted from its tags before any parser sees
-// it: tinyxml recurses per level and slows with depth (200,000 levels crash it), while a
-// URDF needs four.
+// The deepest nesting of elements in text, before any parser sees it: tinyxml recurses
+// per level and slows with depth (200,000 levels crash it), while a URDF needs four. A
+// tokenizer of XML's markup, one pass, each character read a bounded number of times:
+// comments, CDATA sections, processing instructions and declarations (DOCTYPE with an
+// internal subset) are skipped whole, so that a '<' or a closing tag in them counts for
+// nothing; a tag ends at the first '>' outside its quoted attribute values. Malformed
+// markup (an unterminated comment or tag) ends the count: the parser names it.
 int ElementDepth(const std::string& text) {
+  const std::size_t n = text.size();
+  const auto starts = [&](std::size_t at, const char* with) { return text.compare(at, std::strlen(with), with) == 0; };
+  // The position just past `end` from `from`, or n.
+  const auto past = [&](std::size_t from, const char* end) {
+    const std::size_t at = text.find(end, from);
+    return at == std::string::npos ? n : at + std::strlen(end);
+  };
   int depth = 0, deepest = 0;
-  for (std::size_t i = text.find('<'); i != std::string::npos; i = text.find('<', i + 1)) {
-    const char next = i + 1 < text.size() ? text[i + 1] : '\0';
-    if (next == '!' || next == '?') continue;  // comments, CDATA, declarations
-    if (next == '/') {
-      --depth;
-      continue;
+  std::size_t i = text.find('<');
+  while (i < n) {
+    if (starts(i, "<!--")) {
+      i = past(i + 4, "-->");
+    } else if (starts(i, "<![CDATA[")) {
+      i = past(i + 9, "]]>");
+    } else if (starts(i, "<?")) {
+      i = past(i + 2, "?>");
+    } else if (starts(i, "<!")) {  // <!DOCTYPE ... [ <!ENTITY ...> ... ]>: brackets and quotes nest
+      int brackets = 0;
+      char quote = 0;
+      std::size_t j = i + 2;
+      for (; j < n; ++j) {
+        const char c = text[j];
+        if (quote != 0) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '[') {
+          ++brackets;
+        } else if (c == ']') {
+          --brackets;
+        } else if (c == '>' && brackets <= 0) {
+          break;
+        }
+      }
+      i = j + 1;
+    } else {  // a start, end or empty-element tag
+      const bool end_tag = starts(i, "</");
+      char quote = 0;
+      std::size_t j = i + 1;
+      for (; j < n; ++j) {
+        const char c = text[j];
+        if (quote != 0) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          break;
+        }
+      }
+      if (j >= n) break;  // unterminated
+      if (end_tag) {
+        --depth;
+      } else if (text[j - 1] != '/') {
+        deepest = std::max(deepest, ++depth);
+      }
+      i = j + 1;
     }
-    const std::size_t close = text.find('>', i);
-    if (close != std::string::npos && close > i && text[close - 1] == '/') continue;  // <empty/>
-    deepest = std::max(deepest, ++depth);
+    if (i < n) i = text.find('<', i);
+    if (i == std::string::npos) break;
   }
   return deepest;
 }

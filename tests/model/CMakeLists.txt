@@ -3,6 +3,8 @@ tstune_test(arm_model_test LAYER model)
 # Serial chains from URDF: the loader and its errors; the chain's dynamics.
 tstune_test(urdf_chain_test LAYER model)
 tstune_test(chain_arm_test LAYER model)
+# A seeded mutation fuzzer for URDF files: a chain or a ConfigError, never a crash.
+tstune_test(urdf_fuzz_test LAYER model)
 # The arm models against an independent rigid-body library (orocos KDL), when it is installed.
 find_package(orocos_kdl QUIET)
 if(orocos_kdl_FOUND)

@@ -319,6 +319,43 @@ TEST(UrdfChainErrors, XmlNestedTooDeepIsRefusedBeforeParsing) {
   EXPECT_THAT(ErrorFor(deep, "a", "a"), HasSubstr("nested 5001 elements deep; a URDF may nest at most 64"));
 }
 
+// The nesting is counted on XML's markup, not its raw text (hardening issue, round 2):
+// closing tags inside a comment do not lower it, a '>' inside an attribute value does not
+// end a tag, and the '<' of a comment or a CDATA section opens nothing.
+std::string BeforeRobotEnd(const std::string& urdf, const std::string& inserted) {
+  return urdf.substr(0, urdf.size() - std::string("</robot>").size()) + inserted + "</robot>";
+}
+
+TEST(UrdfChainErrors, ClosingTagsInACommentDoNotHideRealNesting) {
+  std::string hidden = "<!-- ";
+  for (int i = 0; i < 200000; ++i) hidden += "</x>";
+  hidden += " -->";
+  for (int i = 0; i < 200000; ++i) hidden += "<a>";
+  for (int i = 0; i < 200000; ++i) hidden += "</a>";
+  EXPECT_THAT(ErrorFor(BeforeRobotEnd(TwoJointArm(), hidden)),
+              HasSubstr("nested 200001 elements deep; a URDF may nest at most 64"));
+}
+
+TEST(UrdfChainErrors, AGreaterThanInAnAttributeValueDoesNotEndTheTag) {
+  std::string quoted;
+  for (int i = 0; i < 200000; ++i) quoted += "<a x=\"/>\">";
+  for (int i = 0; i < 200000; ++i) quoted += "</a>";
+  EXPECT_THAT(ErrorFor(BeforeRobotEnd(TwoJointArm(), quoted)),
+              HasSubstr("nested 200001 elements deep; a URDF may nest at most 64"));
+}
+
+TEST(UrdfChainErrors, MarkupInCommentsCdataAndDoctypeOpensNothing) {
+  // A vendor's comments: 33 of them would have counted 69 levels.
+  std::string comments;
+  for (int i = 0; i < 33; ++i) comments += "<!-- -pi < q < pi -->";
+  EXPECT_EQ(ErrorFor(BeforeRobotEnd(TwoJointArm(), comments)), "");
+  EXPECT_EQ(ErrorFor(BeforeRobotEnd(TwoJointArm(), "<x><![CDATA[ <a><b><c> ]]></x><y a='<<<'/>")), "");
+  EXPECT_EQ(ErrorFor("<?xml version=\"1.0\"?><!DOCTYPE robot>" + TwoJointArm()), "");
+  // Two million '<' in one comment: read once, not once per '<' (the pre-pass was
+  // quadratic in them: a minute here, an hour at the 16 MiB cap).
+  EXPECT_EQ(ErrorFor("<!-- " + std::string(2000000, '<') + " -->" + TwoJointArm()), "");
+}
+
 TEST(UrdfChainErrors, NamesThatWouldBreakCsvOrTheMessageAreRefused) {
   const std::string comma = TwoJointArm(Inertial("1"), Inertial("1"),
                                         Joint("j,2", "revolute", "a", "b", "0.3 0 0", "0 0 0", "0 0 1", kLimit));
