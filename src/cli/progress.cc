@@ -32,7 +32,7 @@ void ProgressLine::Update(const TunerProgress& p) {
   // One evaluation per screening run, between the stand-in's: the screen line is the
   // stage's progress (and its own rate would promise minutes that are not left).
   if (p.stage == Stage::kScreenFull) return;
-  Update(ProgressCount{StageName(p.stage), p.evaluations, p.budget, p.best_cost, p.elapsed});
+  Update(ProgressCount{StageName(p.stage), p.evaluations, p.budget, p.best_cost, p.session_elapsed, p.replayed});
 }
 
 void ProgressLine::Update(const ProgressCount& p) {
@@ -42,7 +42,9 @@ void ProgressLine::Update(const ProgressCount& p) {
     last_decile_ = -1;
   }
   if (p.stage == "initial") return;
-  const double rate = p.elapsed > 0 ? p.done / p.elapsed : 0.0;
+  // The rate and the time left are of what ran here: replayed records take no time.
+  const long live = p.done - p.replayed;
+  const double rate = p.elapsed > 0 ? live / p.elapsed : 0.0;
   const double left = rate > 0 ? std::max(0L, p.total - p.done) / rate : NAN;
   char line[160];
   // The local stage's budget is an estimate: Ceres decides how many steps it tries.
@@ -50,6 +52,9 @@ void ProgressLine::Update(const ProgressCount& p) {
   if (std::isnan(p.best_cost)) {  // plain simulations (check, compare): no cost to show
     std::snprintf(line, sizeof line, "[%s] %ld/%ld simulations  %.1f /s  %s left", p.stage.c_str(), p.done, p.total,
                   rate, Duration(left).c_str());
+  } else if (live == 0) {  // all from the history so far
+    std::snprintf(line, sizeof line, "[%s] %ld/%s%ld evaluations replayed from the history  best cost %.6g",
+                  p.stage.c_str(), p.done, about, p.total, p.best_cost);
   } else {
     std::snprintf(line, sizeof line, "[%s] %ld/%s%ld evaluations  best cost %.6g  %.1f eval/s  %s%s left",
                   p.stage.c_str(), p.done, about, p.total, p.best_cost, rate, about, Duration(left).c_str());

@@ -16,7 +16,8 @@ struct ProgressCount {
   long done = 0;
   long total = 0;
   double best_cost = 0.0;
-  double elapsed = 0.0;  // [s] in this stage
+  double elapsed = 0.0;  // [s] in this stage, in this process
+  long replayed = 0;     // of done, answered from a history: no rate, no time left
 };
 
 class ProgressLine {

@@ -252,7 +252,11 @@ std::unique_ptr<HistoryFile> OpenHistory(const ResolvedRun& run, const std::stri
     throw ConfigError(history + ": cannot read the history to resume from");
   auto log = std::make_unique<HistoryFile>(history, run.dir.replay, run.resolved);
   for (const std::string& warning : log->warnings()) std::fprintf(stderr, "tstune: warning: %s\n", warning.c_str());
-  if (run.dir.replay) std::printf("resuming: %zu evaluations on record\n", log->recorded());
+  if (run.dir.replay) {
+    // Before the stages' progress (stderr): what follows is a replay up to there.
+    std::printf("resuming: %zu evaluations on record; replaying them, then going on\n", log->recorded());
+    std::fflush(stdout);
+  }
   return log;
 }
 

@@ -83,7 +83,9 @@ std::vector<Evaluation> Evaluator::Run(Stage stage, int island, long first_index
   for (size_t p = 0; p < points.size(); ++p) best_.Offer(points[p], out[p]);
   summary->best_cost = best_.evaluation().cost;
   if (options_.progress) {
-    options_.progress({stage, summary->evaluations, budget_, best_.evaluation().cost, StageElapsedLocked()});
+    const double session = std::chrono::duration<double>(Clock::now() - stage_start_).count();
+    options_.progress({stage, summary->evaluations, budget_, best_.evaluation().cost, StageElapsedLocked(),
+                       summary->replayed, session});
   }
   return out;
 }

@@ -32,6 +32,7 @@ namespace {
 
 using test::TempDir;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kSampled = TSTUNE_SOURCE_DIR "/configs/paper-sampled.json";
 
@@ -399,6 +400,10 @@ TEST(TuneCommand, ReplaysARunOfTheSameConfigAndRefusesAnother) {
   const Result again = RunTstune(quick, dir);
   ASSERT_EQ(again.exit_code, 0) << Describe(again);
   EXPECT_THAT(again.out, HasSubstr("replaying"));
+  // Its progress says so and promises no rate or time left: nothing runs.
+  EXPECT_THAT(first.err, HasSubstr("eval/s"));
+  EXPECT_THAT(again.err, HasSubstr("evaluations replayed from the history"));
+  EXPECT_THAT(again.err, Not(HasSubstr("eval/s"))) << again.err;
   EXPECT_EQ(ReadFile(fs::path(out) / "history.jsonl"), history);
   EXPECT_EQ(TunedGains(out), nlohmann::json::parse(gains)["gains"]);
   // The replay reports the original run's wall time from the record, not its own (slack for a

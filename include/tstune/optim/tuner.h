@@ -24,7 +24,9 @@ struct TunerProgress {
   long evaluations = 0;  // so far in this stage (replayed ones included)
   long budget = 0;       // of this stage (the most it may make)
   double best_cost = 0.0;
-  double elapsed = 0.0;  // [s] in this stage
+  double elapsed = 0.0;          // [s] in this stage, the replayed records' time included
+  long replayed = 0;             // of the evaluations, answered from the history
+  double session_elapsed = 0.0;  // [s] in this stage in this process: what a rate is of
 };
 
 struct TunerOptions {
