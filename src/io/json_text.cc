@@ -16,36 +16,6 @@ std::string WithoutPrefix(const std::string& what) {
 
 }  // namespace
 
-bool IsValidUtf8(const std::string& text) {
-  size_t i = 0;
-  const size_t n = text.size();
-  while (i < n) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    int follow = 0;
-    unsigned min = 0;
-    if (c < 0x80)
-      follow = 0;
-    else if ((c & 0xE0) == 0xC0)
-      follow = 1, min = 0x80;
-    else if ((c & 0xF0) == 0xE0)
-      follow = 2, min = 0x800;
-    else if ((c & 0xF8) == 0xF0)
-      follow = 3, min = 0x10000;
-    else
-      return false;
-    if (i + static_cast<size_t>(follow) >= n && follow > 0) return false;
-    unsigned code = follow == 0 ? c : (c & (0x3F >> follow));
-    for (int k = 1; k <= follow; ++k) {
-      const auto d = static_cast<unsigned char>(text[i + static_cast<size_t>(k)]);
-      if ((d & 0xC0) != 0x80) return false;
-      code = (code << 6) | (d & 0x3F);
-    }
-    if (follow > 0 && (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF))) return false;
-    i += static_cast<size_t>(follow) + 1;
-  }
-  return true;
-}
-
 nlohmann::json ParseJsonText(const std::string& text, const std::string& source) {
   if (text.size() > kMaxJsonBytes) {
     throw ConfigError(source + ": " + std::to_string(text.size()) + " bytes; a JSON input may have at most " +

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tstune/utf8.h"
+
 namespace tstune {
 
 constexpr int kMaxJsonDepth = 64;                 // a config nests 5 deep
@@ -17,8 +19,5 @@ constexpr std::size_t kMaxJsonBytes = 16u << 20;  // 16 MiB; the configs are a f
 // Parses text; `source` names it in messages ("configs/paper.json", "--set x=...").
 // Throws ConfigError.
 nlohmann::json ParseJsonText(const std::string& text, const std::string& source);
-
-// True when text is valid UTF-8 (what nlohmann can write back out).
-bool IsValidUtf8(const std::string& text);
 
 }  // namespace tstune

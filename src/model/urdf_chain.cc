@@ -68,11 +68,11 @@ std::string ReadText(const std::string& path, const UrdfErrors& errors) {
 
 // Names become CSV columns, table cells and plot legends.
 void CheckName(const std::string& name, const char* what, const UrdfErrors& errors) {
-  const bool plain = !name.empty() && std::none_of(name.begin(), name.end(), [](char c) {
+  const bool plain = !name.empty() && IsValidUtf8(name) && std::none_of(name.begin(), name.end(), [](char c) {
     return static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == ',' || c == '"';
   });
   if (plain) return;
-  const std::string rule = "its name must be printable, without ',' or '\"' (it names CSV columns)";
+  const std::string rule = "its name must be printable UTF-8, without ',' or '\"' (it names CSV columns and JSON keys)";
   if (std::string(what) == "joint") errors.Joint(name, rule);
   errors.Link(name, rule);
 }

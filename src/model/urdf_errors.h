@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tstune/errors.h"
+#include "tstune/utf8.h"
 
 namespace tstune {
 
@@ -20,7 +21,15 @@ class UrdfErrors {
   [[noreturn]] void Joint(const std::string& name, const std::string& rule) const {
     File("joint '" + Short(name) + "': " + rule);
   }
-  static std::string Short(const std::string& text) { return text.size() > 80 ? text.substr(0, 80) + "..." : text; }
+  // At most 80 bytes, and bytes that are not UTF-8 shown as '?': the message is one line
+  // of text, whatever the file holds.
+  static std::string Short(const std::string& text) {
+    std::string shown = text.size() > 80 ? text.substr(0, 80) + "..." : text;
+    if (!IsValidUtf8(shown)) {
+      for (char& c : shown) c = static_cast<unsigned char>(c) >= 0x80 ? '?' : c;
+    }
+    return shown;
+  }
   static std::string Printable(std::string text) {
     for (char& c : text) {
       if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';

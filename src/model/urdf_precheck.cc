@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -14,17 +15,23 @@
 namespace tstune {
 namespace {
 
-// Whether text is whitespace-separated finite numbers (no overflow, no trailing junk).
-bool FiniteNumbers(const char* text) {
+// What is wrong with text as whitespace-separated numbers: "" when each is a finite
+// double; a number that is a subnormal or rounds to 0 from one is "too small" (strtod says
+// ERANGE for it as for an overflow), the rest "not a finite number".
+std::string NumbersProblem(const char* text) {
   std::istringstream tokens(text);
   std::string token;
   while (tokens >> token) {
     char* end = nullptr;
     errno = 0;
     const double x = std::strtod(token.c_str(), &end);
-    if (end != token.c_str() + token.size() || errno == ERANGE || !std::isfinite(x)) return false;
+    if (end != token.c_str() + token.size() || !std::isfinite(x)) return "is not a finite number";
+    if (errno == ERANGE && std::abs(x) <= std::numeric_limits<double>::min()) {
+      return "is too small for a double (below 2.2e-308 in magnitude; write 0 for none)";
+    }
+    if (errno == ERANGE) return "is not a finite number";
   }
-  return true;
+  return "";
 }
 
 // The attributes of `element` are numbers, but for <mimic joint="...">: the elements
@@ -32,9 +39,10 @@ bool FiniteNumbers(const char* text) {
 void CheckAttributes(const TiXmlElement& element, const std::string& where, const std::string& owner, bool joint,
                      const UrdfErrors& errors) {
   for (const TiXmlAttribute* a = element.FirstAttribute(); a != nullptr; a = a->Next()) {
-    if (std::string(a->Name()) == "joint" || FiniteNumbers(a->Value())) continue;
-    const std::string rule =
-        where + " " + a->Name() + " '" + UrdfErrors::Short(a->Value()) + "' is not a finite number";
+    if (std::string(a->Name()) == "joint") continue;
+    const std::string problem = NumbersProblem(a->Value());
+    if (problem.empty()) continue;
+    const std::string rule = where + " " + a->Name() + " '" + UrdfErrors::Short(a->Value()) + "' " + problem;
     if (joint) errors.Joint(owner, rule);
     errors.Link(owner, rule);
   }

@@ -96,6 +96,22 @@ TEST(UrdfConfigFields, AreRequiredAndNamed) {
   EXPECT_NE(test::ErrorOf([&] { ParseConfig(document, kConfigs); }).find("two_link, urdf"), std::string::npos);
 }
 
+// "arm.urdf\u0000.evil" would read arm.urdf: a control character in a name or path is
+// refused, naming the field (hardening issue, round 2).
+TEST(UrdfConfigFields, AControlCharacterInAPathOrNameIsRefused) {
+  const nlohmann::json document = WithTwoLinkUrdf(LoadJsonFile(kConfigs + "/paper.json"));
+  for (const char* key : {"urdf", "root", "tip"}) {
+    nlohmann::json d = document;
+    d["arm"][key] = d["arm"][key].get<std::string>() + std::string(1, '\0') + ".evil";
+    const std::string error = test::ErrorOf([&] { ParseConfig(d, kConfigs); });
+    EXPECT_NE(error.find(std::string("arm.") + key), std::string::npos) << error;
+    EXPECT_NE(error.find("contain no control character"), std::string::npos) << error;
+  }
+  nlohmann::json newline = document;
+  newline["arm"]["urdf"] = "urdf/two_link.urdf\n";
+  EXPECT_NE(test::ErrorOf([&] { ParseConfig(newline, kConfigs); }).find("control character"), std::string::npos);
+}
+
 TEST(UrdfConfigFields, ABadUrdfIsAConfigErrorNamingTheFile) {
   test::TempDir dir;
   std::ofstream(dir.path().string() + "/broken.urdf") << "<robot name='x'><link name='a'>";

@@ -11,6 +11,7 @@
 
 #include "support/config_error.h"
 #include "support/temp_dir.h"
+#include "tstune/utf8.h"
 
 namespace tstune {
 namespace {
@@ -272,6 +273,12 @@ TEST(UrdfChainErrors, NonFiniteNumbersAndZeroAxis) {
                                            "<limit lower=\"-1\" upper=\"1\" effort=\"" + bad + "\" velocity=\"2\"/>"))),
                 AllOf(HasSubstr("'j2'"), HasSubstr("limit")));
   }
+  // A subnormal is not "not finite": it is too small, and says so.
+  EXPECT_EQ(ErrorFor(TwoJointArm(Inertial("1"), Inertial("1", "0 0 0", "0 0 0",
+                                                         "ixx=\"1e-320\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" "
+                                                         "iyz=\"0\" izz=\"0.01\""))),
+            "PATH: link 'b': inertia ixx '1e-320' is too small for a double (below 2.2e-308 in magnitude; write 0 "
+            "for none)");
   EXPECT_EQ(ErrorFor(TwoJointArm(Inertial("1"), Inertial("1"),
                                  Joint("j2", "revolute", "a", "b", "0.3 0 0", "0 0 0", "0 0 0", kLimit))),
             "PATH: joint 'j2': axis is zero");
@@ -359,7 +366,15 @@ TEST(UrdfChainErrors, MarkupInCommentsCdataAndDoctypeOpensNothing) {
 TEST(UrdfChainErrors, NamesThatWouldBreakCsvOrTheMessageAreRefused) {
   const std::string comma = TwoJointArm(Inertial("1"), Inertial("1"),
                                         Joint("j,2", "revolute", "a", "b", "0.3 0 0", "0 0 0", "0 0 1", kLimit));
-  EXPECT_THAT(ErrorFor(comma), HasSubstr("joint 'j,2': its name must be printable, without ','"));
+  EXPECT_THAT(ErrorFor(comma), HasSubstr("joint 'j,2': its name must be printable UTF-8, without ','"));
+  // Bytes that are not UTF-8 would make JSON output (tstune model --json) fail: refused,
+  // and the message shows them as '?'.
+  const std::string latin1 =
+      TwoJointArm(Inertial("1"), Inertial("1"),
+                  Joint(std::string("j\xe9") + "2", "revolute", "a", "b", "0.3 0 0", "0 0 0", "0 0 1", kLimit));
+  const std::string not_utf8 = ErrorFor(latin1);
+  EXPECT_THAT(not_utf8, HasSubstr("joint 'j?2': its name must be printable UTF-8")) << not_utf8;
+  EXPECT_TRUE(IsValidUtf8(not_utf8));
   const std::string newline = TwoJointArm(Inertial("1"), Inertial("1"),
                                           Joint("j&#10;2", "revolute", "a", "b", "0.3 0 0", "0 0 0", "0 0 1", kLimit));
   const std::string message = ErrorFor(newline);  // ErrorFor asserts one line
