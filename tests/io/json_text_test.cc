@@ -43,9 +43,15 @@ TEST(JsonText, DuplicateKeysNameTheKey) {
 
 TEST(JsonText, NumberOverflowNamesTheSource) {
   const std::string message = ErrorOf([] { ParseJsonText(R"({"scenario": {"dt": 1e999}})", "c.json"); });
-  EXPECT_THAT(message, HasSubstr("c.json: invalid JSON"));
+  EXPECT_THAT(message, HasSubstr("c.json: invalid JSON at scenario.dt, "));
   EXPECT_THAT(message, HasSubstr("number overflow"));
   EXPECT_THAT(message, Not(HasSubstr("json.exception")));
+  // The field is named at any depth, through arrays, and after a closed sibling.
+  EXPECT_THAT(ErrorOf([] { ParseJsonText(R"({"a": {"b": 1}, "scenario": {"sample_rate": 1e400}})", "c.json"); }),
+              HasSubstr("c.json: invalid JSON at scenario.sample_rate, "));
+  EXPECT_THAT(
+      ErrorOf([] { ParseJsonText(R"({"scenario": {"faults": [{"onset": 1}, {"onset": -1e999}]}})", "c.json"); }),
+      HasSubstr("c.json: invalid JSON at scenario.faults.onset, "));
 }
 
 TEST(JsonText, OversizedTextIsRefusedBeforeParsing) {
