@@ -30,6 +30,30 @@ bool WriteAll(int fd, const std::string& content) {
   return true;
 }
 
+// "a FIFO", "a device", ...: what a path is when it is no regular file.
+const char* KindOf(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISREG(mode)) return "a file";
+  return "not a regular file";
+}
+
+// The directory a path's entry lives in: "." for a bare name.
+std::string DirectoryOf(const std::string& path) {
+  const std::string parent = std::filesystem::path(path).parent_path().string();
+  return parent.empty() ? "." : parent;
+}
+
+void CheckDirectoryWritable(const std::string& directory, const std::string& path) {
+  struct stat info;
+  if (::stat(directory.c_str(), &info) != 0)
+    Fail(path, "cannot be written: its directory " + directory + " is missing", errno);
+  if (!S_ISDIR(info.st_mode)) throw IoError(path + ": cannot be written: " + directory + " is not a directory");
+  if (::access(directory.c_str(), W_OK) != 0) Fail(path, "cannot be written in " + directory, errno);
+}
+
 }  // namespace
 
 void RefuseSymlink(const std::string& path) {
@@ -39,8 +63,32 @@ void RefuseSymlink(const std::string& path) {
   }
 }
 
-AtomicFileWriter::AtomicFileWriter(const std::string& path) : path_(path), temporary_(path + ".tmp.XXXXXX") {
+void CheckOutputFile(const std::string& path) {
   RefuseSymlink(path);
+  struct stat info;
+  if (::lstat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode)) {
+    throw IoError(path + ": is " + std::string(KindOf(info.st_mode)) +
+                  "; tstune writes only regular files (or a path that does not exist yet)");
+  }
+  CheckDirectoryWritable(DirectoryOf(path), path);
+}
+
+void CheckOutputDirectory(const std::string& path) {
+  RefuseSymlink(path);
+  struct stat info;
+  if (::lstat(path.c_str(), &info) == 0) {
+    if (!S_ISDIR(info.st_mode)) throw IoError(path + ": is " + std::string(KindOf(info.st_mode)) + ", not a directory");
+    if (::access(path.c_str(), W_OK) != 0) Fail(path, "cannot be written", errno);
+    return;
+  }
+  // Created with its parents: the nearest one that exists must take it.
+  std::filesystem::path existing = std::filesystem::path(path).parent_path();
+  while (!existing.empty() && ::lstat(existing.c_str(), &info) != 0) existing = existing.parent_path();
+  CheckDirectoryWritable(existing.empty() ? "." : existing.string(), path);
+}
+
+AtomicFileWriter::AtomicFileWriter(const std::string& path) : path_(path), temporary_(path + ".tmp.XXXXXX") {
+  CheckOutputFile(path);
   // mkstemp creates a new file with O_EXCL: it never opens an existing file or follows a
   // link planted under the temporary's name.
   fd_ = ::mkstemp(temporary_.data());

@@ -31,6 +31,15 @@ class AtomicFileWriter {
 // and is not a directory.
 void CreateDirectories(const std::string& path);
 
+// Throws IoError unless a file can be written at path: it does not exist yet or is a
+// regular file (a FIFO, a device, a socket or a directory is never replaced by one), is
+// no symbolic link, and its directory exists and is writable. The commands call it for
+// every output before any work, so that a bad path costs no simulation.
+void CheckOutputFile(const std::string& path);
+// The same for a directory the command creates or writes into: absent, or a directory
+// (not a link to one) that is writable.
+void CheckOutputDirectory(const std::string& path);
+
 // Throws IoError when path is a symbolic link (a run directory is committed to git, and
 // a planted link would make tstune or gnuplot write outside it).
 void RefuseSymlink(const std::string& path);

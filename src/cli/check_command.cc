@@ -166,6 +166,7 @@ int RunCheck(const CheckArgs& args) {
     nlohmann::json resolved;
     config = LoadConfig(args.config, args.gains, args.overrides, &resolved);
     thresholds = Thresholds(args, config);
+    if (!args.junit.empty()) CheckOutputFile(args.junit);  // before any simulation
     RankWork work{ScenarioCases({config}), ""};
     work.fingerprint = RankFingerprint({resolved}, work.cases.size());
     return work;

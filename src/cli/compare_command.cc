@@ -45,6 +45,7 @@ int RunCompare(const CompareArgs& args) {
     for (std::size_t g = 0; g < args.gains.size(); ++g) {
       configs.push_back(LoadConfig(args.config, args.gains[g], args.overrides, &resolved[g]));
     }
+    if (!args.markdown.empty()) CheckOutputFile(args.markdown);  // before any simulation
     RankWork work{ScenarioCases(configs), ""};
     work.fingerprint = RankFingerprint(resolved, work.cases.size());
     return work;

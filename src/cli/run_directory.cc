@@ -10,6 +10,9 @@ namespace {
 
 bool HoldsRun(const std::string& dir) { return std::filesystem::exists(dir + "/history.jsonl"); }
 
+// A run's history or a config.json: what a fresh run there would overwrite.
+bool Occupied(const std::string& dir) { return HoldsRun(dir) || std::filesystem::exists(dir + "/config.json"); }
+
 bool HoldsConfig(const std::string& dir, const nlohmann::json& resolved) {
   try {
     return LoadJsonFile(dir + "/config.json") == resolved;
@@ -25,16 +28,22 @@ RunDirectory ChooseRunDirectory(const std::string& name, const nlohmann::json& r
   const std::string base = "tuning_runs/" + name;
   RunDirectory run;
   run.path = out.empty() ? base : out;
-  for (int k = 2; out.empty() && HoldsRun(run.path) && !HoldsConfig(run.path, resolved_config); ++k) {
+  for (int k = 2; out.empty() && Occupied(run.path) && !HoldsConfig(run.path, resolved_config); ++k) {
     run.path = base + "-" + std::to_string(k);
   }
   if (run.path != (out.empty() ? base : out)) run.moved_from = base;
+  const bool ours = HoldsConfig(run.path, resolved_config);
   if (HoldsRun(run.path)) {
-    if (!HoldsConfig(run.path, resolved_config)) {
+    if (!ours) {
       throw ConfigError("--out " + run.path + ": already holds a tuning run of another config; continue it with " +
                         "--resume " + run.path + " or choose another --out");
     }
     run.replay = true;
+  } else if (Occupied(run.path) && !ours) {
+    // A config.json that is not this run's resolved one: the user's own (tune DIR/config.json
+    // --out DIR), never overwritten.
+    throw ConfigError("--out " + run.path + ": holds a config.json that is not this run's (a run writes its resolved " +
+                      "config there); choose another --out, or keep your config outside the run directory");
   }
   return run;
 }

@@ -16,8 +16,10 @@ struct RunDirectory {
   std::string moved_from;  // the default directory this run moved away from ("" if none)
 };
 
-// out: the --out flag ("" for the default tuning_runs/<name>). Throws ConfigError when out
-// holds another config's run.
+// out: the --out flag ("" for the default tuning_runs/<name>, which moves on to
+// tuning_runs/<name>-2, ... past another config's run or config.json). Throws ConfigError
+// when out holds another config's run, or a config.json that is not this run's (the
+// user's own: a run never overwrites it).
 RunDirectory ChooseRunDirectory(const std::string& name, const nlohmann::json& resolved_config, const std::string& out);
 
 }  // namespace tstune

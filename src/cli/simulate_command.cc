@@ -1,5 +1,6 @@
 // tstune simulate CONFIG [--gains G.json] [--set PATH=VALUE]... [--out DIR]
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -28,6 +29,12 @@ struct SimulateArgs {
 int RunSimulate(const SimulateArgs& args) {
   nlohmann::json resolved;
   const Config config = LoadConfig(args.config, args.gains, args.overrides, &resolved);
+  if (!args.out.empty()) {  // before the simulation
+    CheckOutputDirectory(args.out);
+    if (std::filesystem::is_directory(args.out)) {
+      for (const char* file : {"/trajectory.csv", "/metrics.json"}) CheckOutputFile(args.out + file);
+    }
+  }
 
   const auto start = std::chrono::steady_clock::now();
   const Trajectory trajectory = Simulate(config.arm, config.controller, config.scenario);

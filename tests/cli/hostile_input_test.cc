@@ -1,5 +1,7 @@
 // Hostile input through the binary: each is exit 2 and one line naming the thing, never a
 // crash (the deep file used to end in a stack overflow, exit 139) and never ignored.
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <map>
 
 #include "support/cli_fixture.h"
@@ -47,10 +49,43 @@ TEST_F(CliTest, UnwritableOutputsAreIoErrorsNamingThePath) {
   WriteFile(Path("afile"), "x");
   Result r = Run("simulate " + Quote(kPaper) + " --out afile");
   EXPECT_EQ(r.exit_code, 4) << r.err;
-  EXPECT_THAT(r.err, ::testing::HasSubstr("afile: cannot create directory (Not a directory)"));
+  EXPECT_THAT(r.err, ::testing::HasSubstr("afile: is a file, not a directory"));
   r = Run("check " + Quote(kPaper) + " --max-iae 1 --junit missing/dir/j.xml");
   EXPECT_EQ(r.exit_code, 4) << r.err;
-  EXPECT_THAT(r.err, ::testing::HasSubstr("missing/dir/j.xml: cannot create a file beside it (No such file"));
+  EXPECT_THAT(r.err,
+              ::testing::HasSubstr("missing/dir/j.xml: cannot be written: its directory missing/dir is missing"));
+  EXPECT_THAT(r.out, ::testing::Not(::testing::HasSubstr("checks,"))) << "refused before the check ran";
+}
+
+// An output that is not a regular file is never replaced by one (as root, --junit
+// /dev/null would have replaced the device): refused, exit 4, before any work. The
+// device is one of the test's own (a copy of /dev/null's numbers, made where the test
+// may: as root), never the system's, so that a regression cannot replace a real one.
+TEST_F(CliTest, OutputsThatAreNotRegularFilesAreRefusedBeforeAnyWork) {
+  ASSERT_EQ(::mkfifo((dir_ / "fifo").c_str(), 0644), 0);
+  fs::create_directories(dir_ / "adir");
+  const bool device = ::mknod((dir_ / "device").c_str(), S_IFCHR | 0666, makedev(1, 3)) == 0;
+  std::vector<std::string> commands = {
+      "check " + Quote(kPaper) + " --max-iae 1 --junit fifo",
+      "compare " + Quote(kPaper) + " " + Quote(TSTUNE_SOURCE_DIR "/configs/gains/paper.json") + " --markdown adir",
+      "simulate " + Quote(kPaper) + " --out fifo"};
+  if (device) commands.push_back("check " + Quote(kPaper) + " --max-iae 1 --junit device");
+  for (const std::string& command : commands) {
+    const Result r = Run(command);
+    EXPECT_EQ(r.exit_code, 4) << command << "\n" << r.err;
+    EXPECT_THAT(r.err, ::testing::AnyOf(::testing::HasSubstr("is a FIFO"), ::testing::HasSubstr("is a device"),
+                                        ::testing::HasSubstr("is a directory")))
+        << command;
+    EXPECT_EQ(r.out.find("tstune simulate:"), std::string::npos) << "nothing ran: " << command;
+    EXPECT_EQ(r.out.find("checks,"), std::string::npos) << "nothing ran: " << command;
+  }
+  struct stat info;
+  ASSERT_EQ(::lstat((dir_ / "fifo").c_str(), &info), 0);
+  EXPECT_TRUE(S_ISFIFO(info.st_mode)) << "the FIFO is still a FIFO";
+  if (device) {
+    ASSERT_EQ(::lstat((dir_ / "device").c_str(), &info), 0);
+    EXPECT_TRUE(S_ISCHR(info.st_mode)) << "the device is still a device";
+  }
 }
 
 TEST_F(CliTest, ReportRefusesSymlinksPlantedInARun) {

@@ -378,6 +378,23 @@ TEST(TuneCommand, ResumeOfAMissingDirectory) {
   EXPECT_FALSE(fs::exists(fs::path(missing) / "gains.json"));
 }
 
+// tune DIR/config.json --out DIR would have replaced the user's config with the resolved
+// one: a config.json that is not the run's is never overwritten (hardening, round 2).
+TEST(TuneCommand, AUsersConfigInTheRunDirectoryIsNeverOverwritten) {
+  TempDir dir;
+  const fs::path own = fs::path(dir.path()) / "mine";
+  fs::create_directories(own);
+  fs::copy_file(kSampled, own / "config.json");
+  const std::string before = ReadFile(own / "config.json");
+  const Result r = RunTstune(
+      {"tune", (own / "config.json").string(), "--budget", "3", "--threads", "1", "--out", own.string(), "--no-report"},
+      dir);
+  EXPECT_EQ(r.exit_code, 2) << Describe(r);
+  EXPECT_THAT(r.err, HasSubstr("holds a config.json that is not this run's"));
+  EXPECT_EQ(ReadFile(own / "config.json"), before);
+  EXPECT_FALSE(fs::exists(own / "history.jsonl"));
+}
+
 TEST(TuneCommand, ReplaysARunOfTheSameConfigAndRefusesAnother) {
   TempDir dir;
   const std::string out = dir / "run";
