@@ -28,6 +28,14 @@ class IoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The machine refused a resource the work needs (threads that cannot be started, memory
+// that cannot be had): not bad input, not a bug. The message says which and what to
+// lower; the command line exits with code 5.
+class ResourceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // A recorded run does not match the problem it is replayed against (another config, or a
 // build whose search differs). Bad input too: the user resumed the wrong run. The message
 // says what differs; advice() says what would replay it, for the caller to word in its

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <system_error>
 #include <thread>
 #include <utility>
 
@@ -33,6 +34,20 @@ int ExitCodeOf(const std::function<int()>& body, std::string* error) {
   } catch (const IoError& e) {
     *error = e.what();
     return kExitIo;
+  } catch (const ResourceError& e) {
+    *error = e.what();
+    return kExitResource;
+  } catch (const std::bad_alloc&) {
+    *error = "out of memory: ask for less (fewer threads, a shorter or coarser scenario) or give the process more";
+    return kExitResource;
+  } catch (const std::system_error& e) {
+    // A thread the tuner's islands could not start (std::thread throws it).
+    if (e.code() == std::errc::resource_unavailable_try_again) {
+      *error = std::string("cannot start a thread (") + e.code().message() + "): ask for fewer threads";
+      return kExitResource;
+    }
+    *error = std::string("internal error: ") + e.what();
+    return kExitInternal;
   } catch (const std::exception& e) {
     *error = std::string("internal error: ") + e.what();
     return kExitInternal;

@@ -27,10 +27,12 @@ enum ExitCode : int {
   kExitBadInput = 2,     // config, flags, files: one line on stderr names the field and rule
   kExitInternal = 3,     // a bug: please report it
   kExitIo = 4,           // a file could not be read or written: the message names it and why
+  kExitResource = 5,     // the machine refused threads or memory: the message says which
 };
 
-// Runs body, turning ConfigError into kExitBadInput, IoError into kExitIo and any other
-// exception into kExitInternal, each with one line on stderr.
+// Runs body, turning ConfigError into kExitBadInput, IoError into kExitIo, ResourceError
+// (and running out of memory or threads) into kExitResource and any other exception into
+// kExitInternal, each with one line on stderr.
 int Guarded(const std::function<int()>& body);
 // The same without printing: the exit code, and the one-line error in *error.
 int ExitCodeOf(const std::function<int()>& body, std::string* error);

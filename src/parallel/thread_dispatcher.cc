@@ -1,9 +1,33 @@
 #include "tstune/parallel/job_dispatcher.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+#include "tstune/errors.h"
 
 namespace tstune {
+
+ThreadDispatcher::ThreadDispatcher(int threads) : threads_(threads < 1 ? 1 : threads) {
+  EnsureThreadsCanStart(threads_);
+}
+
+void EnsureThreadsCanStart(int count) {
+  std::vector<std::thread> started;
+  started.reserve(static_cast<std::size_t>(std::max(0, count - 1)));
+  try {
+    for (int k = 1; k < count; ++k) started.emplace_back([] {});
+  } catch (const std::system_error& e) {
+    const std::size_t running = started.size() + 1;
+    for (std::thread& t : started) t.join();
+    throw ResourceError("cannot start " + std::to_string(count) + " threads (" + e.code().message() + ", after " +
+                        std::to_string(running) + "): ask for fewer, or raise the process's limits");
+  }
+  for (std::thread& t : started) t.join();
+}
 
 std::vector<Metrics> ThreadDispatcher::Run(const std::vector<SimulationJob>& jobs,
                                            const std::vector<SimulationCase>& cases,

@@ -2,6 +2,7 @@
 // crash (the deep file used to end in a stack overflow, exit 139) and never ignored.
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
+#include <algorithm>
 #include <map>
 
 #include "support/cli_fixture.h"
@@ -86,6 +87,26 @@ TEST_F(CliTest, OutputsThatAreNotRegularFilesAreRefusedBeforeAnyWork) {
     ASSERT_EQ(::lstat((dir_ / "device").c_str(), &info), 0);
     EXPECT_TRUE(S_ISCHR(info.st_mode)) << "the device is still a device";
   }
+}
+
+// Threads the machine cannot start (here: 1000 of them in a 6 GiB address space) were
+// libgomp's "Thread creation failed" and exit 1, which check documents as a failed
+// threshold: now a ResourceError, exit 5, before any simulation or output.
+TEST_F(CliTest, ThreadsThatCannotStartAreAResourceErrorExitFive) {
+#ifdef TSTUNE_SANITIZED
+  GTEST_SKIP() << "an address-space cap leaves no room for ASan's shadow memory";
+#endif
+  const std::string cap = "ulimit -v 6291456; ";
+  for (const std::string& command :
+       {"check " + Quote(kPaper) + " --max-iae 1 --threads 1000 --junit j.xml",
+        "tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") + " --budget 3 --threads 1000 --out run"}) {
+    const Result r = Run(command, cap);
+    EXPECT_EQ(r.exit_code, 5) << command << "\n" << r.err;
+    EXPECT_THAT(r.err, ::testing::HasSubstr("cannot start 1000 threads")) << command;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "j.xml"));
+  EXPECT_FALSE(fs::exists(dir_ / "run" / "history.jsonl"));
 }
 
 TEST_F(CliTest, ReportRefusesSymlinksPlantedInARun) {

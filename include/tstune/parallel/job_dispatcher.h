@@ -32,9 +32,15 @@ class JobDispatcher {
 
 // In this process: the jobs spread over `threads` threads (OpenMP, dynamic schedule: a
 // run that diverges ends early, scenarios differ in length).
+// Starts and joins count - 1 threads (the caller is one); throws ResourceError, naming the
+// count and the system's reason, when the machine cannot run them.
+void EnsureThreadsCanStart(int count);
+
 class ThreadDispatcher final : public JobDispatcher {
  public:
-  explicit ThreadDispatcher(int threads) : threads_(threads < 1 ? 1 : threads) {}
+  // Starts (and stops) that many threads once, so that a machine that cannot run them
+  // says so here, as a ResourceError, not inside OpenMP (which would end the process).
+  explicit ThreadDispatcher(int threads);
   std::vector<Metrics> Run(const std::vector<SimulationJob>& jobs, const std::vector<SimulationCase>& cases,
                            const JobProgress& progress = nullptr) const override;
 
