@@ -105,6 +105,7 @@ endfunction()
 tstune_library(model
   SOURCES src/model/arm_model.cc src/model/two_link_arm.cc src/model/friction.cc src/model/actuator_faults.cc
           src/model/serial_chain.cc src/model/urdf_chain.cc src/model/urdf_precheck.cc src/model/chain_arm.cc
+          src/model/chain_arm_description.cc
   PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model ${TINYXML_LIBRARY})
 target_include_directories(tstune_model SYSTEM PRIVATE ${TINYXML_INCLUDE_DIR})

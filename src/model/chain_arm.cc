@@ -97,7 +97,7 @@ struct ChainArm::Impl {
   DynamicsFunction dynamics;
 };
 
-ChainArm::ChainArm(SerialChain chain, ArmDescription description)
+ChainArm::ChainArm(SerialChain chain, std::shared_ptr<const ArmDescription> description)
     : chain_(std::move(chain)), description_(std::move(description)) {
   // Checked in Release too: the dynamics' stack arrays hold kMaxChainJoints joints.
   if (chain_.dof() < 1 || chain_.dof() > kMaxChainJoints || chain_.bodies.size() != chain_.joints.size()) {
@@ -195,10 +195,8 @@ std::unique_ptr<ArmModel> ChainArm::Perturbed(const PlantPerturbation& perturbat
     last.mass = m;
     last.com = com;
   }
-  return std::make_unique<ChainArm>(std::move(chain), description_);
+  return std::unique_ptr<ArmModel>(new ChainArm(std::move(chain), description_));
 }
-
-ArmDescription ChainArm::Description() const { return description_; }
 
 std::vector<JointInfo> ChainArm::Joints() const {
   std::vector<JointInfo> out;

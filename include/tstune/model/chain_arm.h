@@ -32,9 +32,14 @@ class ChainArm final : public ArmModel {
   const SerialChain& chain() const { return chain_; }
 
  private:
+  // The description is shared with the perturbed copies, and handled in a file of its own
+  // (chain_arm_description.cc): copying its maps here took GCC's inlining budget for this
+  // file, and the dynamics' spatial products went out of line (+2 % instructions on ur5).
+  ChainArm(SerialChain chain, std::shared_ptr<const ArmDescription> description);
+
   struct Impl;
   SerialChain chain_;
-  ArmDescription description_;
+  std::shared_ptr<const ArmDescription> description_;
   std::unique_ptr<const Impl> impl_;  // precomputed spatial quantities
 };
 
