@@ -8,10 +8,19 @@
 namespace tstune {
 namespace {
 
-bool HoldsRun(const std::string& dir) { return std::filesystem::exists(dir + "/history.jsonl"); }
+// Whether path exists; IoError (not a filesystem_error, which would read as a bug) when
+// the system cannot say (a directory without search permission).
+bool Exists(const std::string& path) {
+  std::error_code error;
+  const bool exists = std::filesystem::exists(path, error);
+  if (error) throw IoError(path + ": cannot be examined (" + error.message() + ")");
+  return exists;
+}
+
+bool HoldsRun(const std::string& dir) { return Exists(dir + "/history.jsonl"); }
 
 // A run's history or a config.json: what a fresh run there would overwrite.
-bool Occupied(const std::string& dir) { return HoldsRun(dir) || std::filesystem::exists(dir + "/config.json"); }
+bool Occupied(const std::string& dir) { return HoldsRun(dir) || Exists(dir + "/config.json"); }
 
 bool HoldsConfig(const std::string& dir, const nlohmann::json& resolved) {
   try {

@@ -58,9 +58,6 @@ nlohmann::json EvaluationToJson(const Evaluation& evaluation) {
           {"feasible", e.feasible()}, {"failures", e.failures}, {"nonconverged", e.nonconverged}};
 }
 
-// The tuner's options from the config's tuning settings (the cost's own settings went to
-// the TuningCost).
-
 // A whole number flag, exactly as written: no sign, no fraction, no silent wrap-around.
 long WholeNumberFlag(const std::string& flag, const std::string& text, long min, long max) {
   const bool digits = !text.empty() && text.size() <= 19 && text.find_first_not_of("0123456789") == std::string::npos;
@@ -207,6 +204,10 @@ std::unique_ptr<RunLock> TakeRunDirectory(const ResolvedRun& run) {
   const std::string& dir = run.dir.path;
   CreateDirectories(dir);
   RefuseSymlinksIn(dir);
+  // Every file the run writes, before any work (a FIFO history.jsonl would block the replay).
+  for (const char* file : {"/config.json", "/history.jsonl", "/summary.json", "/gains.json", "/report.md"}) {
+    CheckOutputFile(dir + file);
+  }
   auto lock = std::make_unique<RunLock>(dir);
   // Chosen before the lock: another tstune may have finished a run there meanwhile.
   if (!run.dir.replay && std::filesystem::exists(dir + "/history.jsonl")) {

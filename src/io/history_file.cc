@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <optional>
+#include <stdexcept>
 
 #include "tstune/enum_names.h"
 #include "tstune/errors.h"
@@ -24,11 +27,38 @@ constexpr EnumName<Stage> kStageNames[] = {
 // The keys the history writes itself; the problem's fields use none of them.
 constexpr const char* kOwnKeys[] = {"stage", "island", "index", "z", "elapsed"};
 
-bool IsNumberArray(const nlohmann::json& array) {
-  for (const nlohmann::json& v : array) {
-    if (!v.is_number()) return false;
-  }
-  return true;
+// A number, or null: a value that was not finite when it was written (nlohmann writes
+// NaN and infinity as null), read back as NaN.
+bool IsNumberOrNull(const nlohmann::json& v) { return v.is_number() || v.is_null(); }
+double NumberOrNaN(const nlohmann::json& v) {
+  return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+}
+
+bool IsNumberArray(const nlohmann::json& array) { return std::all_of(array.begin(), array.end(), IsNumberOrNull); }
+
+std::vector<double> NumbersOf(const nlohmann::json& array) {
+  std::vector<double> out;
+  out.reserve(array.size());
+  for (const nlohmann::json& v : array) out.push_back(NumberOrNaN(v));
+  return out;
+}
+
+// A whole number that fits Int (and long): a cast of a larger one is undefined.
+template <typename Int>
+bool FitsWholeNumber(const nlohmann::json& v) {
+  if (!v.is_number_integer()) return false;
+  if (v.is_number_unsigned())
+    return v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<Int>::max());
+  const std::int64_t x = v.get<std::int64_t>();
+  return x >= std::numeric_limits<Int>::min() && x <= std::numeric_limits<Int>::max();
+}
+
+// A key field (island, index), refused when it is no whole number of its type.
+template <typename Int>
+Int WholeNumber(const nlohmann::json& line, const char* key) {
+  const nlohmann::json& v = line.at(key);
+  if (!FitsWholeNumber<Int>(v)) throw RecordError(std::string("\"") + key + "\" is not a whole number in range");
+  return static_cast<Int>(v.get<std::int64_t>());
 }
 
 // "tuning.weights.iae: 1 here, 2 in the history" for the first difference of two values.
@@ -66,19 +96,20 @@ RecordFields FieldsFromJson(const nlohmann::json& object) {
   if (!object.is_object()) throw RecordError("a record is not a JSON object");
   RecordFields fields;
   for (const auto& [name, value] : object.items()) {
-    if (value.is_number_integer()) {
+    if (FitsWholeNumber<long>(value)) {
       fields.integers[name] = value.get<long>();
-    } else if (value.is_number()) {
-      fields.numbers[name] = value.get<double>();
+    } else if (value.is_number() || value.is_null()) {
+      fields.numbers[name] = NumberOrNaN(value);
     } else if (value.is_array() && IsNumberArray(value)) {
-      fields.lists[name] = value.get<std::vector<double>>();
+      fields.lists[name] = NumbersOf(value);
     } else if (value.is_array() && std::all_of(value.begin(), value.end(), [](const nlohmann::json& row) {
                  return row.is_array() && IsNumberArray(row);
                })) {
-      fields.tables[name] = value.get<std::vector<std::vector<double>>>();
-    } else if (value.is_object() &&
-               std::all_of(value.begin(), value.end(), [](const nlohmann::json& v) { return v.is_number(); })) {
-      fields.groups[name] = value.get<std::map<std::string, double>>();
+      std::vector<RecordFields::Row>& table = fields.tables[name];
+      for (const nlohmann::json& row : value) table.push_back(NumbersOf(row));
+    } else if (value.is_object() && std::all_of(value.begin(), value.end(), IsNumberOrNull)) {
+      RecordFields::Group& group = fields.groups[name];
+      for (const auto& [key, number] : value.items()) group[key] = NumberOrNaN(number);
     } else {
       throw RecordError("field \"" + name + "\" is not a number, a list, a table or a group of numbers");
     }
@@ -87,6 +118,9 @@ RecordFields FieldsFromJson(const nlohmann::json& object) {
 }
 
 nlohmann::json RecordToJson(const EvaluationRecord& r) {
+  for (const char* own : kOwnKeys) {
+    if (r.fields.Has(own)) throw std::logic_error(std::string("RecordToJson: a problem's field is named ") + own);
+  }
   nlohmann::json line = FieldsToJson(r.fields);
   line["stage"] = StageName(r.key.stage);
   line["island"] = r.key.island;
@@ -102,8 +136,8 @@ EvaluationRecord RecordFromJson(const nlohmann::json& j) {
   const std::optional<Stage> known = ValueOf(kStageNames, stage);
   if (!known) throw RecordError("stage \"" + stage + "\" is none of " + NamesOf(kStageNames));
   r.key.stage = *known;
-  r.key.island = j.at("island").get<int>();
-  r.key.index = j.at("index").get<long>();
+  r.key.island = WholeNumber<int>(j, "island");
+  r.key.index = WholeNumber<long>(j, "index");
   const std::vector<double> z = j.at("z").get<std::vector<double>>();
   r.z = Eigen::Map<const Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(z.size()));
   if (const auto it = j.find("elapsed"); it != j.end() && it->is_number()) r.elapsed = it->get<double>();

@@ -97,7 +97,7 @@ struct ChainArm::Impl {
   DynamicsFunction dynamics;
 };
 
-ChainArm::ChainArm(SerialChain chain, std::shared_ptr<const ArmDescription> description)
+ChainArm::ChainArm(SerialChain chain, std::shared_ptr<const ArmDescription> description, Shared)
     : chain_(std::move(chain)), description_(std::move(description)) {
   // Checked in Release too: the dynamics' stack arrays hold kMaxChainJoints joints.
   if (chain_.dof() < 1 || chain_.dof() > kMaxChainJoints || chain_.bodies.size() != chain_.joints.size()) {
@@ -195,7 +195,7 @@ std::unique_ptr<ArmModel> ChainArm::Perturbed(const PlantPerturbation& perturbat
     last.mass = m;
     last.com = com;
   }
-  return std::unique_ptr<ArmModel>(new ChainArm(std::move(chain), description_));
+  return std::unique_ptr<ArmModel>(new ChainArm(std::move(chain), description_, Shared{}));
 }
 
 std::vector<JointInfo> ChainArm::Joints() const {

@@ -7,7 +7,7 @@
 namespace tstune {
 
 ChainArm::ChainArm(SerialChain chain, ArmDescription description)
-    : ChainArm(std::move(chain), std::make_shared<const ArmDescription>(std::move(description))) {}
+    : ChainArm(std::move(chain), std::make_shared<const ArmDescription>(std::move(description)), Shared{}) {}
 
 ArmDescription ChainArm::Description() const { return *description_; }
 

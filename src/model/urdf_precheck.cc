@@ -1,6 +1,7 @@
 #include "model/urdf_precheck.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -55,11 +56,12 @@ const char* NameOf(const TiXmlElement& element) {
 
 // The deepest nesting of elements in text, before any parser sees it: tinyxml recurses
 // per level and slows with depth (200,000 levels crash it), while a URDF needs four. A
-// tokenizer of XML's markup, one pass, each character read a bounded number of times:
-// comments, CDATA sections, processing instructions and declarations (DOCTYPE with an
-// internal subset) are skipped whole, so that a '<' or a closing tag in them counts for
-// nothing; a tag ends at the first '>' outside its quoted attribute values. Malformed
-// markup (an unterminated comment or tag) ends the count: the parser names it.
+// tokenizer of XML's markup as tinyxml reads it, one pass, each character read a bounded
+// number of times: comments and CDATA sections are skipped whole, so that a '<' or a
+// closing tag in them counts for nothing; a start tag ends at the first '>' outside its
+// quoted attribute values; processing instructions, declarations and a '<' that opens no
+// name end at the first '>'. Malformed markup (an unterminated comment or tag) ends the
+// count: the parser names it.
 int ElementDepth(const std::string& text) {
   const std::size_t n = text.size();
   const auto starts = [&](std::size_t at, const char* with) { return text.compare(at, std::strlen(with), with) == 0; };
@@ -68,6 +70,7 @@ int ElementDepth(const std::string& text) {
     const std::size_t at = text.find(end, from);
     return at == std::string::npos ? n : at + std::strlen(end);
   };
+  const auto name_start = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == ':'; };
   int depth = 0, deepest = 0;
   std::size_t i = text.find('<');
   while (i < n) {
@@ -75,29 +78,10 @@ int ElementDepth(const std::string& text) {
       i = past(i + 4, "-->");
     } else if (starts(i, "<![CDATA[")) {
       i = past(i + 9, "]]>");
-    } else if (starts(i, "<?")) {
-      i = past(i + 2, "?>");
-    } else if (starts(i, "<!")) {  // <!DOCTYPE ... [ <!ENTITY ...> ... ]>: brackets and quotes nest
-      int brackets = 0;
-      char quote = 0;
-      std::size_t j = i + 2;
-      for (; j < n; ++j) {
-        const char c = text[j];
-        if (quote != 0) {
-          if (c == quote) quote = 0;
-        } else if (c == '"' || c == '\'') {
-          quote = c;
-        } else if (c == '[') {
-          ++brackets;
-        } else if (c == ']') {
-          --brackets;
-        } else if (c == '>' && brackets <= 0) {
-          break;
-        }
-      }
-      i = j + 1;
-    } else {  // a start, end or empty-element tag
-      const bool end_tag = starts(i, "</");
+    } else if (starts(i, "</")) {  // an end tag; a stray one at the top opens nothing to close
+      i = past(i + 2, ">");
+      if (depth > 0) --depth;
+    } else if (i + 1 < n && name_start(text[i + 1])) {  // a start or empty-element tag
       char quote = 0;
       std::size_t j = i + 1;
       for (; j < n; ++j) {
@@ -111,12 +95,13 @@ int ElementDepth(const std::string& text) {
         }
       }
       if (j >= n) break;  // unterminated
-      if (end_tag) {
-        --depth;
-      } else if (text[j - 1] != '/') {
-        deepest = std::max(deepest, ++depth);
-      }
+      if (text[j - 1] != '/') deepest = std::max(deepest, ++depth);
       i = j + 1;
+    } else {
+      // <?...?>, <!DOCTYPE ...> and any other '<': tinyxml reads them to the first '>' as
+      // one node (an internal DTD subset's contents are parsed as elements after it), so
+      // they are skipped as far and no further.
+      i = past(i + 1, ">");
     }
     if (i < n) i = text.find('<', i);
     if (i == std::string::npos) break;

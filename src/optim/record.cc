@@ -25,7 +25,8 @@ double RecordFields::Number(const std::string& name) const {
 long RecordFields::Integer(const std::string& name) const {
   if (const auto it = integers.find(name); it != integers.end()) return it->second;
   if (const auto it = numbers.find(name);
-      it != numbers.end() && std::isfinite(it->second) && it->second == std::floor(it->second)) {
+      // Within long's range: a cast of a larger double is undefined.
+      it != numbers.end() && std::abs(it->second) < 9.2e18 && it->second == std::floor(it->second)) {
     return static_cast<long>(it->second);
   }
   throw Missing(name, "a whole number");

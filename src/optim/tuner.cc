@@ -1,7 +1,6 @@
 #include "tstune/optim/tuner.h"
 
 #include <algorithm>
-#include <sstream>
 #include <stdexcept>
 
 #include "optim/evaluator.h"

@@ -1,6 +1,9 @@
 #include "tstune/parallel/job_dispatcher.h"
 
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -16,17 +19,40 @@ ThreadDispatcher::ThreadDispatcher(int threads) : threads_(threads < 1 ? 1 : thr
 }
 
 void EnsureThreadsCanStart(int count) {
+  // Once per count: a dispatcher made for every batch (the API's default) costs nothing.
+  static std::atomic<int> verified{1};
+  if (count <= verified.load()) return;
+  // Every thread stays until all have started, as OpenMP's pool does: threads that ended
+  // would not count against the limits.
+  std::mutex mutex;
+  std::condition_variable all_started;
+  bool release = false;
   std::vector<std::thread> started;
-  started.reserve(static_cast<std::size_t>(std::max(0, count - 1)));
+  started.reserve(static_cast<std::size_t>(count - 1));
+  const auto hold = [&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    all_started.wait(lock, [&] { return release; });
+  };
+  const auto join_all = [&] {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      release = true;
+    }
+    all_started.notify_all();
+    for (std::thread& t : started) t.join();
+  };
   try {
-    for (int k = 1; k < count; ++k) started.emplace_back([] {});
+    for (int k = 1; k < count; ++k) started.emplace_back(hold);
   } catch (const std::system_error& e) {
     const std::size_t running = started.size() + 1;
-    for (std::thread& t : started) t.join();
+    join_all();
     throw ResourceError("cannot start " + std::to_string(count) + " threads (" + e.code().message() + ", after " +
                         std::to_string(running) + "): ask for fewer, or raise the process's limits");
   }
-  for (std::thread& t : started) t.join();
+  join_all();
+  int known = verified.load();
+  while (count > known && !verified.compare_exchange_weak(known, count)) {
+  }
 }
 
 std::vector<Metrics> ThreadDispatcher::Run(const std::vector<SimulationJob>& jobs,

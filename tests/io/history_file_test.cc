@@ -145,6 +145,28 @@ TEST(HistoryRecord, AFieldOrStageOfAnotherKindIsRefusedNamingIt) {
   }
 }
 
+// What a history line may hold that the fields cannot: a null (a value that was not
+// finite) reads as NaN, a key field that is no whole number of its type is refused (a cast
+// of 1e300 to int is undefined), and no field may take a name the history writes itself.
+TEST(HistoryRecord, NullsReadAsNaNAndKeyFieldsMustBeWholeNumbers) {
+  EvaluationRecord r;
+  r.z = Eigen::Vector2d(1.0, 2.0);
+  nlohmann::json line = RecordToJson(r);
+  line["terms"] = nlohmann::json::parse(R"([1.0, null])");
+  line["smooth"] = nullptr;
+  const EvaluationRecord back = RecordFromJson(line);
+  ASSERT_EQ(back.fields.List("terms").size(), 2u);
+  EXPECT_TRUE(std::isnan(back.fields.List("terms")[1]));
+  EXPECT_TRUE(std::isnan(back.fields.Number("smooth")));
+  for (const nlohmann::json& bad : {nlohmann::json(1e300), nlohmann::json(0.5), nlohmann::json(4294967296LL)}) {
+    nlohmann::json wrong = RecordToJson(r);
+    wrong["island"] = bad;
+    EXPECT_THROW(RecordFromJson(wrong), RecordError) << bad;
+  }
+  r.fields.numbers["index"] = 1.0;
+  EXPECT_THROW(RecordToJson(r), std::logic_error);
+}
+
 // The generic problem's own record fields, and their restoration.
 TEST(Problem, DefaultDescribeAndRestoreRoundTrip) {
   const QuadraticProblem problem(kTarget, /*constrained=*/true);

@@ -21,7 +21,7 @@ done
 # String literals only: comments may cite a config file as the source of a number.
 while IFS= read -r hit; do
   breach "src/optim speaks the command line's language: $hit"
-done < <(grep -on '"[^"]*"' src/optim/*.cc src/optim/*.h | grep -E -- '"[^"]*(--[a-z]|\.jsonl?\b|tuning\.|config\.json)')
+done < <(grep -onE '"([^"\\]|\\.)*"' src/optim/*.cc src/optim/*.h | grep -E -- '"[^"]*(--[a-z]|\.jsonl?\b|tuning\.|config\.json)')
 
 while IFS= read -r hit; do
   breach "src/cli includes a layer's private header: $hit"

@@ -351,6 +351,21 @@ TEST(UrdfChainErrors, AGreaterThanInAnAttributeValueDoesNotEndTheTag) {
               HasSubstr("nested 200001 elements deep; a URDF may nest at most 64"));
 }
 
+// What tinyxml reads to the first '>' as one node (a DOCTYPE, a processing instruction)
+// hides no nesting, and stray end tags at the top cannot buy levels below the cap.
+TEST(UrdfChainErrors, NoDeclarationOrStrayEndTagHidesNesting) {
+  std::string opens, closes;
+  for (int i = 0; i < 200000; ++i) opens += "<a>", closes += "</a>";
+  EXPECT_THAT(ErrorFor("<!DOCTYPE r [" + opens + "]>" + TwoJointArm()), HasSubstr("elements deep"));
+  EXPECT_THAT(ErrorFor("<?x " + opens + "?>" + TwoJointArm()), HasSubstr("elements deep"));
+  std::string stray;
+  for (int i = 0; i < 1000; ++i) stray += "</x>";
+  std::string deep;
+  for (int i = 0; i < 1000; ++i) deep += "<a>";
+  for (int i = 0; i < 1000; ++i) deep += "</a>";
+  EXPECT_THAT(ErrorFor(stray + BeforeRobotEnd(TwoJointArm(), deep)), HasSubstr("nested 1001 elements deep"));
+}
+
 TEST(UrdfChainErrors, MarkupInCommentsCdataAndDoctypeOpensNothing) {
   // A vendor's comments: 33 of them would have counted 69 levels.
   std::string comments;

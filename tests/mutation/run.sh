@@ -46,7 +46,7 @@ if [[ ${1:-} == --check-patterns ]]; then
   stale=0
   for m in "${mutations[@]}"; do
     IFS='|' read -r name file expression description <<<"$m"
-    if sed -e "$expression" "$root/$file" | cmp -s - "$root/$file"; then
+    if [[ ! -f $root/$file ]] || sed -e "$expression" "$root/$file" | cmp -s - "$root/$file"; then
       echo "[$name] does not apply to $file: $expression"
       stale=$((stale + 1))
     fi

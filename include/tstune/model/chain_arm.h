@@ -35,7 +35,8 @@ class ChainArm final : public ArmModel {
   // The description is shared with the perturbed copies, and handled in a file of its own
   // (chain_arm_description.cc): copying its maps here took GCC's inlining budget for this
   // file, and the dynamics' spatial products went out of line (+2 % instructions on ur5).
-  ChainArm(SerialChain chain, std::shared_ptr<const ArmDescription> description);
+  struct Shared {};  // tags the private constructor, so that ChainArm(chain, {}) stays unambiguous
+  ChainArm(SerialChain chain, std::shared_ptr<const ArmDescription> description, Shared);
 
   struct Impl;
   SerialChain chain_;

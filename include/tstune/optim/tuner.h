@@ -127,7 +127,7 @@ struct TunerSummary {
 
 // Minimises the problem's cost (feasible points first) over its box, starting from its
 // start point; every evaluated point is inside the box. Throws what the problem throws,
-// HistoryMismatch when options.log holds records of another search, and
+// HistoryMismatch when options.history holds records of another search, and
 // std::invalid_argument for an algorithm name GlobalAlgorithms() does not know.
 void Tune(const TunerOptions& options, const Problem& problem, TunerSummary* summary);
 
