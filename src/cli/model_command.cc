@@ -57,8 +57,6 @@ Eigen::VectorXd StateFlag(const std::string& flag, const std::string& text, int 
   return Eigen::Map<Eigen::VectorXd>(values.data(), dof);
 }
 
-nlohmann::json FiniteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
 nlohmann::json VectorJson(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
 std::string Cell(double v, int width) {

@@ -15,6 +15,7 @@
 
 #include "tstune/enum_names.h"
 #include "tstune/errors.h"
+#include "tstune/io/serialization.h"
 
 namespace tstune {
 namespace {
@@ -126,7 +127,7 @@ nlohmann::json RecordToJson(const EvaluationRecord& r) {
   line["island"] = r.key.island;
   line["index"] = r.key.index;
   line["z"] = std::vector<double>(r.z.data(), r.z.data() + r.z.size());
-  line["elapsed"] = std::isfinite(r.elapsed) ? nlohmann::json(r.elapsed) : nlohmann::json();
+  line["elapsed"] = FiniteOrNull(r.elapsed);
   return line;
 }
 

@@ -6,15 +6,15 @@
 namespace tstune {
 namespace {
 
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
 nlohmann::json Numbers(const Eigen::VectorXd& v) {
   nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(Number(v[i]));
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(FiniteOrNull(v[i]));
   return a;
 }
 
 }  // namespace
+
+nlohmann::json FiniteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 nlohmann::json ArmToJson(const ArmModel& arm) {
   const ArmDescription d = arm.Description();
@@ -35,7 +35,7 @@ nlohmann::json GainsToJson(const Gains& g) {
 nlohmann::json MetricsToJson(const Metrics& m) {
   nlohmann::json j;
   j["status"] = SimulationStatusToString(m.status);
-  j["failure_time"] = Number(m.failure_time);
+  j["failure_time"] = FiniteOrNull(m.failure_time);
   j["iae"] = Numbers(m.iae);
   j["iae_total"] = m.TotalIae();
   j["ise"] = Numbers(m.ise);
@@ -45,8 +45,8 @@ nlohmann::json MetricsToJson(const Metrics& m) {
   nlohmann::json status = nlohmann::json::array();
   for (ConvergenceStatus s : m.convergence) status.push_back(ConvergenceStatusToString(s));
   j["convergence_status"] = status;
-  j["sync_spread"] = Number(m.sync_spread);
-  j["sliding_time"] = Number(m.sliding_time);
+  j["sync_spread"] = FiniteOrNull(m.sync_spread);
+  j["sliding_time"] = FiniteOrNull(m.sliding_time);
   j["direction_drift"] = m.direction_drift;
   j["torque_effort"] = m.torque_effort;
   j["torque_peak"] = Numbers(m.torque_peak);
@@ -56,7 +56,7 @@ nlohmann::json MetricsToJson(const Metrics& m) {
     faults.push_back({{"time", p.time}, {"max_error", Numbers(p.max_error)}});
   }
   j["post_fault"] = faults;
-  j["post_fault_max_error"] = Number(m.post_fault_max_error);
+  j["post_fault_max_error"] = FiniteOrNull(m.post_fault_max_error);
   return j;
 }
 

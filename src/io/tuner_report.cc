@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "tstune/io/serialization.h"
+
 namespace tstune {
 
 std::string TerminationText(const Termination& t) {
@@ -47,7 +49,7 @@ nlohmann::json StageSummaryToJson(const StageSummary& s) {
   return {{"termination", StageTerminationText(s)},
           {"evaluations", s.evaluations},
           {"replayed", s.replayed},
-          {"best_cost", std::isfinite(s.best_cost) ? nlohmann::json(s.best_cost) : nlohmann::json()},
+          {"best_cost", FiniteOrNull(s.best_cost)},
           {"wall_time", s.wall_time}};
 }
 

@@ -10,6 +10,10 @@
 
 namespace tstune {
 
+// A number as JSON, null when it is not finite (JSON has no infinity or NaN; the status
+// fields beside it say which it was).
+nlohmann::json FiniteOrNull(double value);
+
 // The config's "arm" object of a model: {"model": ..., and its parameters}.
 nlohmann::json ArmToJson(const ArmModel& arm);
 
