@@ -113,6 +113,7 @@ tstune_library(model
   SOURCES src/model/arm_model.cc src/model/two_link_arm.cc src/model/friction.cc src/model/actuator_faults.cc
           src/model/serial_chain.cc src/model/urdf_chain.cc src/model/urdf_precheck.cc src/model/chain_arm.cc
           src/model/chain_arm_description.cc src/model/two_link_lanes.cc src/model/chain_lanes.cc
+          src/model/lane_math.cc
   PUBLIC Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model ${TINYXML_LIBRARY} hwy::hwy hwy::hwy_contrib)
 target_include_directories(tstune_model SYSTEM PRIVATE ${TINYXML_INCLUDE_DIR})
@@ -120,7 +121,7 @@ target_include_directories(tstune_model SYSTEM PRIVATE ${TINYXML_INCLUDE_DIR})
 # multiply-add is fused that the code does not name, so that its results are the same
 # on every target with FMA (docs/performance.md, "vector math for the batched engine").
 target_include_directories(tstune_model PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-set_source_files_properties(src/model/two_link_lanes.cc src/model/chain_lanes.cc PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(src/model/two_link_lanes.cc src/model/chain_lanes.cc src/model/lane_math.cc PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
 # Lets tests forbid heap allocation inside the step loop (a bool check in Eigen's malloc
 # path only); every layer that uses Eigen sees it, so all agree on Eigen's code.
@@ -135,6 +136,7 @@ tstune_library(sim
   SOURCES src/sim/waveform.cc src/sim/waveform_sampler.cc src/sim/scenario.cc src/sim/simulator.cc src/sim/simulation_2.cc src/sim/simulation_3.cc
           src/sim/simulation_6.cc src/sim/simulation_7.cc src/sim/simulation_dynamic.cc src/sim/lane_simulation.cc
           src/sim/trajectory.cc src/sim/metrics.cc src/sim/smooth_metrics.cc src/sim/simulation_case.cc
+          src/sim/simulation_engine.cc
   PUBLIC tstune::control tstune::model)
 # MPI (docs/scaling.md): on when an MPI library is found, unless switched off.
 find_package(MPI COMPONENTS CXX QUIET)
@@ -151,7 +153,7 @@ else()
   set(TSTUNE_MPI_LIBRARY "")
 endif()
 tstune_library(parallel
-  SOURCES src/parallel/thread_dispatcher.cc src/parallel/metrics_wire.cc ${TSTUNE_MPI_SOURCES}
+  SOURCES src/parallel/thread_dispatcher.cc src/parallel/job_groups.cc src/parallel/metrics_wire.cc ${TSTUNE_MPI_SOURCES}
   PUBLIC tstune::sim
   PRIVATE OpenMP::OpenMP_CXX Threads::Threads ${TSTUNE_MPI_LIBRARY})
 tstune_library(optim

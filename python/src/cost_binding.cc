@@ -49,7 +49,7 @@ class PyCost {
     CheckNormalizer(c, settings_);
     const ParameterSpace space(settings_.parameters, c.controller.gains);
     cost_ = std::make_unique<TuningCost>(c.arm, c.controller, c.scenarios, c.metrics, settings_.cost,
-                                         settings_.constraints, space, threads_);
+                                         settings_.constraints, space, threads_, nullptr, c.engine);
   }
 
   const TuningCost& cost() const { return *cost_; }

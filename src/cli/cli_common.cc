@@ -77,7 +77,8 @@ int ResolveThreads(int requested) {
 std::vector<SimulationCase> ScenarioCases(const std::vector<Config>& configs) {
   std::vector<SimulationCase> cases;
   for (const Config& config : configs) {
-    for (SimulationCase& c : MakeCases(config.arm, config.controller, config.scenarios, config.metrics)) {
+    for (SimulationCase& c :
+         MakeCases(config.arm, config.controller, config.scenarios, config.metrics, config.engine)) {
       cases.push_back(std::move(c));
     }
   }
@@ -114,11 +115,23 @@ void AddOverridesOption(CLI::App* command, std::vector<std::string>* overrides) 
   command->add_option("--set", *overrides, "Override a config value: dotted.path=value (repeatable)");
 }
 
-void AddThreadsOption(CLI::App* command, int* threads) {
-  command->add_option("--threads", *threads, "Simulations at once (default: all cores)")->check(CLI::Range(0, kMaxThreads));
+void AddEngineOption(CLI::App* command, std::vector<std::string>* overrides) {
+  // Its callback runs after --set has filled the list (CLI11 processes options in the order
+  // they were added), so the flag comes last and wins.
+  command->add_option_function<std::string>(
+      "--engine", [overrides](const std::string& engine) { overrides->push_back("engine=" + engine); },
+      "Which code simulates: scalar (the reference) or batched (SIMD lanes; docs/reference.md#engine)");
 }
 
-nlohmann::json BuildStamp() { return {{"tstune_version", TSTUNE_VERSION}, {"tstune_build", BuildRevision()}}; }
+void AddThreadsOption(CLI::App* command, int* threads) {
+  command->add_option("--threads", *threads, "Simulations at once (default: all cores)")
+      ->check(CLI::Range(0, kMaxThreads));
+}
+
+nlohmann::json BuildStamp() {
+  return {
+      {"tstune_version", TSTUNE_VERSION}, {"tstune_build", BuildRevision()}, {"tstune_arithmetic", ArithmeticClass()}};
+}
 
 nlohmann::json RunMetadata(const nlohmann::json& resolved_config) {
   nlohmann::json metadata = BuildStamp();

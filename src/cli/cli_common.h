@@ -46,12 +46,16 @@ int ResolveThreads(int requested);
 
 // Registers --set (repeatable dotted.path=value overrides) on a subcommand.
 void AddOverridesOption(CLI::App* command, std::vector<std::string>* overrides);
+// Registers --engine E on a subcommand, after AddOverridesOption: the override engine=E
+// (tstune/sim/simulation_engine.h), applied after every --set.
+void AddEngineOption(CLI::App* command, std::vector<std::string>* overrides);
 // The most simulations a command runs at once (--threads).
 constexpr int kMaxThreads = 1024;
 // Registers --threads on a subcommand: 0..kMaxThreads, 0 or absent meaning one per core.
 void AddThreadsOption(CLI::App* command, int* threads);
 
-// {"tstune_version", "tstune_build"}: which tool wrote an output.
+// {"tstune_version", "tstune_build", "tstune_arithmetic"}: which tool wrote an output, and
+// the CPUs whose results it matches (ArithmeticClass, tstune/sim/simulation_engine.h).
 nlohmann::json BuildStamp();
 
 // One case per scenario of each config, in order: what RunScenarios runs.

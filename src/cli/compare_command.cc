@@ -115,6 +115,7 @@ std::function<int()> AddCompareCommand(CLI::App* app) {
   cmd->add_option("config", args->config, "Config file (JSON): the scenarios")->required();
   cmd->add_option("gains", args->gains, "Gains files; differences are against the first")->required();
   AddOverridesOption(cmd, &args->overrides);
+  AddEngineOption(cmd, &args->overrides);
   cmd->add_option("--markdown", args->markdown, "Also write the table as Markdown to FILE");
   AddThreadsOption(cmd, &args->threads);
   return [cmd, args]() { return cmd->parsed() ? Guarded([&] { return RunCompare(*args); }) : -1; };

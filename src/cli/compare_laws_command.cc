@@ -75,7 +75,8 @@ std::vector<std::string> SharedConstraints(const Config& config, const TuningSet
                       "time_synchronized baseline: give the config that law (its gains are the baseline)");
   }
   double peak = 0.0;
-  for (const SimulationCase& c : MakeCases(config.arm, config.controller, config.scenarios, config.metrics)) {
+  for (const SimulationCase& c :
+       MakeCases(config.arm, config.controller, config.scenarios, config.metrics, config.engine)) {
     peak = std::max(peak, RunCase(c, config.controller.gains).torque_peak.maxCoeff());
   }
   if (!(peak > 0.0)) throw ConfigError("tuning.constraints.torque_peak_max_relative: the baseline's peak torque is 0");
@@ -164,6 +165,7 @@ std::function<int()> AddCompareLawsCommand(CLI::App* app) {
   cmd->add_option("config", args->config, "Config file (JSON); its law's gains are the torque limit's baseline");
   cmd->add_option("--laws", args->laws, "Comma-separated laws (default: all)");
   AddOverridesOption(cmd, &args->overrides);
+  AddEngineOption(cmd, &args->overrides);
   cmd->add_option("--budget", args->budget, "Evaluations per law (tuning.global.evaluations)");
   cmd->add_option("--seed", args->seed, "Seed of every law's tuning (tuning.seed)");
   AddThreadsOption(cmd, &args->threads);

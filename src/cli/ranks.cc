@@ -10,6 +10,7 @@
 #include "cli/cli_common.h"
 #include "tstune/io/file_digest.h"
 #include "tstune/parallel/mpi_world.h"
+#include "tstune/sim/simulation_engine.h"
 
 namespace tstune::cli {
 namespace {
@@ -32,8 +33,8 @@ double SilenceDeadline() {
 std::string RankFingerprint(const std::vector<nlohmann::json>& resolved_configs, std::size_t case_count) {
   std::string configs;
   for (const nlohmann::json& c : resolved_configs) configs += c.dump() + "\n";
-  return std::string("tstune ") + TSTUNE_VERSION + " build " + BuildRevision() + ", " + std::to_string(case_count) +
-         " cases, config digest " + DigestOf(configs);
+  return std::string("tstune ") + TSTUNE_VERSION + " build " + BuildRevision() + ", arithmetic " + ArithmeticClass() +
+         ", " + std::to_string(case_count) + " cases, config digest " + DigestOf(configs);
 }
 
 int RunOnRanks(int threads, const std::function<RankWork()>& prepare,

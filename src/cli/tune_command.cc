@@ -146,11 +146,13 @@ void WarnAboutBaseline(const Config& config, const TuningSettings& settings, con
   }
 }
 
-nlohmann::json SummaryToJson(const TuningSettings& settings, const RankContext& ranks, const TunerSummary& summary) {
+nlohmann::json SummaryToJson(const TuningSettings& settings, SimulationEngine engine, const RankContext& ranks,
+                             const TunerSummary& summary) {
   nlohmann::json json = {
       {"seed", settings.tuner.seed},
       {"threads", ranks.threads},
       {"ranks", ranks.ranks},
+      {"engine", SimulationEngineToString(engine)},  // like threads and ranks, it changes no result
       {"interrupted", summary.interrupted},
       {"global", StageSummaryToJson(summary.global)},
       {"local", StageSummaryToJson(summary.local)},
@@ -265,7 +267,11 @@ std::string ReplayAdvice(HistoryMismatch::Advice advice) {
 std::unique_ptr<HistoryFile> OpenHistory(const TuneArgs& args, const ResolvedRun& run, const std::string& history) {
   if (run.dir.replay && !std::ifstream(history))
     throw ConfigError(history + ": cannot read the history to resume from");
-  auto log = std::make_unique<HistoryFile>(history, run.dir.replay, run.resolved);
+  // What every cost on record depends on: the resolved config, and the CPUs that compute
+  // the same bits (a replay on another class would differ).
+  nlohmann::json identity = run.resolved;
+  identity["arithmetic"] = ArithmeticClass();
+  auto log = std::make_unique<HistoryFile>(history, run.dir.replay, identity);
   for (const std::string& warning : log->warnings()) std::fprintf(stderr, "tstune: warning: %s\n", warning.c_str());
   if (run.dir.replay) {
     // Before the stages' progress (stderr): what follows is a replay up to there.
@@ -289,7 +295,7 @@ int LeadTune(const TuneArgs& args, const ResolvedRun& run, const RankContext& ra
       static_cast<unsigned long long>(settings.tuner.seed), threads, ranks_text.c_str(), dir.c_str());
   const ParameterSpace space(settings.parameters, config.controller.gains);
   const TuningCost cost(config.arm, config.controller, config.scenarios, config.metrics, settings.cost,
-                        settings.constraints, space, threads, &ranks.dispatcher);
+                        settings.constraints, space, threads, &ranks.dispatcher, config.engine);
   WarnAboutBaseline(config, settings, cost);
   const std::string history = dir + "/history.jsonl";
   const std::unique_ptr<HistoryFile> log = OpenHistory(args, run, history);
@@ -314,7 +320,7 @@ int LeadTune(const TuneArgs& args, const ResolvedRun& run, const RankContext& ra
   if (!args.progress) progress.Finish();
 
   const bool keep_outputs = NothingNew(dir, summary, !args.no_report);
-  const nlohmann::json summary_json = SummaryToJson(settings, ranks, summary);
+  const nlohmann::json summary_json = SummaryToJson(settings, config.engine, ranks, summary);
   if (!keep_outputs) WriteFileAtomically(dir + "/summary.json", summary_json.dump(2) + "\n");
   if (outcome) {
     *outcome = {dir, keep_outputs ? LoadJsonFile(dir + "/summary.json") : summary_json, nlohmann::json(),
@@ -352,7 +358,8 @@ int RunTune(const TuneArgs& args, TuneOutcome* outcome) {
   ResolvedRun run;
   auto prepare = [&] {
     run = ResolveRun(args);
-    RankWork work{TuningCost::Cases(run.config.arm, run.config.controller, run.config.scenarios, run.config.metrics),
+    RankWork work{TuningCost::Cases(run.config.arm, run.config.controller, run.config.scenarios, run.config.metrics,
+                                    run.config.engine),
                   ""};
     work.fingerprint = RankFingerprint({run.resolved}, work.cases.size());
     return work;
@@ -367,6 +374,7 @@ std::function<int()> AddTuneCommand(CLI::App* app) {
       "tune", "Tune the gains: global search (RBF surrogate and NLopt islands), then optional Ceres refinement");
   cmd->add_option("config", args->config, "Config file (JSON) with an optional \"tuning\" section");
   AddOverridesOption(cmd, &args->overrides);
+  AddEngineOption(cmd, &args->overrides);
   cmd->add_option("--budget", args->budget, "Total evaluations, all stages together (tuning.global.evaluations)");
   cmd->add_option("--seed", args->seed, "Seed of every random choice (tuning.seed)");
   AddThreadsOption(cmd, &args->threads);

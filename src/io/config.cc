@@ -142,6 +142,13 @@ Config ParseConfig(const nlohmann::json& document, const std::string& base_dir) 
   if (const nlohmann::json* tuning = r.Get("tuning")) c.tuning = *tuning;
   if (const nlohmann::json* check = r.Get("check")) c.check = *check;
   c.limits = ParseLimits(r.Object("limits"));
+  c.engine_given = r.Get("engine") != nullptr;
+  const std::string engine = r.String("engine", SimulationEngineToString(DefaultSimulationEngine()));
+  Require(StringToSimulationEngine(engine, &c.engine), "engine", engine, "be " + SimulationEngineNames());
+  if (c.engine == SimulationEngine::kBatched) {
+    const std::string unavailable = BatchedEngineUnavailable();
+    Require(unavailable.empty(), "engine", engine, "run on this machine: " + unavailable);
+  }
   r.Finish();
   // Sections that every command copies into its outputs are validated here, whichever
   // command reads them: a simulate never passes on what it did not check.
@@ -168,6 +175,7 @@ nlohmann::json ConfigToJson(const Config& c) {
   j["limits"] = {{"steps_per_run", c.limits.steps_per_run},
                  {"samples_held", c.limits.samples_held},
                  {"steps_per_evaluation", c.limits.steps_per_evaluation}};
+  if (c.engine_given) j["engine"] = SimulationEngineToString(c.engine);
   return j;
 }
 

@@ -166,6 +166,10 @@ long HistoryFile::Load(const std::string& path, const nlohmann::json& identity) 
         header_seen = true;
         const std::string difference = FirstDifference(identity, parsed["header"].value("identity", nlohmann::json()));
         if (!identity.is_null() && !difference.empty()) {
+          if (difference.rfind("arithmetic:", 0) == 0) {
+            throw HistoryMismatch(path + " was written on a CPU whose arithmetic gives other bits (" + difference +
+                                  "); resume it on a CPU of its class, or tune afresh into another directory");
+          }
           throw HistoryMismatch(path + " was written for another config (" + difference +
                                 "); resume it with its own config, or tune afresh into another directory");
         }

@@ -260,7 +260,8 @@ nlohmann::json TuningSettingsToJson(const TuningSettings& t) {
 
 void CheckNormalizer(const Config& config, const TuningSettings& settings) {
   if (!settings.cost.normalizer) return;
-  const std::vector<SimulationCase> cases = MakeCases(config.arm, config.controller, config.scenarios, config.metrics);
+  const std::vector<SimulationCase> cases =
+      MakeCases(config.arm, config.controller, config.scenarios, config.metrics, config.engine);
   for (size_t s = 0; s < cases.size(); ++s) {
     const Metrics m = RunCase(cases[s], *settings.cost.normalizer);
     if (m.status != SimulationStatus::kCompleted) {

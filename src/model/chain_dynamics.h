@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "model/spatial.h"
+#include "tstune/model/lane_math.h"
 #include "tstune/model/serial_chain.h"
 
 namespace tstune {
@@ -57,9 +58,9 @@ inline spatial::Transform JointTransform(const JointConstants& joint, double q) 
   if (joint.prismatic) {
     return {joint.origin.rotation, joint.origin.translation + joint.origin.rotation * (q * joint.axis)};
   }
-  // Rodrigues: R(a, q) = c 1 + s [a]x + (1 - c) a a^T, one sincos.
+  // Rodrigues: R(a, q) = c 1 + s [a]x + (1 - c) a a^T, with the lanes' sin and cos.
   double s, c;
-  sincos(q, &s, &c);
+  lane_math::SinCos(q, &s, &c);
   const Eigen::Vector3d& a = joint.axis;
   Eigen::Matrix3d r = (1.0 - c) * joint.axis_outer;
   r.diagonal().array() += c;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "tstune/model/lane_math.h"
+
 namespace tstune {
 
 TwoLinkParameters TwoLinkParameters::Paper() { return TwoLinkParameters{}; }
@@ -15,9 +17,11 @@ void TwoLinkArm::FillDynamics(const Eigen::Ref<const Eigen::VectorXd>& q, const 
   const double l1 = p_.link_length[0];
   const double lc1 = p_.com_distance[0], lc2 = p_.com_distance[1];
   const double i1 = p_.link_inertia[0], i2 = p_.link_inertia[1];
-  double s1, c1, s2, c2;
-  sincos(q[0], &s1, &c1);
-  sincos(q[1], &s2, &c2);
+  // The lanes' sin and cos (lane_math.h), so that both engines agree bit for bit.
+  const double angles[2] = {q[0], q[1]};
+  double s[2], c[2];
+  lane_math::SinCos2(angles, s, c);
+  const double s1 = s[0], c1 = c[0], s2 = s[1], c2 = c[1];
   const double c12 = c1 * c2 - s1 * s2;  // cos(q1 + q2) without a third call
 
   const double m22 = m2 * lc2 * lc2 + i2;

@@ -1,13 +1,17 @@
 // Rank 0's post office and the workers' loop. Only one thread per rank calls MPI after
 // the start (the post office's, or the worker's main thread): MPI_THREAD_SERIALIZED.
 //
-// Messages, all MPI_DOUBLE (whole numbers are exact in a double up to 2^53):
-//   kTagJobs    0 -> w   per job: batch id, job index, case index, the law's code and gains
-//   kTagResults w -> 0   per job: batch id, job index, the packed Metrics
+// The unit of work is a group of one case's jobs (GroupJobs, job_dispatcher.h), which a
+// thread runs in one RunCaseGroup call. Messages, all MPI_DOUBLE (whole numbers are exact
+// in a double up to 2^53):
+//   kTagJobs    0 -> w   per group: batch id, case index, job count, then per job: job
+//                        index, the law's code and gains
+//   kTagResults w -> 0   per group: batch id, job count, then per job: job index, the
+//                        packed Metrics
 //   kTagStop    0 -> w   empty: return from ServeJobs
-// A worker holds at most two jobs per thread while the queue is long (one running, one
+// A worker holds at most two groups per thread while the queue is long (one running, one
 // waiting, so that it never idles for a round trip) and one per thread near the end of
-// the queue, so that the last jobs of a batch go to whichever rank is free. The threads
+// the queue, so that the last groups of a batch go to whichever rank is free. The threads
 // that poll for messages nap between polls: long naps (2 ms) while their rank's
 // simulation threads have work queued, short ones (0.1 ms) while they wait for it, so a
 // busy core is rarely woken and an idle one answers at once. Sends are non-blocking (two
@@ -133,10 +137,11 @@ class MpiDispatcher::PostOffice {
       if (job.case_index < 0 || job.case_index >= case_count_) throw std::out_of_range("MpiDispatcher: case index");
     }
     Batch batch{&jobs, &cases, std::vector<Metrics>(jobs.size()), 0, &progress, nullptr, {}};
+    std::vector<JobGroup> groups = GroupJobs(jobs, cases, total_threads_);
     std::unique_lock<std::mutex> lock(mutex_);
     const long id = next_batch_++;
     batches_[id] = &batch;
-    for (long j = 0; j < static_cast<long>(jobs.size()); ++j) queue_.push_back({id, j});
+    for (JobGroup& group : groups) queue_.push_back({id, std::move(group)});
     work_.notify_all();
     post_wake_.notify_all();
     batch.done.wait(lock, [&] { return batch.finished == static_cast<long>(jobs.size()); });
@@ -155,8 +160,9 @@ class MpiDispatcher::PostOffice {
     std::exception_ptr error;
     std::condition_variable done;
   };
-  struct QueuedJob {
-    long batch, job;
+  struct QueuedGroup {
+    long batch;
+    JobGroup group;
   };
 
   // Called with mutex_ held.
@@ -193,7 +199,7 @@ class MpiDispatcher::PostOffice {
       if (silent <= deadline) continue;
       char line[320];
       std::snprintf(line, sizeof line,
-                    "rank %d has sent nothing for %.0f s while holding %d job(s) (deadline %.0f s; "
+                    "rank %d has sent nothing for %.0f s while holding %d group(s) of jobs (deadline %.0f s; "
                     "TSTUNE_MPI_DEADLINE sets it): ending the job; every finished evaluation is on record",
                     w, silent, in_flight_[w], deadline);
       world_.Fatal(line);
@@ -207,29 +213,31 @@ class MpiDispatcher::PostOffice {
     while (true) {
       work_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
       if (queue_.empty()) return;  // stopping
-      const QueuedJob q = queue_.front();
+      const QueuedGroup q = std::move(queue_.front());
       queue_.pop_front();
       const Batch& batch = *batches_.at(q.batch);
-      const SimulationJob& job = (*batch.jobs)[q.job];
-      const SimulationCase& c = (*batch.cases)[job.case_index];
+      std::vector<Gains> gains;
+      for (long j : q.group.jobs) gains.push_back((*batch.jobs)[j].gains);
+      const SimulationCase& c = (*batch.cases)[q.group.case_index];
       const Clock::time_point start = Clock::now();
       running_since_[thread] = start;
       lock.unlock();
-      Metrics metrics;
+      std::vector<Metrics> metrics(gains.size());
       std::exception_ptr error;
       try {
-        metrics = RunCase(c, job.gains);
+        metrics = RunCaseGroup(c, gains);
       } catch (...) {
         error = std::current_exception();
       }
       lock.lock();
       running_since_[thread] = Clock::time_point::max();
       slowest_ = std::max(slowest_, std::chrono::duration<double>(Clock::now() - start).count());
-      Deliver(q.batch, q.job, std::move(metrics), error);
+      for (std::size_t k = 0; k < q.group.jobs.size(); ++k)
+        Deliver(q.batch, q.group.jobs[k], std::move(metrics[k]), error);
     }
   }
 
-  // Jobs worker w may be sent now: up to two per thread while the queue holds more than
+  // Groups worker w may be sent now: up to two per thread while the queue holds more than
   // every rank can start at once, one per thread after. Called with mutex_ held.
   int Room(int w) const {
     const int limit = static_cast<long>(queue_.size()) > total_threads_ ? 2 * threads_[w] : threads_[w];
@@ -248,9 +256,14 @@ class MpiDispatcher::PostOffice {
           std::lock_guard<std::mutex> lock(mutex_);
           heard_[from] = Clock::now();
           while (at < message.size()) {
+            if (at + 2 > message.size()) throw std::runtime_error("MPI message: results of the wrong size");
             const long id = WholeNumber(message[at++]);
-            const long job = WholeNumber(message[at++]);
-            Deliver(id, job, UnpackMetrics(message, &at), nullptr);
+            const long count = WholeNumber(message[at++]);
+            for (long k = 0; k < count; ++k) {
+              if (at >= message.size()) throw std::runtime_error("MPI message: results of the wrong size");
+              const long job = WholeNumber(message[at++]);
+              Deliver(id, job, UnpackMetrics(message, &at), nullptr);
+            }
             --in_flight_[from];
           }
         }
@@ -261,13 +274,16 @@ class MpiDispatcher::PostOffice {
           if (in_flight_[w] == 0) heard_[w] = Clock::now();  // its silence counts from its first job
           message.clear();
           for (; room > 0 && !queue_.empty(); --room, ++in_flight_[w]) {
-            const QueuedJob q = queue_.front();
+            const QueuedGroup q = std::move(queue_.front());
             queue_.pop_front();
-            const SimulationJob& job = (*batches_.at(q.batch)->jobs)[q.job];
+            const std::vector<SimulationJob>& jobs = *batches_.at(q.batch)->jobs;
             message.push_back(static_cast<double>(q.batch));
-            message.push_back(static_cast<double>(q.job));
-            message.push_back(static_cast<double>(job.case_index));
-            PackGains(job.gains, &message);
+            message.push_back(static_cast<double>(q.group.case_index));
+            message.push_back(static_cast<double>(q.group.jobs.size()));
+            for (long j : q.group.jobs) {
+              message.push_back(static_cast<double>(j));
+              PackGains(jobs[j].gains, &message);
+            }
           }
           outbox.Send(message, w, kTagJobs);
         }
@@ -295,12 +311,12 @@ class MpiDispatcher::PostOffice {
   std::mutex mutex_;
   std::condition_variable work_;       // rank 0's simulation threads wait on it
   std::condition_variable post_wake_;  // the post thread naps on it; a new batch wakes it
-  std::deque<QueuedJob> queue_;
+  std::deque<QueuedGroup> queue_;
   std::map<long, Batch*> batches_;
   long next_batch_ = 0;
   bool stopping_ = false;
   std::vector<int> threads_;                      // per rank
-  std::vector<int> in_flight_;                    // per rank: jobs sent, not yet returned (rank 0: unused)
+  std::vector<int> in_flight_;                    // per rank: groups sent, not yet returned (rank 0: unused)
   std::vector<Clock::time_point> heard_;          // per rank: its last results, or its first job since idle
   std::vector<Clock::time_point> running_since_;  // per local thread: its job's start (max: idle)
   double slowest_ = 0.0;                          // [s] the longest job rank 0 has finished
@@ -321,16 +337,17 @@ std::vector<Metrics> MpiDispatcher::Run(const std::vector<SimulationJob>& jobs,
 }
 
 void ServeJobs(const MpiWorld& world, const std::vector<SimulationCase>& cases, int threads) {
-  struct Job {
-    double batch, index;
+  struct Group {
+    double batch;
     int case_index;
-    Gains gains;
+    std::vector<double> indices;
+    std::vector<Gains> gains;
   };
   std::mutex mutex;
   std::condition_variable work;      // the simulation threads wait on it for jobs
   std::condition_variable finished;  // the main thread naps on it; a finished job wakes it
-  std::deque<Job> queue;
-  std::vector<double> results;  // finished jobs not yet sent, in the kTagResults layout
+  std::deque<Group> queue;
+  std::vector<double> results;  // finished groups not yet sent, in the kTagResults layout
   bool stopping = false;
   auto compute = [&] {
     std::vector<double> packed;
@@ -338,12 +355,16 @@ void ServeJobs(const MpiWorld& world, const std::vector<SimulationCase>& cases, 
     while (true) {
       work.wait(lock, [&] { return stopping || !queue.empty(); });
       if (queue.empty()) return;
-      const Job job = queue.front();
+      const Group group = std::move(queue.front());
       queue.pop_front();
       lock.unlock();
-      packed = {job.batch, job.index};
+      packed = {group.batch, static_cast<double>(group.indices.size())};
       try {
-        PackMetrics(RunCase(cases[job.case_index], job.gains), &packed);
+        const std::vector<Metrics> metrics = RunCaseGroup(cases[group.case_index], group.gains);
+        for (std::size_t k = 0; k < metrics.size(); ++k) {
+          packed.push_back(group.indices[k]);
+          PackMetrics(metrics[k], &packed);
+        }
       } catch (const std::exception& e) {
         world.Fatal(std::string("a simulation failed: ") + e.what());
         MPI_Abort(MPI_COMM_WORLD, 3);
@@ -363,15 +384,21 @@ void ServeJobs(const MpiWorld& world, const std::vector<SimulationCase>& cases, 
       while (Receive(0, kTagJobs, &message, nullptr)) {
         std::lock_guard<std::mutex> lock(mutex);
         for (std::size_t at = 0; at < message.size();) {
-          if (at + 4 > message.size()) throw std::runtime_error("MPI message: jobs of the wrong size");
-          Job job;
-          job.batch = message[at++];
-          job.index = message[at++];
+          if (at + 3 > message.size()) throw std::runtime_error("MPI message: jobs of the wrong size");
+          Group group;
+          group.batch = message[at++];
           const long case_index = WholeNumber(message[at++]);
           if (case_index >= static_cast<long>(cases.size())) throw std::runtime_error("MPI message: case index");
-          job.case_index = static_cast<int>(case_index);
-          job.gains = UnpackGains(message, &at);  // throws when the message ends early
-          queue.push_back(job);
+          group.case_index = static_cast<int>(case_index);
+          const long count = WholeNumber(message[at++]);
+          if (count < 1 || count > static_cast<long>(message.size()))
+            throw std::runtime_error("MPI message: job count");
+          for (long k = 0; k < count; ++k) {
+            if (at >= message.size()) throw std::runtime_error("MPI message: jobs of the wrong size");
+            group.indices.push_back(message[at++]);
+            group.gains.push_back(UnpackGains(message, &at));  // throws when the message ends early
+          }
+          queue.push_back(std::move(group));
         }
         work.notify_all();
       }

@@ -58,21 +58,21 @@ void EnsureThreadsCanStart(int count) {
 std::vector<Metrics> ThreadDispatcher::Run(const std::vector<SimulationJob>& jobs,
                                            const std::vector<SimulationCase>& cases,
                                            const JobProgress& progress) const {
-  for (const SimulationJob& job : jobs) {
-    if (job.case_index < 0 || job.case_index >= static_cast<int>(cases.size())) {
-      throw std::out_of_range("ThreadDispatcher: a job names case " + std::to_string(job.case_index) + " of " +
-                              std::to_string(cases.size()));
-    }
-  }
+  const std::vector<JobGroup> groups = GroupJobs(jobs, cases, threads_);  // checks the case indices
   std::vector<Metrics> out(jobs.size());
   long finished = 0;
-  const long count = static_cast<long>(jobs.size());
+  const long count = static_cast<long>(groups.size());
 #pragma omp parallel for schedule(dynamic) num_threads(threads_)
-  for (long j = 0; j < count; ++j) {
-    out[j] = RunCase(cases[jobs[j].case_index], jobs[j].gains);
+  for (long g = 0; g < count; ++g) {
+    const JobGroup& group = groups[g];
+    std::vector<Gains> gains;
+    gains.reserve(group.jobs.size());
+    for (long j : group.jobs) gains.push_back(jobs[j].gains);
+    std::vector<Metrics> metrics = RunCaseGroup(cases[group.case_index], gains);
+    for (std::size_t k = 0; k < group.jobs.size(); ++k) out[group.jobs[k]] = std::move(metrics[k]);
     if (progress) {
 #pragma omp critical(tstune_job_progress)
-      progress(++finished);
+      progress(finished += static_cast<long>(group.jobs.size()));
     }
   }
   return out;

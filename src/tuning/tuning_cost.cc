@@ -47,8 +47,8 @@ double CostEvaluation::violation() const {
 
 TuningCost::TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings base, std::vector<Scenario> scenarios,
                        MetricOptions metrics, CostOptions options, CostConstraints constraints, ParameterSpace space,
-                       int threads, const JobDispatcher* dispatcher)
-    : cases_(std::make_shared<const std::vector<SimulationCase>>(Cases(arm, base, scenarios, metrics))),
+                       int threads, const JobDispatcher* dispatcher, SimulationEngine engine)
+    : cases_(std::make_shared<const std::vector<SimulationCase>>(Cases(arm, base, scenarios, metrics, engine))),
       scenarios_(std::move(scenarios)),
       options_(options),
       constraints_(constraints),
@@ -73,9 +73,9 @@ std::vector<Scenario> TuningCost::ScreeningScenarios(const std::vector<Scenario>
 
 std::vector<SimulationCase> TuningCost::Cases(const std::shared_ptr<const ArmModel>& arm,
                                               const ControllerSettings& base, const std::vector<Scenario>& scenarios,
-                                              const MetricOptions& metrics) {
-  std::vector<SimulationCase> cases = MakeCases(arm, base, scenarios, metrics);
-  const std::vector<SimulationCase> coarse = MakeCases(arm, base, ScreeningScenarios(scenarios), metrics);
+                                              const MetricOptions& metrics, SimulationEngine engine) {
+  std::vector<SimulationCase> cases = MakeCases(arm, base, scenarios, metrics, engine);
+  const std::vector<SimulationCase> coarse = MakeCases(arm, base, ScreeningScenarios(scenarios), metrics, engine);
   cases.insert(cases.end(), coarse.begin(), coarse.end());
   return cases;
 }

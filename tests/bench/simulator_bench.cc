@@ -77,7 +77,7 @@ void BM_PaperSampledLanes(benchmark::State& state) {
   state.counters["simulations_per_second"] =
       benchmark::Counter(static_cast<double>(state.range(0) * state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PaperSampledLanes)->Arg(8)->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperSampledLanes)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond);
 
 // A bundled config's base scenario, as `tstune simulate` runs it.
 void BM_ConfigRun(benchmark::State& state, const std::string& name) {

@@ -5,7 +5,13 @@
 #include <algorithm>
 #include <map>
 
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
 #include "support/cli_fixture.h"
+#include "tstune/sim/simulation_engine.h"
 
 namespace tstune {
 namespace {
@@ -202,6 +208,61 @@ TEST_F(CliTest, AHistoryOfAnotherConfigIsNotReplayed) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, ::testing::HasSubstr("was written for another config (tuning.weights.iae: 2.0 here, 1.0 in"));
   EXPECT_EQ(ReadFile(dir_ / "two" / "gains.json"), gains);
+}
+
+// A history whose records are another CPU class's bits (tstune/sim/simulation_engine.h)
+// is refused as such, not replayed into different results.
+TEST_F(CliTest, AHistoryOfAnotherArithmeticIsNotReplayed) {
+  const std::string tune = "tune " + Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json") +
+                           " --budget 4 --set tuning.local.enabled=false --no-report --out run";
+  ASSERT_EQ(Run(tune).exit_code, 0);
+  const fs::path history = dir_ / "run" / "history.jsonl";
+  std::string text = ReadFile(history);
+  const std::string mine = "\"arithmetic\":\"" + ArithmeticClass() + "\"";
+  const std::size_t at = text.find(mine);
+  ASSERT_NE(at, std::string::npos) << "the header records the arithmetic class";
+  ASSERT_LT(at, text.find('\n')) << "in the header";
+  text.replace(at, mine.size(), "\"arithmetic\":\"SSE4\"");
+  std::ofstream(history, std::ios::binary | std::ios::trunc) << text;
+  const Result r = Run("tune --resume run");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, ::testing::HasSubstr("was written on a CPU whose arithmetic gives other bits (arithmetic: \"" +
+                                          ArithmeticClass() + "\" here, \"SSE4\" in the history)"));
+}
+
+// --engine chooses the code, never the result: simulate and tune give the same numbers on
+// both engines, and a name that is neither is refused naming the field.
+TEST_F(CliTest, EitherEngineGivesTheSameResults) {
+  const std::string config = Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json");
+  ExpectBadInput("simulate " + config + " --engine simd", {"engine = \"simd\": must be \"scalar\" or \"batched\""});
+  ExpectBadInput("tune " + config + " --engine simd --budget 4", {"engine = \"simd\""});
+  if (!BatchedEngineUnavailable().empty()) GTEST_SKIP() << BatchedEngineUnavailable();
+  std::map<std::string, std::string> records;
+  for (const char* engine : {"scalar", "batched"}) {
+    const std::string out = std::string("run-") + engine;
+    ASSERT_EQ(Run("simulate " + config + " --set scenario.duration=3 --engine " + engine + " --out " + out).exit_code,
+              0);
+    const Result t = Run("tune " + config + " --budget 6 --set tuning.local.enabled=false --no-report --threads 2 " +
+                         "--engine " + engine + " --out tune-" + engine);
+    ASSERT_EQ(t.exit_code, 0) << t.err;
+    nlohmann::json metrics = nlohmann::json::parse(ReadFile(dir_ / out / "metrics.json"));
+    metrics.erase("config");     // which names the engine
+    metrics.erase("wall_time");  // which is the engines' difference
+    records[std::string("metrics ") + engine] = metrics.dump();
+    records[std::string("trajectory ") + engine] = ReadFile(dir_ / out / "trajectory.csv");
+    std::string lines;  // the history's records without their wall times
+    std::istringstream history(ReadFile(dir_ / ("tune-" + std::string(engine)) / "history.jsonl"));
+    for (std::string line; std::getline(history, line);) {
+      nlohmann::json record = nlohmann::json::parse(line);
+      if (record.contains("header")) continue;
+      record.erase("elapsed");
+      lines += record.dump() + "\n";
+    }
+    records[std::string("history ") + engine] = lines;
+  }
+  for (const char* what : {"metrics", "trajectory", "history"}) {
+    EXPECT_EQ(records[std::string(what) + " scalar"], records[std::string(what) + " batched"]) << what;
+  }
 }
 
 }  // namespace

@@ -26,7 +26,11 @@ TEST(SigPowerScale, IsTheNormToTheAMinusOneFromTheSquaredNorm) {
 
 TEST(ElementwisePowerScale, IsTheMagnitudeToTheAMinusOne) {
   for (double m : {1e-6, 0.14, 1.0, 3.0}) {
-    for (double a : {0.7, 1.2}) EXPECT_EQ(ElementwisePowerScale(m, a), std::pow(m, a - 1.0));
+    for (double a : {0.7, 1.2}) {
+      // As the lanes compute it (lane_math.h), within a few ULP of libm's pow.
+      EXPECT_EQ(ElementwisePowerScale(m, a), lane_math::Exp((a - 1.0) * lane_math::Log(m)));
+      EXPECT_NEAR(ElementwisePowerScale(m, a), std::pow(m, a - 1.0), 1e-14 * std::pow(m, a - 1.0));
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 // The paper's law and its element-wise contrast for K gain sets at once
 // (control/surface_law_lanes.h): every lane within a few ULP of SurfaceLaw::Compute with
-// its own gains, on both sides of the xi-ball, at e = 0 and s = 0, for 2, 3 and 6 joints;
+// its own gains (the same bits for two joints), on both sides of the xi-ball, at e = 0 and
+// s = 0, for 2, 3 and 6 joints;
 // a lane's bits independent of its batch; the same bits on every SIMD target with FMA.
 #include "control/surface_law_lanes.h"
 
@@ -111,6 +112,10 @@ TEST_P(SurfaceLawLanesTest, EveryLaneAgreesWithTheScalarLaw) {
           ASSERT_TRUE(std::isfinite(got[m])) << "lane " << i << " output " << m;
           const double error = std::abs(got[m] - want[m]) / std::max(1.0, std::abs(want[m]));
           worst = std::max(worst, error);
+          // Two joints, the batched engine's arm: the same bits (both compute sin, cos, exp
+          // and log with lane_math.h's code). More joints: Eigen's squaredNorm sums in
+          // another order than the lanes do, a few ULP.
+          if (n == 2) ASSERT_EQ(got[m], want[m]) << "lane " << i << " of " << k << ", output " << m;
           ASSERT_LT(error, 1e-12) << n << " joints, lane " << i << " of " << k << ", output " << m << ": " << got[m]
                                   << " against " << want[m];
         }

@@ -92,6 +92,26 @@ TEST(ParseConfig, BadValuesNameTheFieldAndTheRule) {
   EXPECT_THAT(ErrorOf([] { ParseConfig(nlohmann::json::array()); }), HasSubstr("config: must be an object"));
 }
 
+TEST(ParseConfig, EngineIsScalarOrBatchedAndWrittenBackOnlyWhenGiven) {
+  const Config omitted = ParseConfig(nlohmann::json::object());
+  EXPECT_EQ(omitted.engine, DefaultSimulationEngine());
+  EXPECT_FALSE(ConfigToJson(omitted).contains("engine")) << "a config without it resolves as before";
+  const Config scalar = ParseConfig({{"engine", "scalar"}});
+  EXPECT_EQ(scalar.engine, SimulationEngine::kScalar);
+  EXPECT_EQ(ConfigToJson(scalar)["engine"], "scalar");
+  EXPECT_EQ(ParseConfig(ConfigToJson(scalar)).engine, SimulationEngine::kScalar);
+  EXPECT_THAT(ErrorOf([] {
+                ParseConfig({{"engine", "simd"}});
+              }),
+              HasSubstr("engine = \"simd\": must be \"scalar\" or \"batched\""));
+  if (BatchedEngineUnavailable().empty()) {
+    EXPECT_EQ(ParseConfig({{"engine", "batched"}}).engine, SimulationEngine::kBatched);
+    EXPECT_EQ(DefaultSimulationEngine(), SimulationEngine::kBatched);
+  } else {
+    EXPECT_THAT(ErrorOf([] { ParseConfig({{"engine", "batched"}}); }), HasSubstr("engine = \"batched\": must run"));
+  }
+}
+
 TEST(ApplyOverride, SetsCreatesAndParsesValues) {
   nlohmann::json d = nlohmann::json::object();
   ApplyOverride(&d, "scenario.mode=sampled");  // not JSON: taken as a string

@@ -8,6 +8,9 @@ tstune_test(two_link_lanes_test LAYER model)
 target_link_libraries(two_link_lanes_test PRIVATE hwy::hwy)
 tstune_test(chain_lanes_test LAYER model)
 target_link_libraries(chain_lanes_test PRIVATE hwy::hwy)
+# The elementary functions both engines share, one value at a time.
+tstune_test(lane_math_test LAYER model)
+target_link_libraries(lane_math_test PRIVATE hwy::hwy)
 # A seeded mutation fuzzer for URDF files: a chain or a ConfigError, never a crash.
 tstune_test(urdf_fuzz_test LAYER model)
 # The arm models against an independent rigid-body library (orocos KDL), when it is installed.

@@ -108,6 +108,8 @@ TEST(ChainLanes, EveryLaneAgreesWithChainArm) {
         for (size_t e = 0; e < got.size(); ++e) {
           const double error = std::abs(got[e] - want[e]) / scale;
           worst = std::max(worst, error);
+          // Not yet the same bits: Eigen's products in ChainArm sum in another order than
+          // these lanes do (issue 26, before chain arms join the batched engine).
           ASSERT_LT(error, 1e-13) << "lane " << i << " of " << k << ", entry " << e << ": " << got[e] << " against "
                                   << want[e];
         }

@@ -1,6 +1,7 @@
-// The two-link arm at K states in one pass (model/two_link_lanes.h): every lane within a
-// few ULP of the scalar model (TwoLinkArm::FillDynamics), a lane's bits independent of
-// the batch it is in, and the same bits on every SIMD target with FMA this CPU runs.
+// The two-link arm at K states in one pass (model/two_link_lanes.h): every lane the same
+// bits as the scalar model (TwoLinkArm::FillDynamics, on lane_math.h's sin and cos), a
+// lane's bits independent of the batch it is in, and the same bits on every SIMD target
+// with FMA this CPU runs.
 #include "model/two_link_lanes.h"
 #include "support/simd_targets.h"
 #include "tstune/model/friction.h"
@@ -73,8 +74,8 @@ TEST(TwoLinkLanes, EveryLaneAgreesWithTheScalarModel) {
         for (int j = 0; j < 7; ++j) {
           const double error = std::abs(got[j] - want[j]) / std::max(1.0, std::abs(want[j]));
           worst = std::max(worst, error);
-          EXPECT_LT(error, 1e-14) << "lane " << i << " of " << k << ", entry " << j << ": " << got[j] << " against "
-                                  << want[j];
+          EXPECT_EQ(got[j], want[j]) << "lane " << i << " of " << k << ", entry " << j << ": " << got[j] << " against "
+                                     << want[j];
         }
       }
       char text[32];

@@ -52,6 +52,8 @@ mutations=(
   "python-views|python/src/simulate_binding.cc|s/{static_cast<py::ssize_t>(n \* sizeof(double)), sizeof(double)}/{sizeof(double), static_cast<py::ssize_t>(n * sizeof(double))}/|Python: simulate's trajectory views read the storage transposed"
   "python-batch|python/src/cost_binding.cc|s/    c(i) = e\[i\].cost;/    c(i) = e[0].cost;/|Python: every row of Cost.batch gets the first point's cost"
   "armature|src/model/chain_dynamics.h|s/    mass(i, i) = Project(joint\[i\], column) + joint\[i\].armature;/    mass(i, i) = Project(joint[i], column);/|model: the joints' armature left off M's diagonal"
+  "lane-ulp|src/model/two_link_lanes.cc|s/const V e = hn::Exp(d, hn::Mul(hn::Set(d, -2.0), m));/const V e = hn::Exp(d, hn::Mul(hn::Set(d, -2.0000000000001), m));/|batched engine: the plant's friction tanh off by 5e-14 (the engines no longer share their bits)"
+  "group-drop|src/parallel/job_groups.cc|s/    for (long g = 0, at = 0; g < count; ++g) {/    for (long g = 0, at = 0; g < count - (count > 1); ++g) {/|dispatch: a case's last group of jobs left out when it has several"
   "rk4|src/sim/simulation_impl.h|s/x_ += (h \/ 6.0) \* (k1_ + 2.0 \* k2_ + 2.0 \* k3_ + k4_);/x_ += (h \/ 6.0) * (k1_ + 3.0 * k2_ + k3_ + k4_);/|RK4 weights (1,3,1,1)/6 instead of (1,2,2,1)/6"
 )
 

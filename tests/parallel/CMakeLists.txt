@@ -1,2 +1,3 @@
 tstune_test(metrics_wire_test)
 tstune_test(thread_dispatcher_test)
+tstune_test(job_groups_test)

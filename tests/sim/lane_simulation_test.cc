@@ -1,10 +1,9 @@
 // K runs of one scenario at once (sim/lane_simulation.h) against the scalar engine: every
-// recorded value of every lane within a relative 1e-9 of Simulate's with the lane's gains
-// (or within 100 times what a one-ULP change of q(0) does to Simulate itself), metrics
-// within 1e-9, the same status, on the paper's sampled setting
-// and on robust.json's scenarios (noise, payloads, shifted faults), for the paper's law
-// with and without the observer and for the element-wise law; a lane's trajectory the same
-// to the bit whatever else shares its batch.
+// recorded value of every lane the same bits as Simulate's with the lane's gains, the same
+// status and metrics, on the paper's sampled setting and on robust.json's scenarios
+// (noise, payloads, shifted faults), for the paper's law with and without the observer
+// and for the element-wise law; a lane's trajectory the same to the bit whatever else
+// shares its batch.
 #include "sim/lane_simulation.h"
 
 #include <gtest/gtest.h>
@@ -43,103 +42,64 @@ std::vector<Gains> GainSets(const Gains& base, int count, unsigned seed) {
   return out;
 }
 
-double RelativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  double worst = 0.0;
-  for (Eigen::Index i = 0; i < a.size(); ++i) {
-    const double x = a.data()[i], y = b.data()[i];
-    if (x == y) continue;
-    worst = std::max(worst, std::abs(x - y) / std::max(std::abs(y), 1e-3));
-  }
-  return worst;
-}
-
-// The lanes against Simulate, lane by lane. The yardstick for a trajectory is the scalar
-// engine's own sensitivity: the largest difference that a one-ULP move of q(0) makes to
-// Simulate itself (three such moves). A run whose torque chatters amplifies one ULP to
-// 1e-3 within seconds (one of these gain sets moves s by 7e-4 that way), and the lanes'
-// sin, cos, exp and log differ from glibc's by an ULP or two at every step, not once; so
-// a lane must stay within 1e-9 or within 100 times that sensitivity, whichever is larger
-// (measured worst: 0.037 of it for the paper's law, 0.14 for the element-wise one).
-// Metrics are held to 1e-9 regardless. Returns the worst ratio of a lane's error to its
-// yardstick.
-double ExpectLanesMatchTheScalarEngine(const Config& c, const Scenario& scenario, const std::vector<Gains>& gains,
-                                       bool observer) {
+// The lanes against Simulate, lane by lane: the same bits in every recorded value, the
+// same status at the same time, and so the same metrics. Both engines compute sin, cos,
+// exp and log with the same vector code (tstune/model/lane_math.h) and every other
+// operation in the same order, unfused; anything less would not do, since a run whose
+// torque chatters amplifies one ULP to 1e-3 within seconds (docs/performance.md, "One
+// arithmetic for both engines").
+void ExpectLanesMatchTheScalarEngine(const Config& c, const Scenario& scenario, const std::vector<Gains>& gains,
+                                     bool observer) {
   const auto& arm = static_cast<const TwoLinkArm&>(*c.arm);
   EXPECT_EQ(LaneSimulationGap(arm, gains.front().law(), scenario), "");
   const std::vector<Trajectory> lanes = SimulateLanes(arm, gains, observer, scenario);
-  EXPECT_EQ(lanes.size(), gains.size());
-  // Three one-ULP moves of the initial state: the largest difference they make is the
-  // sensitivity (one move alone can land on a quiet or a loud realisation).
-  std::vector<Scenario> nudged(3, scenario);
-  nudged[0].initial_q[0] = std::nextafter(scenario.initial_q[0], INFINITY);
-  nudged[1].initial_q[0] = std::nextafter(scenario.initial_q[0], -INFINITY);
-  nudged[2].initial_q[1] = std::nextafter(scenario.initial_q[1], INFINITY);
-  double worst = 0.0;
+  ASSERT_EQ(lanes.size(), gains.size());
   for (size_t l = 0; l < gains.size(); ++l) {
-    const ControllerSettings settings{gains[l], observer};
-    const Trajectory want = Simulate(c.arm, settings, scenario);
-    std::vector<Trajectory> moved;
-    for (const Scenario& m : nudged) moved.push_back(Simulate(c.arm, settings, m));
+    const Trajectory want = Simulate(c.arm, ControllerSettings{gains[l], observer}, scenario);
     const Trajectory& got = lanes[l];
     EXPECT_EQ(got.status, want.status) << "lane " << l;
-    EXPECT_EQ(got.size(), want.size()) << "lane " << l;
-    if (got.size() != want.size()) continue;
+    ASSERT_EQ(got.size(), want.size()) << "lane " << l;
     if (want.status != SimulationStatus::kCompleted) EXPECT_EQ(got.failure_time, want.failure_time) << "lane " << l;
     const long n = want.size();
     EXPECT_EQ(got.time.head(n), want.time.head(n));
+    int member_index = 0;
     for (const auto member : {&Trajectory::q, &Trajectory::qd, &Trajectory::q_ref, &Trajectory::e, &Trajectory::tau,
                               &Trajectory::d, &Trajectory::d_hat, &Trajectory::s}) {
-      const double error = RelativeError((got.*member).leftCols(n), (want.*member).leftCols(n));
-      double sensitivity = 0.0;
-      for (const Trajectory& t : moved) {
-        const long m = std::min(n, t.size());
-        sensitivity = std::max(sensitivity, RelativeError((t.*member).leftCols(m), (want.*member).leftCols(m)));
-      }
-      const double yardstick = std::max(1e-9, 100.0 * sensitivity);
-      EXPECT_LT(error, yardstick) << "lane " << l;
-      worst = std::max(worst, error / yardstick);
+      const Eigen::MatrixXd a = (got.*member).leftCols(n), b = (want.*member).leftCols(n);
+      EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * a.size()), 0)
+          << "lane " << l << ", recorded array " << member_index << ": largest difference "
+          << (a - b).cwiseAbs().maxCoeff();
+      ++member_index;
     }
     const MetricOptions options = c.metrics.ForScenario(scenario);
-    const Metrics a = Evaluate(got, options), b = Evaluate(want, options);
-    EXPECT_NEAR(a.TotalIae(), b.TotalIae(), 1e-9 * b.TotalIae()) << "lane " << l;
-    EXPECT_NEAR(a.torque_effort, b.torque_effort, 1e-9 * b.torque_effort) << "lane " << l;
-    if (std::isfinite(b.post_fault_max_error)) {  // NaN when the run ends before the first fault
-      EXPECT_NEAR(a.post_fault_max_error, b.post_fault_max_error, 1e-9 * b.post_fault_max_error + 1e-12)
-          << "lane " << l;
-    } else {
-      EXPECT_TRUE(std::isnan(a.post_fault_max_error)) << "lane " << l;
-    }
+    const Metrics x = Evaluate(got, options), y = Evaluate(want, options);
+    EXPECT_EQ(x.TotalIae(), y.TotalIae()) << "lane " << l;
+    EXPECT_EQ(x.torque_effort, y.torque_effort) << "lane " << l;
+    EXPECT_EQ(x.sync_spread, y.sync_spread) << "lane " << l;
+    EXPECT_EQ(std::isnan(x.post_fault_max_error), std::isnan(y.post_fault_max_error)) << "lane " << l;
+    if (!std::isnan(y.post_fault_max_error)) EXPECT_EQ(x.post_fault_max_error, y.post_fault_max_error) << "lane " << l;
   }
-  return worst;
-}
-
-void Record(const std::string& key, double worst) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", worst);
-  ::testing::Test::RecordProperty(key, text);
 }
 
 TEST(LaneSimulation, PaperSampledMatchesTheScalarEngineForEveryLaw) {
   const Config c = LoadConfig(kConfigs + "paper-sampled.json", "", {}, nullptr);
   const std::vector<Gains> ts = GainSets(c.controller.gains, 5, 3);
-  Record("worst_ratio_time_synchronized", ExpectLanesMatchTheScalarEngine(c, c.scenario, ts, true));
-  Record("worst_ratio_without_observer", ExpectLanesMatchTheScalarEngine(c, c.scenario, ts, false));
+  ExpectLanesMatchTheScalarEngine(c, c.scenario, ts, true);
+  ExpectLanesMatchTheScalarEngine(c, c.scenario, ts, false);
   std::vector<Gains> elementwise;
   for (const Gains& g : ts) {
     Gains e(ControlLaw::kElementwise);
     for (int i = 0; i < e.size(); ++i) e.value(i) = g.value(i);
     elementwise.push_back(e);
   }
-  Record("worst_ratio_elementwise", ExpectLanesMatchTheScalarEngine(c, c.scenario, elementwise, true));
+  ExpectLanesMatchTheScalarEngine(c, c.scenario, elementwise, true);
 }
 
 TEST(LaneSimulation, RobustScenariosMatchTheScalarEngine) {
   // Noise, payloads, inertia scales, shifted faults; 6 s of each, 3 of the 16.
   const Config c = LoadConfig(kConfigs + "robust.json", "", {"scenario.duration=6"}, nullptr);
   const std::vector<Gains> gains = GainSets(c.controller.gains, 3, 5);
-  double worst = 0.0;
-  for (int s : {0, 5, 11}) worst = std::max(worst, ExpectLanesMatchTheScalarEngine(c, c.scenarios[s], gains, true));
-  Record("worst_ratio_robust", worst);
+  for (int s : {0, 5, 11}) ExpectLanesMatchTheScalarEngine(c, c.scenarios[s], gains, true);
 }
 
 TEST(LaneSimulation, ALaneIsTheSameWhateverSharesItsBatch) {

@@ -18,6 +18,7 @@
 
 #include "tstune/control/gains.h"
 #include "tstune/control/law_signals.h"
+#include "tstune/model/lane_math.h"
 
 namespace tstune {
 
@@ -36,19 +37,23 @@ class AdaptiveNftsmLaw {
         adaptation_(gains["adaptation"]),
         mu_(gains["mu"]) {}
 
-  static double Sig(double x, double power) { return x == 0.0 ? 0.0 : std::copysign(std::pow(std::abs(x), power), x); }
+  // sign(x) |x|^power, the power as the lanes compute it (lane_math.h).
+  static double Sig(double x, double power) {
+    return x == 0.0 ? 0.0 : std::copysign(lane_math::PowPositive(std::abs(x), power), x);
+  }
 
   template <class Vec>
   void Compute(const LawSignals<Vec>& in, const double* state, const LawOutputs<Vec>& out) const {
     const Eigen::Index n = in.e.size();
     for (Eigen::Index i = 0; i < n; ++i) {
       const double e = in.e[i], ed = in.ed[i];
-      const double s = e + k1_ * Sig(e, kR1) + k2_ * Sig(ed, r2_);
+      static_assert(kR1 == 2.0, "sig^r1(e) = e |e| and |e|^(r1 - 1) = |e| below");
+      const double s = e + k1_ * (e * std::abs(e)) + k2_ * Sig(ed, r2_);
       const double sign = s > 0.0 ? 1.0 : (s < 0.0 ? -1.0 : 0.0);
       const double w = state[i];
       const double a = a0_ + state[n + i];
       const double b = 2.0 * kEpsilon * a + kLambda + 4.0 * kEpsilon * kEpsilon;
-      const double equivalent = Sig(ed, 2.0 - r2_) * (1.0 + k1_ * kR1 * std::pow(std::abs(e), kR1 - 1.0)) / (k2_ * r2_);
+      const double equivalent = Sig(ed, 2.0 - r2_) * (1.0 + k1_ * kR1 * std::abs(e)) / (k2_ * r2_);
       out.s[i] = s;
       out.v[i] = in.qdd_ref[i] - equivalent - a * std::sqrt(std::abs(s)) * sign + w;
       out.state_rate[i] = -b * sign;

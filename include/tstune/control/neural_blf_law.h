@@ -21,6 +21,7 @@
 
 #include "tstune/control/gains.h"
 #include "tstune/control/law_signals.h"
+#include "tstune/model/lane_math.h"
 
 namespace tstune {
 
@@ -44,8 +45,8 @@ class NeuralBlfLaw {
     // Separable: |Z - c|^2 is a sum over coordinates of (z_k -+ 1)^2.
     double plus[kInputs], minus[kInputs];
     for (int k = 0; k < kInputs; ++k) {
-      plus[k] = std::exp(-(z[k] - 1.0) * (z[k] - 1.0) / (2.0 * kWidth * kWidth));
-      minus[k] = std::exp(-(z[k] + 1.0) * (z[k] + 1.0) / (2.0 * kWidth * kWidth));
+      plus[k] = lane_math::Exp(-(z[k] - 1.0) * (z[k] - 1.0) / (2.0 * kWidth * kWidth));
+      minus[k] = lane_math::Exp(-(z[k] + 1.0) * (z[k] + 1.0) / (2.0 * kWidth * kWidth));
     }
     for (int j = 0; j < kNodes; ++j) {
       double product = 1.0;

@@ -15,6 +15,7 @@
 
 #include "tstune/control/gains.h"
 #include "tstune/model/arm_model.h"
+#include "tstune/model/lane_math.h"
 
 namespace tstune {
 
@@ -37,7 +38,7 @@ class DisturbanceObserver {
   void ErrorRate(const Vec& x_tilde, Vec& x_tilde_rate) const {
     const double r2 = x_tilde.squaredNorm();  // ||x~||^(beta-1) from ||x~||^2: no square root
     double coefficient = gains_.gamma2 * gains_.gamma3;
-    if (r2 > 0.0) coefficient += gains_.gamma4 * std::exp((0.5 * (gains_.beta - 1.0)) * std::log(r2));
+    if (r2 > 0.0) coefficient += gains_.gamma4 * lane_math::Exp((0.5 * (gains_.beta - 1.0)) * lane_math::Log(r2));
     x_tilde_rate = -coefficient * x_tilde;
   }
 

@@ -14,18 +14,20 @@
 
 #include <Eigen/Core>
 
+#include "tstune/model/lane_math.h"
+
 namespace tstune {
 
 // log ||x|| from r2 = ||x||^2 > 0: no square root, and one logarithm serves every power of
 // the same vector.
-inline double LogNorm(double r2) { return 0.5 * std::log(r2); }
+inline double LogNorm(double r2) { return 0.5 * lane_math::Log(r2); }
 
 // The scale of sig^a: ||x||^(a-1) from log_norm = LogNorm(||x||^2) (x != 0). One exp: two
 // of them and one log are cheaper than two pows.
-inline double SigPowerScale(double log_norm, double a) { return std::exp((a - 1.0) * log_norm); }
+inline double SigPowerScale(double log_norm, double a) { return lane_math::Exp((a - 1.0) * log_norm); }
 
 // The scale of the element-wise power: |x_i|^(a-1) from m = |x_i| > 0.
-inline double ElementwisePowerScale(double m, double a) { return std::pow(m, a - 1.0); }
+inline double ElementwisePowerScale(double m, double a) { return lane_math::PowPositive(m, a - 1.0); }
 
 // out = sig^a(x). x and out have the same length; they may alias.
 template <class In, class Out>

@@ -14,6 +14,7 @@
 #include "tstune/model/arm_model.h"
 #include "tstune/sim/metrics.h"
 #include "tstune/sim/scenario.h"
+#include "tstune/sim/simulation_engine.h"
 
 namespace tstune {
 
@@ -46,6 +47,11 @@ struct Config {
   nlohmann::json check;              // the "check" object as written
   CheckThresholds check_thresholds;  // and as read
   RunLimits limits;                  // "limits"
+  // "engine": which code simulates (tstune/sim/simulation_engine.h; both give the same
+  // bits); DefaultSimulationEngine() when not given, and written back only when given, so
+  // that configs without it resolve as before.
+  SimulationEngine engine = SimulationEngine::kScalar;
+  bool engine_given = false;
 };
 
 // Parses and validates a whole config document; relative file names in it (arm.urdf) are

@@ -8,7 +8,9 @@
 // The first line may be a header, {"header": {"identity": ...}}: what every cost on record
 // depends on (the tuning CLI writes the resolved config). A resumed history refuses one
 // whose identity differs, naming the first difference, so that a history copied from
-// another run is never replayed as this one's. Each record line holds the problem's fields
+// another run is never replayed as this one's. The tuning CLI's identity also holds
+// "arithmetic", the class of CPUs that compute its records' bits (ArithmeticClass,
+// tstune/sim/simulation_engine.h); a difference there is named as such. Each record line holds the problem's fields
 // (RecordFields) with "stage", "island", "index", "z" and "elapsed" added.
 #pragma once
 

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "tstune/model/lane_math.h"
+
 namespace tstune {
 
 struct Friction {
@@ -32,7 +34,7 @@ struct Friction {
   static double Tanh(double x) {
     const double m = std::abs(x);
     if (m > 20.0) return std::copysign(1.0, x);
-    const double e = std::exp(-2.0 * m);
+    const double e = lane_math::Exp(-2.0 * m);
     return std::copysign((1.0 - e) / (1.0 + e), x);
   }
 };

@@ -18,6 +18,19 @@ struct SimulationJob {
   Gains gains;
 };
 
+// Jobs of one case that run together (RunCaseGroup), by their indices in the batch.
+struct JobGroup {
+  int case_index = 0;
+  std::vector<long> jobs;
+};
+
+// A batch's jobs in groups, for `workers` simulation threads: each case's jobs in order,
+// in groups of at most GroupCapacity(case) of them, evenly sized, and small enough that
+// every worker has a group where the batch allows. Where a job runs never changes its
+// result (RunCaseGroup), so the grouping is free to follow the workers.
+std::vector<JobGroup> GroupJobs(const std::vector<SimulationJob>& jobs, const std::vector<SimulationCase>& cases,
+                                int workers);
+
 // Called as jobs finish with the number finished so far (from one thread at a time).
 using JobProgress = std::function<void(long finished)>;
 

@@ -10,6 +10,7 @@
 #include "tstune/model/arm_model.h"
 #include "tstune/sim/metrics.h"
 #include "tstune/sim/scenario.h"
+#include "tstune/sim/simulation_engine.h"
 
 namespace tstune {
 
@@ -18,13 +19,33 @@ struct SimulationCase {
   ControllerSettings controller;  // its gains are replaced by a job's
   Scenario scenario;
   MetricOptions metrics;  // already ForScenario(scenario)
+  SimulationEngine engine = SimulationEngine::kScalar;
 };
 
-// One case per scenario, all with the same arm and controller.
+// One case per scenario, all with the same arm, controller and engine.
 std::vector<SimulationCase> MakeCases(const std::shared_ptr<const ArmModel>& arm, const ControllerSettings& controller,
-                                      const std::vector<Scenario>& scenarios, const MetricOptions& metrics);
+                                      const std::vector<Scenario>& scenarios, const MetricOptions& metrics,
+                                      SimulationEngine engine = SimulationEngine::kScalar);
 
 // Simulates the case with these gains and takes its metrics.
 Metrics RunCase(const SimulationCase& simulation_case, const Gains& gains);
+
+// The most gain sets of one case that RunCaseGroup runs in lock-step, one per SIMD lane.
+// Past 16 a group gains little (docs/performance.md, "The batched engine") and holds a
+// trajectory per lane.
+constexpr int kMaxLanesPerGroup = 16;
+
+// Why the batched engine runs this case on the scalar code ("" when it runs it on lanes):
+// the arm, the law or the mode it does not cover yet, or the scalar engine chosen.
+std::string LaneCoverageGap(const SimulationCase& simulation_case);
+
+// How many jobs of the case one RunCaseGroup call should hold: kMaxLanesPerGroup when its
+// engine runs it on lanes, else 1 (a group gains nothing on the scalar code).
+int GroupCapacity(const SimulationCase& simulation_case);
+
+// RunCase of the case with each of these gains, in order: on lanes when the case runs on
+// them and every gain set is of the case's law, else one by one. Each result is the same
+// bit for bit whatever else the group holds, and in whichever position.
+std::vector<Metrics> RunCaseGroup(const SimulationCase& simulation_case, const std::vector<Gains>& gains);
 
 }  // namespace tstune

@@ -79,10 +79,11 @@ class TuningCost final : public Problem {
  public:
   // Runs the baseline gains (base.gains) on every scenario to get the normalisers. Every
   // batch of simulations goes to `dispatcher` when given (it must outlive the cost; an
-  // MPI run's), else to `threads` threads here (the threads of each call).
+  // MPI run's), else to `threads` threads here (the threads of each call); `engine` runs
+  // them (tstune/sim/simulation_engine.h).
   TuningCost(std::shared_ptr<const ArmModel> arm, ControllerSettings base, std::vector<Scenario> scenarios,
              MetricOptions metrics, CostOptions options, CostConstraints constraints, ParameterSpace space, int threads,
-             const JobDispatcher* dispatcher = nullptr);
+             const JobDispatcher* dispatcher = nullptr, SimulationEngine engine = SimulationEngine::kScalar);
 
   // The Problem: the box of the space, starting at the baseline gains (clamped into it).
   Eigen::VectorXd LowerBounds() const override { return space_.LowerBounds(); }
@@ -119,7 +120,8 @@ class TuningCost final : public Problem {
   // What a TuningCost simulates, in its job indices: a case per scenario, then a case per
   // screening scenario. An MPI run's workers must hold these.
   static std::vector<SimulationCase> Cases(const std::shared_ptr<const ArmModel>& arm, const ControllerSettings& base,
-                                           const std::vector<Scenario>& scenarios, const MetricOptions& metrics);
+                                           const std::vector<Scenario>& scenarios, const MetricOptions& metrics,
+                                           SimulationEngine engine = SimulationEngine::kScalar);
 
   const ParameterSpace& space() const { return space_; }
   const std::vector<Scenario>& scenarios() const { return scenarios_; }
