@@ -17,8 +17,10 @@ every block from the repository itself:
            one cost (normalised by the time-synchronized baseline), untuned and tuned.
 
   scripts/docs_numbers.py            print the blocks it computes
-  scripts/docs_numbers.py --check    exit 1, with a unified diff, when the README differs
+  scripts/docs_numbers.py --check    exit 1, with a unified diff, when a document differs
   scripts/docs_numbers.py --write    rewrite the blocks in place
+
+The documents are README.md and docs/results.md; a block may be in either or both.
 
 `--binary PATH` (default build/tstune) and `--root PATH` (default: the repository this
 script is in). --check also fails on a figure with three or more decimals outside every
@@ -205,9 +207,14 @@ def block_ur5(repo):
     return table(["UR5, sampled mode, 1 kHz", "paper gains", "tuned gains", "tuned / paper"], rows)
 
 
-def block_robust(repo):
-    gains = repo.json("tuning_runs/robust/gains.json")
-    summary = repo.json("tuning_runs/robust/summary.json")
+def block_robust(run):
+    """The means over a committed robust run's scenarios, paper gains against its gains."""
+    return lambda repo: robust_table(repo, run)
+
+
+def robust_table(repo, run):
+    gains = repo.json(f"tuning_runs/{run}/gains.json")
+    summary = repo.json(f"tuning_runs/{run}/summary.json")
     n = len(gains["scenarios"])
 
     def metrics(which):
@@ -234,6 +241,34 @@ def block_robust(repo):
     rows.insert(2, ["sync spread [s]", spread("baseline"), spread("tuned"), ""])
     rows.append(cost_row(summary))
     return table([f"mean of {n} scenarios", "paper gains", "robust-tuned", "tuned / paper"], rows)
+
+
+# The committed single runs: the command that made each (from the repository root).
+RUNS = [("paper-sampled", "tune configs/paper-sampled.json --threads 2"),
+        ("robust", "tune configs/robust.json --threads 2"),
+        ("ur5", "tune configs/ur5.json --threads 2"),
+        ("ur5-robust", "tune configs/ur5-robust.json --threads 2")]
+
+
+def duration(seconds):
+    minutes, rest = divmod(round(seconds), 60)
+    return f"{minutes} min {rest} s" if minutes else f"{fmt(seconds)} s"
+
+
+def block_runs(repo):
+    """What each committed run spent and found, from its summary.json."""
+    rows = []
+    for run, command in RUNS:
+        summary = repo.json(f"tuning_runs/{run}/summary.json")
+        stages = [k for k in ("screen", "screen_full", "global", "polish", "local") if k in summary]
+        wall = sum(summary[k]["wall_time"] for k in stages)
+        evaluations = summary["global"]["evaluations"] + summary.get("screen_full", {}).get("evaluations", 0)
+        stand_in = summary["screen"]["evaluations"] if "screen" in summary else 0
+        rows.append([f"`tuning_runs/{run}`", f"`tstune {command}`", str(summary["seed"]),
+                     str(evaluations), str(stand_in), summary.get("engine", "scalar"),
+                     duration(wall), fmt(summary["result"]["cost"])])
+    return table(["run", "command", "seed", "evaluations of the cost", "of the stand-in", "engine",
+                  "wall time", "cost"], rows)
 
 
 LAWS = ["time_synchronized", "elementwise", "computed_torque_pid", "sliding_mode",
@@ -276,7 +311,9 @@ BLOCKS = {
     "ideal": block_ideal,
     "sampled": block_sampled,
     "ur5": block_ur5,
-    "robust": block_robust,
+    "robust": block_robust("robust"),
+    "ur5-robust": block_robust("ur5-robust"),
+    "runs": block_runs,
 }
 
 STRAY = re.compile(r"(?<![\w.])\d+\.\d{3,}(?:e[-+]?\d+)?|(?<![\w.])\d+(?:\.\d+)?e[-+]?\d+")
@@ -292,21 +329,27 @@ def stray_figures(readme):
     return STRAY.findall(text)
 
 
+# The documents whose blocks this script keeps: each block is in one of them or both (at
+# most once in each), so that no table of either is copied by hand.
+DOCUMENTS = ("README.md", "docs/results.md")
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     mode = parser.add_mutually_exclusive_group()
     mode.add_argument("--check", action="store_true",
-                      help="exit 1 with a diff when README.md differs from what is computed")
-    mode.add_argument("--write", action="store_true", help="rewrite README.md's blocks")
+                      help="exit 1 with a diff when a document differs from what is computed")
+    mode.add_argument("--write", action="store_true", help="rewrite the documents' blocks")
     parser.add_argument("--binary", default=None, help="the tstune binary (build/tstune)")
     parser.add_argument("--root", default=os.path.dirname(here), help="the repository root")
     args = parser.parse_args()
     root = os.path.abspath(args.root)
     binary = args.binary or os.path.join(root, "build", "tstune")
-    readme_path = os.path.join(root, "README.md")
-    with open(readme_path) as f:
-        readme = f.read()
+    texts = {}
+    for name in DOCUMENTS:
+        with open(os.path.join(root, name)) as f:
+            texts[name] = f.read()
 
     repo = Repo(binary, root)
     if not args.check and not args.write:
@@ -314,42 +357,50 @@ def main():
             print(f"<!-- numbers:{name} -->\n{compute(repo)}<!-- /numbers:{name} -->\n")
         return 0
 
-    names = [m.group(1) for m in BLOCK.finditer(readme)]
-    unknown = [n for n in names if n not in BLOCKS]
-    missing = [n for n in BLOCKS if n not in names]
-    if unknown or missing or len(set(names)) != len(names):
-        print(f"docs_numbers: README.md has the blocks {names}; unknown {unknown}, "
-              f"missing {missing}; each must appear once")
+    used = set()
+    for document, text in texts.items():
+        names = [m.group(1) for m in BLOCK.finditer(text)]
+        unknown = [n for n in names if n not in BLOCKS]
+        if unknown or len(set(names)) != len(names):
+            print(f"docs_numbers: {document} has the blocks {names}; unknown {unknown}; "
+                  f"each may appear once")
+            return 1
+        used.update(names)
+    unused = [n for n in BLOCKS if n not in used]
+    if unused:
+        print(f"docs_numbers: no document has the blocks {unused}")
         return 1
-    computed = {name: BLOCKS[name](repo) for name in names}
+    computed = {name: BLOCKS[name](repo) for name in sorted(used)}
 
     differs = []
-    for m in BLOCK.finditer(readme):
-        name, current = m.group(1), m.group(2)
-        if current != computed[name]:
-            differs.append(name)
-            if args.check:
-                sys.stdout.writelines(difflib.unified_diff(
-                    current.splitlines(True), computed[name].splitlines(True),
-                    f"README.md (numbers:{name})", f"computed (numbers:{name})"))
+    for document, text in texts.items():
+        for m in BLOCK.finditer(text):
+            name, current = m.group(1), m.group(2)
+            if current != computed[name]:
+                differs.append(f"{document} {name}")
+                if args.check:
+                    sys.stdout.writelines(difflib.unified_diff(
+                        current.splitlines(True), computed[name].splitlines(True),
+                        f"{document} (numbers:{name})", f"computed (numbers:{name})"))
+        if args.write:
+            new = BLOCK.sub(lambda m: f"<!-- numbers:{m.group(1)} -->\n{computed[m.group(1)]}"
+                                      f"<!-- /numbers:{m.group(1)} -->", text)
+            if new != text:
+                with open(os.path.join(root, document), "w") as f:
+                    f.write(new)
     if args.write:
-        new = BLOCK.sub(lambda m: f"<!-- numbers:{m.group(1)} -->\n{computed[m.group(1)]}"
-                                  f"<!-- /numbers:{m.group(1)} -->", readme)
-        if new != readme:
-            with open(readme_path, "w") as f:
-                f.write(new)
         print(f"docs_numbers: rewrote {', '.join(differs) or 'nothing'}")
         return 0
 
-    stray = stray_figures(readme)
+    stray = stray_figures(texts["README.md"])
     if stray:
-        print(f"docs_numbers: figures outside every numbers block: {', '.join(stray)}")
+        print(f"docs_numbers: figures outside every numbers block of README.md: {', '.join(stray)}")
     if differs:
-        print(f"docs_numbers: README.md differs from the computed numbers in: "
+        print(f"docs_numbers: differs from the computed numbers: "
               f"{', '.join(differs)} (scripts/docs_numbers.py --write updates them)")
     if differs or stray:
         return 1
-    print(f"docs_numbers: {len(names)} blocks up to date ({', '.join(names)})")
+    print(f"docs_numbers: {len(used)} blocks up to date ({', '.join(sorted(used))})")
     return 0
 
 

@@ -31,7 +31,7 @@ Simulation Run(const PyConfig& base, const py::handle& gains, bool record) {
   Metrics metrics;
   {
     py::gil_scoped_release release;
-    *trajectory = Simulate(config.arm, config.controller, config.scenario, config.engine);
+    *trajectory = Simulate(config.arm, config.controller, config.scenario);
     metrics = Evaluate(*trajectory, config.metrics);  // as tstune simulate evaluates it
   }
   Simulation out;

@@ -183,7 +183,6 @@ std::function<int()> AddCheckCommand(CLI::App* app) {
   cmd->add_option("config", args->config, "Config file (JSON)")->required();
   cmd->add_option("--gains", args->gains, "Gains file (default: the config's own gains)");
   AddOverridesOption(cmd, &args->overrides);
-  AddEngineOption(cmd, &args->overrides);
   cmd->add_option("--max-spread", args->max_spread, "Synchronization spread limit [s]");
   cmd->add_option("--max-iae", args->max_iae, "Summed IAE limit [rad s]");
   cmd->add_option("--max-post-fault-error", args->max_post_fault_error, "Post-fault max |e| limit [rad]");

@@ -33,7 +33,7 @@ LawRun SimulateTuned(const std::string& dir, ControlLaw law, std::vector<std::st
   ApplyGainsFile(&document, run.gains, run_dir + "/gains.json");
   const Config tuned = ParseConfig(document, run_dir);
   const Scenario& scenario = tuned.scenarios.front();
-  run.trajectory = Simulate(tuned.arm, tuned.controller, scenario, tuned.engine);
+  run.trajectory = Simulate(tuned.arm, tuned.controller, scenario);
   run.metrics = Evaluate(run.trajectory, tuned.metrics.ForScenario(scenario));
   *joints = JointNames(*tuned.arm);
   *budget = ParseTuningSettings(tuned).tuner.evaluations;

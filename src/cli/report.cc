@@ -222,8 +222,8 @@ std::string WriteReport(const std::string& run_dir) {
   RefuseSymlinksIn(dir);
   // Plots are of the first scenario; the tables cover all of them.
   const Scenario& scenario = config.scenarios.front();
-  Runs runs{Simulate(config.arm, config.controller, scenario, config.engine),
-            Simulate(tuned.arm, tuned.controller, scenario, tuned.engine),
+  Runs runs{Simulate(config.arm, config.controller, scenario),
+            Simulate(tuned.arm, tuned.controller, scenario),
             {},
             {},
             JointNames(*config.arm)};

@@ -37,7 +37,7 @@ int RunSimulate(const SimulateArgs& args) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  const Trajectory trajectory = Simulate(config.arm, config.controller, config.scenario, config.engine);
+  const Trajectory trajectory = Simulate(config.arm, config.controller, config.scenario);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const Metrics metrics = Evaluate(trajectory, config.metrics);
 
@@ -75,7 +75,6 @@ std::function<int()> AddSimulateCommand(CLI::App* app) {
   cmd->add_option("config", args->config, "Config file (JSON)")->required();
   cmd->add_option("--gains", args->gains, "Gains file {\"controller\": law, \"gains\": {...}}");
   AddOverridesOption(cmd, &args->overrides);
-  AddEngineOption(cmd, &args->overrides);
   cmd->add_option("--out", args->out, "Write DIR/metrics.json and DIR/trajectory.csv");
   return [cmd, args]() { return cmd->parsed() ? Guarded([&] { return RunSimulate(*args); }) : -1; };
 }

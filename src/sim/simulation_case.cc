@@ -18,8 +18,7 @@ std::vector<SimulationCase> MakeCases(const std::shared_ptr<const ArmModel>& arm
 Metrics RunCase(const SimulationCase& simulation_case, const Gains& gains) {
   ControllerSettings settings = simulation_case.controller;
   settings.gains = gains;
-  return Evaluate(Simulate(simulation_case.arm, settings, simulation_case.scenario, simulation_case.engine),
-                  simulation_case.metrics);
+  return Evaluate(Simulate(simulation_case.arm, settings, simulation_case.scenario), simulation_case.metrics);
 }
 
 std::string LaneCoverageGap(const SimulationCase& simulation_case) {
@@ -32,7 +31,8 @@ int GroupCapacity(const SimulationCase& simulation_case) {
 }
 
 std::vector<Metrics> RunCaseGroup(const SimulationCase& simulation_case, const std::vector<Gains>& gains) {
-  bool lanes = LaneCoverageGap(simulation_case).empty();
+  // One run alone is faster on the scalar code than on one lane, with the same bits.
+  bool lanes = gains.size() > 1 && LaneCoverageGap(simulation_case).empty();
   for (const Gains& g : gains) lanes = lanes && g.law() == simulation_case.controller.law();
   std::vector<Metrics> out;
   out.reserve(gains.size());

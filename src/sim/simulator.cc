@@ -1,7 +1,6 @@
 #include "tstune/sim/simulator.h"
 
 #include "sim/check.h"
-#include "sim/lane_simulation.h"
 #include "sim/simulation.h"
 
 namespace tstune {
@@ -33,16 +32,6 @@ Trajectory Simulate(std::shared_ptr<const ArmModel> nominal, const ControllerSet
     case 7: return RunToEnd<7>(std::move(nominal), controller, scenario);
     default: return RunToEnd<Eigen::Dynamic>(std::move(nominal), controller, scenario);
   }
-}
-
-Trajectory Simulate(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
-                    const Scenario& scenario, SimulationEngine engine) {
-  TSTUNE_CHECK(nominal != nullptr);
-  if (engine == SimulationEngine::kBatched && LaneSimulationGap(*nominal, controller.law(), scenario).empty()) {
-    const auto& arm = static_cast<const TwoLinkArm&>(*nominal);  // LaneSimulationGap checked it
-    return std::move(SimulateLanes(arm, {controller.gains}, controller.observer, scenario).front());
-  }
-  return Simulate(std::move(nominal), controller, scenario);
 }
 
 }  // namespace tstune

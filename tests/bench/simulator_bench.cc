@@ -51,9 +51,15 @@ BENCHMARK(BM_PaperRunDynamicSize)->Unit(benchmark::kMillisecond);
 
 // configs/paper-sampled.json, K gain sets (the config's, repeated) per call: the scalar
 // engine K times, and the lane-batched engine once (sim/lane_simulation.h). The counter
-// "simulations_per_second" compares them.
-void BM_PaperSampledScalar(benchmark::State& state) {
-  const Config config = LoadConfig(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json", "", {}, nullptr);
+// "simulations_per_second" compares them. The screening variants run the tuner's
+// screening stand-in, one RK4 step per controller sample (dt = 1 ms).
+Config PaperSampled(bool screening) {
+  return LoadConfig(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json", "",
+                    screening ? std::vector<std::string>{"scenario.dt=0.001"} : std::vector<std::string>{}, nullptr);
+}
+
+void PaperScalar(benchmark::State& state, bool screening) {
+  const Config config = PaperSampled(screening);
   const long k = state.range(0);
   for (auto _ : state) {
     for (long i = 0; i < k; ++i) {
@@ -64,10 +70,9 @@ void BM_PaperSampledScalar(benchmark::State& state) {
   state.counters["simulations_per_second"] =
       benchmark::Counter(static_cast<double>(k * state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PaperSampledScalar)->Arg(8)->Unit(benchmark::kMillisecond);
 
-void BM_PaperSampledLanes(benchmark::State& state) {
-  const Config config = LoadConfig(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json", "", {}, nullptr);
+void PaperLanes(benchmark::State& state, bool screening) {
+  const Config config = PaperSampled(screening);
   const std::vector<Gains> gains(state.range(0), config.controller.gains);
   const auto& arm = static_cast<const TwoLinkArm&>(*config.arm);
   for (auto _ : state) {
@@ -77,7 +82,15 @@ void BM_PaperSampledLanes(benchmark::State& state) {
   state.counters["simulations_per_second"] =
       benchmark::Counter(static_cast<double>(state.range(0) * state.iterations()), benchmark::Counter::kIsRate);
 }
+
+void BM_PaperSampledScalar(benchmark::State& state) { PaperScalar(state, false); }
+void BM_PaperSampledLanes(benchmark::State& state) { PaperLanes(state, false); }
+void BM_PaperScreeningScalar(benchmark::State& state) { PaperScalar(state, true); }
+void BM_PaperScreeningLanes(benchmark::State& state) { PaperLanes(state, true); }
+BENCHMARK(BM_PaperSampledScalar)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperSampledLanes)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperScreeningScalar)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperScreeningLanes)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 
 // A bundled config's base scenario, as `tstune simulate` runs it.
 void BM_ConfigRun(benchmark::State& state, const std::string& name) {

@@ -230,39 +230,31 @@ TEST_F(CliTest, AHistoryOfAnotherArithmeticIsNotReplayed) {
                                           ArithmeticClass() + "\" here, \"SSE4\" in the history)"));
 }
 
-// --engine chooses the code, never the result: simulate and tune give the same numbers on
-// both engines, and a name that is neither is refused naming the field.
+// --engine chooses the code, never the result: a tune gives the same records on both
+// engines, and a name that is neither is refused naming the field.
 TEST_F(CliTest, EitherEngineGivesTheSameResults) {
   const std::string config = Quote(TSTUNE_SOURCE_DIR "/configs/paper-sampled.json");
-  ExpectBadInput("simulate " + config + " --engine simd", {"engine = \"simd\": must be \"scalar\" or \"batched\""});
-  ExpectBadInput("tune " + config + " --engine simd --budget 4", {"engine = \"simd\""});
+  ExpectBadInput("tune " + config + " --engine simd --budget 4", {"engine = \"simd\": must be \"scalar\" or \"batched\""});
   if (!BatchedEngineUnavailable().empty()) GTEST_SKIP() << BatchedEngineUnavailable();
   std::map<std::string, std::string> records;
-  for (const char* engine : {"scalar", "batched"}) {
-    const std::string out = std::string("run-") + engine;
-    ASSERT_EQ(Run("simulate " + config + " --set scenario.duration=3 --engine " + engine + " --out " + out).exit_code,
-              0);
-    const Result t = Run("tune " + config + " --budget 6 --set tuning.local.enabled=false --no-report --threads 2 " +
-                         "--engine " + engine + " --out tune-" + engine);
+  for (const std::string engine : {"scalar", "batched"}) {
+    // A batch of 8 points: groups of 4 lanes on each of the two threads.
+    const Result t = Run("tune " + config + " --budget 16 --set tuning.local.enabled=false --set tuning.global.batch=8 " +
+                         "--no-report --threads 2 --engine " + engine + " --out tune-" + engine);
     ASSERT_EQ(t.exit_code, 0) << t.err;
-    nlohmann::json metrics = nlohmann::json::parse(ReadFile(dir_ / out / "metrics.json"));
-    metrics.erase("config");     // which names the engine
-    metrics.erase("wall_time");  // which is the engines' difference
-    records[std::string("metrics ") + engine] = metrics.dump();
-    records[std::string("trajectory ") + engine] = ReadFile(dir_ / out / "trajectory.csv");
     std::string lines;  // the history's records without their wall times
-    std::istringstream history(ReadFile(dir_ / ("tune-" + std::string(engine)) / "history.jsonl"));
+    std::istringstream history(ReadFile(dir_ / ("tune-" + engine) / "history.jsonl"));
     for (std::string line; std::getline(history, line);) {
       nlohmann::json record = nlohmann::json::parse(line);
       if (record.contains("header")) continue;
       record.erase("elapsed");
       lines += record.dump() + "\n";
     }
-    records[std::string("history ") + engine] = lines;
+    records[engine] = lines;
+    EXPECT_EQ(nlohmann::json::parse(ReadFile(dir_ / ("tune-" + engine) / "summary.json"))["engine"], engine);
   }
-  for (const char* what : {"metrics", "trajectory", "history"}) {
-    EXPECT_EQ(records[std::string(what) + " scalar"], records[std::string(what) + " batched"]) << what;
-  }
+  EXPECT_FALSE(records["scalar"].empty());
+  EXPECT_EQ(records["scalar"], records["batched"]);
 }
 
 }  // namespace

@@ -94,8 +94,8 @@ TEST(TuningSettingsToJson, RoundTrips) {
 // history's identity) of a run made before the setting existed is unchanged.
 TEST(TuningSettingsToJson, WritesTheSurrogateBatchOnlyWhenItIsNotTheDefault) {
   EXPECT_FALSE(TuningSettingsToJson(TuningSettings()).at("global").contains("batch"));
-  const TuningSettings t = ParseTuningSettings({{"global", {{"batch", 8}}}});
-  EXPECT_EQ(TuningSettingsToJson(t).at("global").at("batch"), 8);
+  const TuningSettings t = ParseTuningSettings({{"global", {{"batch", 2}}}});
+  EXPECT_EQ(TuningSettingsToJson(t).at("global").at("batch"), 2);
   ExpectSameSettings(ParseTuningSettings(TuningSettingsToJson(t)), t);
 }
 

@@ -444,6 +444,8 @@ TunerOptions SurrogateAlone(long evaluations) {
   options.islands = 1;
   options.evaluations = evaluations;
   options.local = false;
+  // The batch these tests' problems and seeds were chosen with (the default before 8).
+  options.surrogate_batch = 2;
   return options;
 }
 
@@ -539,6 +541,7 @@ TEST(Tuner, SurrogateRunsEndAfterTheirStepHasHalvedAsOften) {
     StageSummary summary;
     Island island;
     island.budget = kBudget;
+    island.batch = options.surrogate_batch;
     island.evaluator = &evaluator;
     island.summary = &summary;
     island.halvings_to_converge = halvings;

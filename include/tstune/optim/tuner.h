@@ -39,9 +39,11 @@ struct TunerOptions {
   double time_limit = 0.0;  // [s] of the screening and global stages together; 0: none (a limit breaks reproducibility)
   int islands = 2;          // independent seeded searches, run in parallel
   // Points a surrogate island (RBF_DYCORS, auto's island 0) asks for at a time, evaluated
-  // as one batch: more keep more cores or MPI ranks busy. The result depends on it (it is
-  // part of the search), never on the threads.
-  int surrogate_batch = 2;
+  // as one batch: more keep more cores or MPI ranks busy, and fill the batched engine's
+  // lanes. The result depends on it (it is part of the search), never on the threads.
+  // 8 since 2026-12-25: at 2 the medians over seeds were the same (docs/tuner.md), and a
+  // tuning took twice as long.
+  int surrogate_batch = 8;
   // Screening stage: when the problem has a cheaper stand-in (Problem::Screening: the
   // tuning cost at one integration step per sample) and island 0 is a surrogate island, this
   // share of the global stage's budget goes first to a surrogate search of the stand-in

@@ -27,7 +27,8 @@ std::vector<SimulationCase> MakeCases(const std::shared_ptr<const ArmModel>& arm
                                       const std::vector<Scenario>& scenarios, const MetricOptions& metrics,
                                       SimulationEngine engine = SimulationEngine::kScalar);
 
-// Simulates the case with these gains and takes its metrics.
+// Simulates the case with these gains and takes its metrics: on the scalar code, whichever
+// the engine (one run alone is faster there than on one lane, and has the same bits).
 Metrics RunCase(const SimulationCase& simulation_case, const Gains& gains);
 
 // The most gain sets of one case that RunCaseGroup runs in lock-step, one per SIMD lane.
@@ -44,7 +45,7 @@ std::string LaneCoverageGap(const SimulationCase& simulation_case);
 int GroupCapacity(const SimulationCase& simulation_case);
 
 // RunCase of the case with each of these gains, in order: on lanes when the case runs on
-// them and every gain set is of the case's law, else one by one. Each result is the same
+// them, there are two or more and every gain set is of the case's law, else one by one. Each result is the same
 // bit for bit whatever else the group holds, and in whichever position.
 std::vector<Metrics> RunCaseGroup(const SimulationCase& simulation_case, const std::vector<Gains>& gains);
 

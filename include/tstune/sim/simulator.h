@@ -12,7 +12,6 @@
 #include "tstune/control/controller.h"
 #include "tstune/model/arm_model.h"
 #include "tstune/sim/scenario.h"
-#include "tstune/sim/simulation_engine.h"
 #include "tstune/sim/trajectory.h"
 
 namespace tstune {
@@ -21,10 +20,5 @@ namespace tstune {
 // joints, Eigen::Dynamic for the others).
 Trajectory Simulate(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
                     const Scenario& scenario);
-
-// The same on the engine given: the batched engine runs it as a group of one lane where
-// it covers the run (LaneCoverageGap, simulation_case.h), the scalar code elsewhere.
-Trajectory Simulate(std::shared_ptr<const ArmModel> nominal, const ControllerSettings& controller,
-                    const Scenario& scenario, SimulationEngine engine);
 
 }  // namespace tstune
