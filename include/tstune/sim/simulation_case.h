@@ -1,9 +1,11 @@
-// A simulation case: an arm, a controller, a scenario and how its metrics are taken;
-// run with any gains, it gives the same Metrics bit for bit in every process of the same
-// build (the unit of work the job dispatchers spread over threads and MPI ranks).
+// A simulation case: an arm, a controller, a scenario, how its metrics are taken and the
+// engine that runs it; run with any gains, it gives the same Metrics bit for bit in every
+// process of the same build on CPUs of one arithmetic class, on either engine (the unit
+// of work the job dispatchers spread over threads and MPI ranks).
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "tstune/control/controller.h"
@@ -32,8 +34,8 @@ std::vector<SimulationCase> MakeCases(const std::shared_ptr<const ArmModel>& arm
 Metrics RunCase(const SimulationCase& simulation_case, const Gains& gains);
 
 // The most gain sets of one case that RunCaseGroup runs in lock-step, one per SIMD lane.
-// Past 16 a group gains little (docs/performance.md, "The batched engine") and holds a
-// trajectory per lane.
+// Past 16 a group gains little and holds a trajectory per lane (docs/performance.md,
+// "the batched engine in the tuner").
 constexpr int kMaxLanesPerGroup = 16;
 
 // Why the batched engine runs this case on the scalar code ("" when it runs it on lanes):
@@ -45,8 +47,9 @@ std::string LaneCoverageGap(const SimulationCase& simulation_case);
 int GroupCapacity(const SimulationCase& simulation_case);
 
 // RunCase of the case with each of these gains, in order: on lanes when the case runs on
-// them, there are two or more and every gain set is of the case's law, else one by one. Each result is the same
-// bit for bit whatever else the group holds, and in whichever position.
+// them, there are two or more and every gain set is of the case's law, else one by one.
+// Each result is the same bit for bit whatever else the group holds, and in whichever
+// position.
 std::vector<Metrics> RunCaseGroup(const SimulationCase& simulation_case, const std::vector<Gains>& gains);
 
 }  // namespace tstune

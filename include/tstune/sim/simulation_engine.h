@@ -1,8 +1,9 @@
 // Which code runs the closed-loop simulations of a case: the scalar engine (one run at a
-// time, simulation.h; the reference) or the batched engine (up to kMaxLanesPerGroup runs
-// of one scenario in lock-step, one per SIMD lane; docs/performance.md, "The batched
-// engine"). The batched engine runs on lanes what it covers (LaneCoverageGap) and the rest
-// on the scalar code, so a case it does not cover gives the scalar engine's bits.
+// time) or the batched engine (up to kMaxLanesPerGroup runs of one scenario in lock-step,
+// one per SIMD lane; docs/performance.md, "the batched engine in the tuner"). Both compute
+// with one arithmetic (tstune/model/lane_math.h), so the choice changes the speed, never
+// a bit of the results. The batched engine runs on lanes what it covers (LaneCoverageGap,
+// simulation_case.h) and the rest, and any run alone, on the scalar code.
 #pragma once
 
 #include <string>
