@@ -12,7 +12,8 @@
 // Gains: K values each (the switching coefficients k1, k2 from
 // ComputeSwitchingCoefficients of the lane's gains). The arithmetic is SurfaceLaw's in its
 // order, unfused, with Highway's exp and log (and pow as exp(a log x) for the element-wise
-// law): each output within a few ULP of the scalar law's.
+// law), the functions the scalar law calls (lane_math.h): each output the scalar law's to
+// the bit for two joints, within a few ULP for more (Eigen's squaredNorm sums pairwise).
 #pragma once
 
 #include <cstddef>

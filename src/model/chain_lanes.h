@@ -10,8 +10,9 @@
 // Highway vectors rather than Eigen's (Eigen's templates are compiled outside Highway's
 // per-target code, so its scalar cannot be a SIMD vector under run-time dispatch); every
 // product and sum in the order Eigen's fixed-size expressions take, unfused
-// (-ffp-contract=off), with Highway's sin and cos: each entry within a few ULP of
-// ChainArm's. A lane's result depends on its own state only.
+// (-ffp-contract=off), with the sin and cos ChainArm calls (lane_math.h): each entry
+// within a few ULP of ChainArm's, whose Eigen products sum some terms in another order
+// (not yet the same bits). A lane's result depends on its own state only.
 #pragma once
 
 #include <cstddef>

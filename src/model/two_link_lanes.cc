@@ -161,8 +161,6 @@ void TwoLinkAcceleration(const TwoLinkParameters& parameters, const TwoLinkForce
   for (int j = 0; j < 2; ++j) std::copy_n(pqdd + j * n, left, qdd + j * lanes + i);
 }
 
-const char* Target() { return hwy::TargetName(HWY_TARGET); }
-
 }  // namespace tstune::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -171,7 +169,6 @@ namespace tstune {
 
 HWY_EXPORT(TwoLinkLanes);
 HWY_EXPORT(TwoLinkAcceleration);
-HWY_EXPORT(Target);
 
 void TwoLinkDynamicsLanes(const TwoLinkParameters& parameters, std::size_t lanes, const double* q, const double* qd,
                           double* mass, double* coriolis_times_qd, double* gravity) {
@@ -182,8 +179,6 @@ void TwoLinkAccelerationLanes(const TwoLinkParameters& parameters, const TwoLink
                               const double* q, const double* qd, const double* tau, double* qdd) {
   HWY_DYNAMIC_DISPATCH(TwoLinkAcceleration)(parameters, forces, lanes, q, qd, tau, qdd);
 }
-
-const char* TwoLinkLanesTarget() { return HWY_DYNAMIC_DISPATCH(Target)(); }
 
 }  // namespace tstune
 #endif  // HWY_ONCE

@@ -7,10 +7,10 @@
 //   coriolis_times_qd  2 K   C(q, q') q' [N m]
 //   gravity            2 K   G(q) [N m]
 // The arithmetic is TwoLinkArm::FillDynamics's, operation for operation and unfused (the
-// unit is compiled with -ffp-contract=off); only sin and cos differ, Highway's vector
-// functions in place of glibc's (within 2 ULP, docs/performance.md), so each entry is
-// within a few ULP of the scalar model's. A lane's result depends on its own state
-// only: a K that is not a whole number of vectors is padded, never mixed.
+// unit is compiled with -ffp-contract=off), and its sin and cos are the ones the scalar
+// model calls (tstune/model/lane_math.h), so each entry is the scalar model's to the bit.
+// A lane's result depends on its own state only: a K that is not a whole number of
+// vectors is padded, never mixed.
 #pragma once
 
 #include <cstddef>
@@ -34,12 +34,8 @@ struct TwoLinkForces {
 // Plant::Acceleration of the two-link arm for K lanes: qdd (2 K) [rad/s^2] =
 // M^-1 (Omega tau + Delta - C q' - G - F(q') - tau_d) under torques tau (2 K) [N m],
 // M^-1 by SmallLdltT<2>'s arithmetic; NaN where M is not positive definite (a non-finite
-// state). Friction's tanh through Highway's exp, as Friction::Tanh writes it with libm's.
+// state). Friction's tanh as Friction::Tanh writes it, on the same exp.
 void TwoLinkAccelerationLanes(const TwoLinkParameters& parameters, const TwoLinkForces& forces, std::size_t lanes,
                               const double* q, const double* qd, const double* tau, double* qdd);
-
-// The SIMD target the call above runs on this CPU ("AVX3", "AVX2", ...): Highway's
-// run-time choice, the widest this CPU supports among those compiled.
-const char* TwoLinkLanesTarget();
 
 }  // namespace tstune

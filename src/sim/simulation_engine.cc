@@ -23,8 +23,6 @@ std::string BatchedEngineUnavailable() {
          lane_math::Target() + " at best (use the scalar engine)";
 }
 
-const char* BatchedEngineTarget() { return lane_math::Target(); }
-
 std::string ArithmeticClass() { return lane_math::TargetHasFma() ? "fma" : lane_math::Target(); }
 
 SimulationEngine DefaultSimulationEngine() {

@@ -18,6 +18,7 @@
 #include "support/kdl_from_urdf.h"
 #include "support/temp_dir.h"
 #include "tstune/model/chain_arm.h"
+#include "tstune/model/lane_math.h"
 #include "tstune/model/two_link_arm.h"
 #include "tstune/model/urdf_chain.h"
 
@@ -86,7 +87,7 @@ void BM_ChainLanes(benchmark::State& state, const Arm& arm) {
   }
   state.counters["ns_per_state"] = benchmark::Counter(static_cast<double>(state.iterations() * k),
                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.SetLabel(TwoLinkLanesTarget());
+  state.SetLabel(lane_math::Target());
 }
 
 void BM_Kdl(benchmark::State& state, const Arm& arm) {
@@ -131,7 +132,7 @@ void BM_TwoLinkLanes(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(k));
   state.counters["ns_per_state"] = benchmark::Counter(static_cast<double>(state.iterations() * k),
                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.SetLabel(TwoLinkLanesTarget());
+  state.SetLabel(lane_math::Target());
 }
 
 const Arm kTwoLink{"two_link.urdf", "tip", {0.0, -9.81, 0.0}};

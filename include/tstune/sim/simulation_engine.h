@@ -23,9 +23,6 @@ std::string SimulationEngineNames();
 // them, never silently differently on another.
 std::string BatchedEngineUnavailable();
 
-// The SIMD target the batched engine's lanes run on here ("AVX3", "AVX2", ...).
-const char* BatchedEngineTarget();
-
 // The CPUs on which this one's simulations give the same bits, whichever engine runs them:
 // "fma" for every x86-64 with AVX2 and FMA or with AVX-512 (x86-64-v3 and up), else the
 // SIMD target's name ("SSE4", ...). A history records it, and a resume or a replay on a CPU
